@@ -1,0 +1,345 @@
+//! Diagnostics shared by every stage: a stage returns its value plus a list of these, and only
+//! the CLI and the editor decide how to show them (fancy, plain or JSON).
+
+use std::fmt;
+use std::sync::Arc;
+
+use miette::{GraphicalReportHandler, GraphicalTheme, LabeledSpan, NamedSource, SourceCode};
+use serde::Serialize;
+
+/// A byte range in the source text. `u32` keeps AST nodes small; files are limited to
+/// [`crate::syntax::MAX_SOURCE_BYTES`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub struct Span {
+    pub start: u32,
+    pub end: u32,
+}
+
+impl Span {
+    pub fn new(start: usize, end: usize) -> Span {
+        Span {
+            start: start as u32,
+            end: end.max(start) as u32,
+        }
+    }
+
+    pub fn len(self) -> usize {
+        (self.end - self.start) as usize
+    }
+
+    pub fn is_empty(self) -> bool {
+        self.start == self.end
+    }
+
+    /// The smallest span covering both.
+    pub fn join(self, other: Span) -> Span {
+        Span {
+            start: self.start.min(other.start),
+            end: self.end.max(other.end),
+        }
+    }
+
+    pub fn range(self) -> std::ops::Range<usize> {
+        self.start as usize..self.end as usize
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Severity {
+    Error,
+    Warning,
+}
+
+/// One problem found in a file, located by byte spans in that file's text.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Diagnostic {
+    pub severity: Severity,
+    /// Stable machine-readable code, e.g. `knit::chart_length`.
+    pub code: &'static str,
+    pub message: String,
+    pub span: Span,
+    pub label: String,
+    pub help: Option<String>,
+    /// Further places that explain the first one (where a block was opened, the first row...).
+    pub related: Vec<(Span, String)>,
+}
+
+impl Diagnostic {
+    pub fn error(code: &'static str, message: impl Into<String>, span: Span) -> Diagnostic {
+        Diagnostic {
+            severity: Severity::Error,
+            code,
+            message: message.into(),
+            span,
+            label: String::new(),
+            help: None,
+            related: Vec::new(),
+        }
+    }
+
+    pub fn warning(code: &'static str, message: impl Into<String>, span: Span) -> Diagnostic {
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(code, message, span)
+        }
+    }
+
+    pub fn with_label(mut self, label: impl Into<String>) -> Diagnostic {
+        self.label = label.into();
+        self
+    }
+
+    pub fn with_help(mut self, help: impl Into<String>) -> Diagnostic {
+        self.help = Some(help.into());
+        self
+    }
+
+    pub fn with_related(mut self, span: Span, label: impl Into<String>) -> Diagnostic {
+        self.related.push((span, label.into()));
+        self
+    }
+
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+}
+
+/// Counts of errors and warnings in a list of diagnostics.
+pub fn count(diagnostics: &[Diagnostic]) -> (usize, usize) {
+    let errors = diagnostics.iter().filter(|d| d.is_error()).count();
+    (errors, diagnostics.len() - errors)
+}
+
+pub fn has_errors(diagnostics: &[Diagnostic]) -> bool {
+    diagnostics.iter().any(Diagnostic::is_error)
+}
+
+/// A source file by name, shared cheaply between diagnostics that point into it.
+#[derive(Clone, Debug)]
+pub struct SourceFile {
+    pub name: String,
+    pub text: Arc<str>,
+    line_starts: Arc<[u32]>,
+}
+
+impl SourceFile {
+    pub fn new(name: impl Into<String>, text: impl Into<Arc<str>>) -> SourceFile {
+        let text: Arc<str> = text.into();
+        let line_starts = std::iter::once(0)
+            .chain(
+                text.bytes()
+                    .enumerate()
+                    .filter(|&(_, b)| b == b'\n')
+                    .map(|(i, _)| i as u32 + 1),
+            )
+            .collect();
+        SourceFile {
+            name: name.into(),
+            text,
+            line_starts,
+        }
+    }
+
+    /// 1-based line and column (in characters) of a byte offset.
+    pub fn line_column(&self, offset: u32) -> (usize, usize) {
+        let offset = offset.min(self.text.len() as u32);
+        let line = self.line_starts.partition_point(|&s| s <= offset) - 1;
+        let start = self.line_starts[line] as usize;
+        let end = (offset as usize).max(start);
+        let column = self
+            .text
+            .get(start..end)
+            .map_or(end - start, |s| s.chars().count());
+        (line + 1, column + 1)
+    }
+}
+
+/// How diagnostics are shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Colours and unicode art, for a terminal.
+    Fancy,
+    /// Unicode art without colour: under `NO_COLOR`, in pipes and in snapshots.
+    Plain,
+}
+
+/// Renders diagnostics as miette reports, one after the other.
+pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], style: Style, width: usize) -> String {
+    let theme = match style {
+        Style::Fancy => GraphicalTheme::unicode(),
+        Style::Plain => GraphicalTheme::unicode_nocolor(),
+    };
+    let handler = GraphicalReportHandler::new_themed(theme)
+        .with_width(width)
+        .with_links(false);
+    let source = NamedSource::new(file.name.clone(), file.text.clone());
+    let mut out = String::new();
+    for diagnostic in diagnostics {
+        let report = Located {
+            diagnostic,
+            source: &source,
+            file,
+        };
+        if handler.render_report(&mut out, &report).is_err() {
+            out.push_str(&report.to_string());
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// One diagnostic as a JSON object, with line and column computed from the file.
+#[derive(Serialize)]
+pub struct JsonDiagnostic<'a> {
+    pub file: &'a str,
+    pub severity: Severity,
+    pub code: &'a str,
+    pub message: &'a str,
+    pub line: usize,
+    pub column: usize,
+    pub end_line: usize,
+    pub end_column: usize,
+    pub offset: u32,
+    pub length: usize,
+    pub label: &'a str,
+    pub help: Option<&'a str>,
+    pub related: Vec<JsonRelated<'a>>,
+}
+
+#[derive(Serialize)]
+pub struct JsonRelated<'a> {
+    pub line: usize,
+    pub column: usize,
+    pub offset: u32,
+    pub length: usize,
+    pub label: &'a str,
+}
+
+pub fn to_json<'a>(file: &'a SourceFile, diagnostic: &'a Diagnostic) -> JsonDiagnostic<'a> {
+    let (line, column) = file.line_column(diagnostic.span.start);
+    let (end_line, end_column) = file.line_column(diagnostic.span.end);
+    JsonDiagnostic {
+        file: &file.name,
+        severity: diagnostic.severity,
+        code: diagnostic.code,
+        message: &diagnostic.message,
+        line,
+        column,
+        end_line,
+        end_column,
+        offset: diagnostic.span.start,
+        length: diagnostic.span.len(),
+        label: &diagnostic.label,
+        help: diagnostic.help.as_deref(),
+        related: diagnostic
+            .related
+            .iter()
+            .map(|(span, label)| {
+                let (line, column) = file.line_column(span.start);
+                JsonRelated {
+                    line,
+                    column,
+                    offset: span.start,
+                    length: span.len(),
+                    label,
+                }
+            })
+            .collect(),
+    }
+}
+
+/// A diagnostic together with its file, in the shape miette renders.
+struct Located<'a> {
+    diagnostic: &'a Diagnostic,
+    source: &'a NamedSource<Arc<str>>,
+    file: &'a SourceFile,
+}
+
+impl fmt::Debug for Located<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self.diagnostic, f)
+    }
+}
+
+impl fmt::Display for Located<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (line, column) = self.file.line_column(self.diagnostic.span.start);
+        write!(
+            f,
+            "{}:{line}:{column}: {}",
+            self.file.name, self.diagnostic.message
+        )
+    }
+}
+
+impl std::error::Error for Located<'_> {}
+
+impl miette::Diagnostic for Located<'_> {
+    fn code<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+        Some(Box::new(self.diagnostic.code))
+    }
+
+    fn severity(&self) -> Option<miette::Severity> {
+        Some(match self.diagnostic.severity {
+            Severity::Error => miette::Severity::Error,
+            Severity::Warning => miette::Severity::Warning,
+        })
+    }
+
+    fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+        self.diagnostic
+            .help
+            .as_ref()
+            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
+    }
+
+    fn source_code(&self) -> Option<&dyn SourceCode> {
+        Some(self.source)
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        let clamp = |span: Span| {
+            let len = self.file.text.len();
+            let start = (span.start as usize).min(len);
+            (start, (span.end as usize).min(len) - start)
+        };
+        let (start, len) = clamp(self.diagnostic.span);
+        let primary = LabeledSpan::new_primary_with_span(
+            Some(self.diagnostic.label.clone()).filter(|l| !l.is_empty()),
+            (start, len),
+        );
+        let related = self.diagnostic.related.iter().map(move |(span, label)| {
+            LabeledSpan::new_with_span(Some(label.clone()), clamp(*span))
+        });
+        Some(Box::new(std::iter::once(primary).chain(related)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_column_counts_characters_from_one() {
+        let file = SourceFile::new("t.knit", "ab\ncdé f\n");
+        assert_eq!(file.line_column(0), (1, 1));
+        assert_eq!(file.line_column(3), (2, 1));
+        // 'f' comes after the two-byte 'é': byte 8, character column 5.
+        assert_eq!(file.line_column(8), (2, 5));
+        assert_eq!(file.line_column(100), (3, 1));
+    }
+
+    #[test]
+    fn plain_rendering_names_file_line_and_help() {
+        let file = SourceFile::new("t.knit", "wales 4\nrow a front \"KKK\"\n");
+        let d = Diagnostic::error("knit::test", "chart has 3 needles, wales is 4", Span::new(20, 25))
+            .with_label("3 needles")
+            .with_help("add 1 symbol");
+        let text = render(&file, &[d], Style::Plain, 80);
+        assert!(text.contains("t.knit:2:13"), "{text}");
+        assert!(text.contains("3 needles"), "{text}");
+        assert!(text.contains("add 1 symbol"), "{text}");
+        assert!(!text.contains('\u{1b}'), "plain output has no escape codes");
+    }
+}

@@ -1,0 +1,184 @@
+//! The owned syntax tree. Every node carries the byte span it was read from, so that later
+//! stages can point their diagnostics at the text (and the editor can rewrite one character).
+
+use crate::diagnostics::Span;
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct File {
+    pub statements: Vec<Statement>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Statement {
+    pub kind: StatementKind,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum StatementKind {
+    Pattern(StringLit),
+    Gating(Ident),
+    Wales(IntLit),
+    Yarn(YarnDecl),
+    Set { key: Ident, value: NumberLit },
+    Row(RowStmt),
+    Course(Block),
+    Repeat { count: IntLit, block: Block },
+    Xfer { needles: Vec<NeedleRange>, target: BedLit },
+    Rack(IntLit),
+    /// Extension: `cable f3..f4 over f5..f6` crosses two adjacent groups of needles by
+    /// transfers and racking (see docs/language.md).
+    Cable {
+        first: NeedleRange,
+        over: bool,
+        second: NeedleRange,
+    },
+}
+
+impl StatementKind {
+    /// The keyword that starts the statement, for messages.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            StatementKind::Pattern(_) => "pattern",
+            StatementKind::Gating(_) => "gating",
+            StatementKind::Wales(_) => "wales",
+            StatementKind::Yarn(_) => "yarn",
+            StatementKind::Set { .. } => "set",
+            StatementKind::Row(_) => "row",
+            StatementKind::Course(_) => "course",
+            StatementKind::Repeat { .. } => "repeat",
+            StatementKind::Xfer { .. } => "xfer",
+            StatementKind::Rack(_) => "rack",
+            StatementKind::Cable { .. } => "cable",
+        }
+    }
+
+    /// Header statements describe the machine and the yarns; they must come first.
+    pub fn is_header(&self) -> bool {
+        matches!(
+            self,
+            StatementKind::Pattern(_)
+                | StatementKind::Gating(_)
+                | StatementKind::Wales(_)
+                | StatementKind::Yarn(_)
+                | StatementKind::Set { .. }
+        )
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ident {
+    pub name: String,
+    pub span: Span,
+}
+
+/// A string literal with escapes resolved. `content` spans the text between the quotes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StringLit {
+    pub value: String,
+    pub span: Span,
+    pub content: Span,
+    /// True when `value` differs from the source text (escapes), so character offsets inside
+    /// `content` cannot be computed from `value`.
+    pub escaped: bool,
+}
+
+/// An integer literal; `value` is `None` when it does not fit (already reported).
+#[derive(Clone, Debug, PartialEq)]
+pub struct IntLit {
+    pub value: Option<i64>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumberLit {
+    pub value: f64,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct YarnDecl {
+    pub name: Ident,
+    pub colors: Vec<StringLit>,
+    pub radii: Vec<NumberLit>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Direction {
+    Right,
+    Left,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Bed {
+    Front,
+    Back,
+}
+
+impl Bed {
+    pub fn opposite(self) -> Bed {
+        match self {
+            Bed::Front => Bed::Back,
+            Bed::Back => Bed::Front,
+        }
+    }
+
+    pub fn letter(self) -> char {
+        match self {
+            Bed::Front => 'f',
+            Bed::Back => 'b',
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Bed::Front => "front",
+            Bed::Back => "back",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BedLit {
+    pub bed: Bed,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct RowStmt {
+    pub yarn: Ident,
+    pub direction: Option<(Direction, Span)>,
+    pub charts: Vec<(BedLit, Chart)>,
+}
+
+/// `"MOTIF" * N + "MOTIF" ...`: the terms are written one after the other.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chart {
+    pub terms: Vec<ChartTerm>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChartTerm {
+    pub motif: StringLit,
+    pub times: Option<IntLit>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Block {
+    pub body: Vec<Statement>,
+    /// The `{`.
+    pub open: Span,
+    pub closed: bool,
+}
+
+/// `f3` or `f2..f5`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NeedleRange {
+    pub bed: Bed,
+    pub first: IntLit,
+    /// Bed letter and number of the end of a range.
+    pub last: Option<(Bed, IntLit)>,
+    pub span: Span,
+}
