@@ -333,9 +333,13 @@ mod tests {
     #[test]
     fn plain_rendering_names_file_line_and_help() {
         let file = SourceFile::new("t.knit", "wales 4\nrow a front \"KKK\"\n");
-        let d = Diagnostic::error("knit::test", "chart has 3 needles, wales is 4", Span::new(20, 25))
-            .with_label("3 needles")
-            .with_help("add 1 symbol");
+        let d = Diagnostic::error(
+            "knit::test",
+            "chart has 3 needles, wales is 4",
+            Span::new(20, 25),
+        )
+        .with_label("3 needles")
+        .with_help("add 1 symbol");
         let text = render(&file, &[d], Style::Plain, 80);
         assert!(text.contains("t.knit:2:13"), "{text}");
         assert!(text.contains("3 needles"), "{text}");

@@ -6,6 +6,16 @@ use crate::diagnostics::Span;
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct File {
     pub statements: Vec<Statement>,
+    /// Statements that could not be read (already reported), by the keyword they start with,
+    /// so that later stages do not report what follows from their absence.
+    pub unreadable: Vec<(Span, String)>,
+}
+
+impl File {
+    /// True when a statement starting with `keyword` could not be read.
+    pub fn lost(&self, keyword: &str) -> bool {
+        self.unreadable.iter().any(|(_, k)| k == keyword)
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -20,11 +30,20 @@ pub enum StatementKind {
     Gating(Ident),
     Wales(IntLit),
     Yarn(YarnDecl),
-    Set { key: Ident, value: NumberLit },
+    Set {
+        key: Ident,
+        value: NumberLit,
+    },
     Row(RowStmt),
     Course(Block),
-    Repeat { count: IntLit, block: Block },
-    Xfer { needles: Vec<NeedleRange>, target: BedLit },
+    Repeat {
+        count: IntLit,
+        block: Block,
+    },
+    Xfer {
+        needles: Vec<NeedleRange>,
+        target: BedLit,
+    },
     Rack(IntLit),
     /// Extension: `cable f3..f4 over f5..f6` crosses two adjacent groups of needles by
     /// transfers and racking (see docs/language.md).

@@ -50,6 +50,26 @@ pub fn decode(bytes: &[u8]) -> (String, Vec<Diagnostic>) {
         text.push_str(chunk.valid());
         if !chunk.invalid().is_empty() {
             let at = text.len();
+            // A run of bad bytes split into several chunks is one problem.
+            if chunk.valid().is_empty()
+                && let Some(last) = diagnostics.last_mut()
+                && last.span.end as usize == at
+                && invalid <= MAX_UTF8_REPORTS
+            {
+                text.push(char::REPLACEMENT_CHARACTER);
+                last.span.end = text.len() as u32;
+                let extra: Vec<String> = chunk
+                    .invalid()
+                    .iter()
+                    .map(|b| format!("{b:#04x}"))
+                    .collect();
+                last.message = format!(
+                    "{} {})",
+                    last.message.trim_end_matches(')'),
+                    extra.join(" ")
+                );
+                continue;
+            }
             text.push(char::REPLACEMENT_CHARACTER);
             invalid += 1;
             if invalid <= MAX_UTF8_REPORTS {
@@ -111,9 +131,18 @@ pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
     let mut builder = Builder {
         text,
         diagnostics: &mut diagnostics,
+        unreadable: Vec::new(),
+        junk_open_blocks: 0,
     };
     let statements = pairs.map_or_else(Vec::new, |pairs| builder.statements(pairs));
-    (File { statements }, diagnostics)
+    let unreadable = builder.unreadable;
+    (
+        File {
+            statements,
+            unreadable,
+        },
+        diagnostics,
+    )
 }
 
 /// Finds a block nested deeper than [`MAX_NESTING`] before the recursive parser sees it.
@@ -159,6 +188,25 @@ fn check_nesting(text: &str) -> Option<Diagnostic> {
 struct Builder<'t, 'd> {
     text: &'t str,
     diagnostics: &'d mut Vec<Diagnostic>,
+    unreadable: Vec<(Span, String)>,
+    /// `{` in unreadable lines not yet closed, so their `}` is not reported again.
+    junk_open_blocks: usize,
+}
+
+/// `{` minus `}` in a piece of text, outside strings and comments.
+fn unmatched_opens(text: &str) -> usize {
+    let mut depth: usize = 0;
+    let mut in_string = false;
+    for c in text.chars() {
+        match c {
+            '"' => in_string = !in_string,
+            '#' if !in_string => break,
+            '{' if !in_string => depth += 1,
+            '}' if !in_string => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    depth
 }
 
 fn span_of(pair: &Pair<'_, Rule>) -> Span {
@@ -189,7 +237,13 @@ impl Builder<'_, '_> {
                 Rule::junk | Rule::block_junk => {
                     let span = span_of(&pair);
                     let previous = statements.last().map(|s| s.span);
-                    self.junk(span, previous);
+                    if self.junk(span, previous) {
+                        // The statement before ran into the junk: its meaning is unreliable.
+                        if let Some(broken) = statements.pop() {
+                            let keyword = broken.kind.keyword().to_owned();
+                            self.unreadable.push((broken.span, keyword));
+                        }
+                    }
                 }
                 _ => {
                     if let Some(statement) = self.statement(pair) {
@@ -203,21 +257,45 @@ impl Builder<'_, '_> {
 
     /// A span the grammar could not read. Re-parsing it strictly (from the start of the
     /// statement before it when that ends on the same line) gives pest's precise message.
-    fn junk(&mut self, span: Span, previous: Option<Span>) {
+    /// Returns true when the statement before is part of the error.
+    fn junk(&mut self, span: Span, previous: Option<Span>) -> bool {
         let text = &self.text[span.range()];
+        let keyword: String = text
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
+        self.unreadable.push((span, keyword));
         if text.starts_with('}') {
-            self.diagnostics.push(
-                Diagnostic::error("knit::unmatched_brace", "unmatched `}`", Span::new(span.start as usize, span.start as usize + 1))
+            if self.junk_open_blocks > 0 {
+                // Closes a block whose opening line was unreadable (already reported).
+                self.junk_open_blocks -= 1;
+            } else {
+                let at = span.start as usize;
+                self.diagnostics.push(
+                    Diagnostic::error(
+                        "knit::unmatched_brace",
+                        "unmatched `}`",
+                        Span::new(at, at + 1),
+                    )
                     .with_label("no block is open here")
                     .with_help("remove it, or open a block with `course {` or `repeat N {`"),
+                );
+            }
+            return false;
+        }
+        self.junk_open_blocks += unmatched_opens(text);
+        if text.starts_with(';') {
+            let at = span.start as usize;
+            self.diagnostics.push(
+                Diagnostic::error("knit::syntax", "unexpected `;`", Span::new(at, at + 1))
+                    .with_label("not part of any statement")
+                    .with_help("statements need no terminator: remove the `;`"),
             );
-            return;
+            return false;
         }
         let same_line = |a: u32, b: u32| !self.text[a as usize..b as usize].contains('\n');
-        let from = match previous {
-            Some(previous) if same_line(previous.end, span.start) => previous.start,
-            _ => span.start,
-        };
+        let joined = previous.filter(|p| same_line(p.end, span.start));
+        let from = joined.map_or(span.start, |p| p.start);
         let diagnostic = match KnitParser::parse(
             Rule::statements_strict,
             &self.text[from as usize..span.end as usize],
@@ -226,7 +304,9 @@ impl Builder<'_, '_> {
             Ok(_) => Diagnostic::error("knit::syntax", "cannot read this", span)
                 .with_label("not a statement"),
         };
-        self.diagnostics.push(diagnostic.clamp_to(span));
+        let covered = Span::new(from as usize, span.end as usize);
+        self.diagnostics.push(diagnostic.clamp_to(covered));
+        joined.is_some()
     }
 
     fn statement(&mut self, pair: Pair<'_, Rule>) -> Option<Statement> {
@@ -419,7 +499,10 @@ impl Builder<'_, '_> {
     fn chart(&mut self, pair: Pair<'_, Rule>) -> Chart {
         let span = trimmed_span_of(&pair);
         let mut terms = Vec::new();
-        for term in pair.into_inner().filter(|p| p.as_rule() == Rule::chart_term) {
+        for term in pair
+            .into_inner()
+            .filter(|p| p.as_rule() == Rule::chart_term)
+        {
             let term_span = trimmed_span_of(&term);
             let mut parts = term.into_inner().filter(|p| p.as_rule() != Rule::star);
             let Some(motif) = parts.next() else { continue };
@@ -468,13 +551,9 @@ impl Builder<'_, '_> {
             })
             .collect::<Vec<_>>()
             .into_iter();
-        let (bed, first) = needles.next().unwrap_or((
-            Bed::Front,
-            IntLit {
-                value: None,
-                span,
-            },
-        ));
+        let (bed, first) = needles
+            .next()
+            .unwrap_or((Bed::Front, IntLit { value: None, span }));
         NeedleRange {
             bed,
             first,
@@ -523,8 +602,7 @@ fn is_keyword(rule: Rule) -> bool {
 
 /// The statement keywords, for "did you mean" help.
 const STATEMENT_KEYWORDS: &[&str] = &[
-    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "rack",
-    "cable",
+    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "rack", "cable",
 ];
 
 fn describe(rule: Rule) -> Option<&'static str> {
@@ -619,6 +697,10 @@ fn pest_error(text: &str, offset: usize, error: pest::error::Error<Rule>) -> Dia
             }
         }
     }
+    // After `row NAME` the arrow is optional: name the bed, the arrow is in the help.
+    if expected.contains(&"`front` or `back`") {
+        expected.retain(|e| *e != "`->` or `<-`");
+    }
     // "end of file" is only worth saying when nothing else fits.
     if statement || expected.len() > 1 {
         expected.retain(|e| *e != "end of file");
@@ -637,7 +719,16 @@ fn pest_error(text: &str, offset: usize, error: pest::error::Error<Rule>) -> Dia
         span,
     )
     .with_label(format!("expected {expected}"));
-    if statement && let Some(suggestion) = closest_keyword(found_text) {
+    let candidates: &[&str] = if statement {
+        STATEMENT_KEYWORDS
+    } else if expected.contains("`front` or `back`") {
+        &["front", "back"]
+    } else if expected.contains("`over` or `under`") {
+        &["over", "under"]
+    } else {
+        &[]
+    };
+    if let Some(suggestion) = closest_keyword(found_text, candidates) {
         diagnostic = diagnostic.with_help(format!("did you mean `{suggestion}`?"));
     } else if statement {
         diagnostic = diagnostic.with_help(
@@ -658,11 +749,11 @@ impl Diagnostic {
     }
 }
 
-fn closest_keyword(word: &str) -> Option<&'static str> {
+fn closest_keyword(word: &str, candidates: &[&'static str]) -> Option<&'static str> {
     if word.is_empty() || word.len() > 12 {
         return None;
     }
-    STATEMENT_KEYWORDS
+    candidates
         .iter()
         .map(|k| (edit_distance(word, k), *k))
         .filter(|&(d, k)| d > 0 && d <= 2 && d < k.len())
@@ -671,7 +762,7 @@ fn closest_keyword(word: &str) -> Option<&'static str> {
 }
 
 /// Levenshtein distance with adjacent transpositions, for short words.
-fn edit_distance(a: &str, b: &str) -> usize {
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
     let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
@@ -721,7 +812,10 @@ mod tests {
         };
         assert_eq!(row.charts.len(), 2);
         assert_eq!(row.charts[0].1.terms[0].motif.value, "K-");
-        assert_eq!(row.charts[0].1.terms[0].times.as_ref().unwrap().value, Some(4));
+        assert_eq!(
+            row.charts[0].1.terms[0].times.as_ref().unwrap().value,
+            Some(4)
+        );
     }
 
     #[test]
@@ -732,9 +826,15 @@ mod tests {
             panic!()
         };
         assert_eq!(&text[row.yarn.span.range()], "a");
-        assert_eq!(&text[row.charts[0].1.terms[0].motif.content.range()], "KK-K");
+        assert_eq!(
+            &text[row.charts[0].1.terms[0].motif.content.range()],
+            "KK-K"
+        );
         assert_eq!(row.direction.map(|d| d.0), Some(Direction::Right));
-        assert_eq!(&text[file.statements[1].span.range()], "row a -> front \"KK-K\"");
+        assert_eq!(
+            &text[file.statements[1].span.range()],
+            "row a -> front \"KK-K\""
+        );
     }
 
     #[test]
@@ -761,8 +861,16 @@ mod tests {
         let (file, diagnostics) = parse("wales\nyarn a\nset k = \nrow a front \"K\"\n");
         assert_eq!(diagnostics.len(), 2, "{diagnostics:#?}");
         assert_eq!(file.statements.len(), 2);
-        assert!(diagnostics[0].message.contains("expected an integer"), "{:?}", diagnostics[0]);
-        assert!(diagnostics[1].message.contains("expected a number"), "{:?}", diagnostics[1]);
+        assert!(
+            diagnostics[0].message.contains("expected an integer"),
+            "{:?}",
+            diagnostics[0]
+        );
+        assert!(
+            diagnostics[1].message.contains("expected a number"),
+            "{:?}",
+            diagnostics[1]
+        );
     }
 
     #[test]

@@ -1,0 +1,115 @@
+//! The `knitc` command line: argument parsing (clap) and a thin dispatch to one file per
+//! command. This module and the editor are the only places that touch the terminal.
+
+mod check;
+mod diagram;
+mod output;
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+pub use output::Output;
+
+/// Exit codes, as in ripgrep: 0 clean (or warnings only), 1 errors in the input, 2 usage.
+pub const EXIT_OK: u8 = 0;
+pub const EXIT_ERRORS: u8 = 1;
+pub const EXIT_USAGE: u8 = 2;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "knitc",
+    version,
+    about = "Compile weft-knitting diagrams (.knit) into yarn-level spring-mass models",
+    after_help = "Examples:\n  knitc check examples/*.knit\n  knitc diagram examples/rib1x1.knit\n\nExit status: 0 clean or warnings only, 1 errors in a file, 2 wrong usage."
+)]
+pub struct Cli {
+    /// When to colour diagnostics (NO_COLOR is honoured under `auto`).
+    #[arg(long, value_enum, default_value_t = ColorChoice::Auto, global = true)]
+    pub color: ColorChoice,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ColorChoice {
+    Auto,
+    Always,
+    Never,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Rendered diagnostics on stderr.
+    Human,
+    /// One JSON document on stdout.
+    Json,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Check files for errors and warnings without building anything.
+    #[command(
+        after_help = "Examples:\n  knitc check examples/*.knit\n  knitc check --format json pattern.knit | jq '.files[].diagnostics[].message'\n  cat pattern.knit | knitc check -"
+    )]
+    Check {
+        /// Files to check; `-` reads standard input.
+        #[arg(required = true)]
+        files: Vec<String>,
+        /// How to report diagnostics.
+        #[arg(long, value_enum, default_value_t = Format::Human)]
+        format: Format,
+    },
+    /// Print the lowered knitting diagram as a text chart (top row first).
+    #[command(
+        after_help = "Examples:\n  knitc diagram examples/cable2x2.knit\n  knitc diagram --loops examples/tiny_tuck.knit"
+    )]
+    Diagram {
+        /// The file; `-` reads standard input.
+        file: String,
+        /// Also list every loop: where it was formed, held and knitted off.
+        #[arg(long)]
+        loops: bool,
+    },
+}
+
+/// Runs the command line and returns the process exit code.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(error) => {
+            let _ = error.print();
+            return ExitCode::from(if error.use_stderr() {
+                EXIT_USAGE
+            } else {
+                EXIT_OK
+            });
+        }
+    };
+    let stdout = std::io::stdout();
+    let stderr = std::io::stderr();
+    let mut output = Output::new(stdout.lock(), stderr.lock(), cli.color);
+    let code = run(cli.command, &mut output);
+    let _ = output.flush();
+    ExitCode::from(code)
+}
+
+/// Dispatches one command.
+pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u8 {
+    match command {
+        Command::Check { files, format } => check::run(&files, format, output),
+        Command::Diagram { file, loops } => diagram::run(&file, loops, output),
+    }
+}
+
+/// Reads a file, or standard input for `-`.
+fn read_input(path: &str) -> std::io::Result<(String, Vec<u8>)> {
+    if path == "-" {
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut std::io::stdin(), &mut bytes)?;
+        Ok(("<stdin>".to_owned(), bytes))
+    } else {
+        Ok((path.to_owned(), std::fs::read(path)?))
+    }
+}

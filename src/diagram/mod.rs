@@ -1,0 +1,241 @@
+//! Stage 2: the knitting diagram — the file run as a machine would run it (MODEL.md §1).
+//!
+//! [`lower`] walks the syntax tree with needle stacks, racking and a pattern-course counter and
+//! produces a [`Diagram`]: for every knitting row its yarn, direction, course and the operation
+//! on every front and back needle; for every loop (and tuck) where it was formed, which needle
+//! held it when it was knitted off, and which loop knitted it off; the transfers and racks
+//! between rows. Later stages read only this.
+
+mod chart_text;
+mod lower;
+pub mod params;
+
+pub use chart_text::{ChartOptions, chart_text};
+pub use lower::{LONG_FLOAT_NEEDLES, Lowered, MAX_STITCHES, MAX_TRANSFERS, MAX_WALES, lower};
+pub use params::Params;
+
+use crate::diagnostics::Span;
+pub use crate::syntax::ast::{Bed, Direction};
+
+/// What the yarn does at one needle in one row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Op {
+    /// `-`: the yarn passes the needle.
+    Float,
+    /// `K`: a new loop is formed; the needle's old loops and tucks are knitted off through it.
+    Knit,
+    /// `T`: the yarn is held on the needle without knitting off.
+    Tuck,
+}
+
+impl Op {
+    pub fn symbol(self) -> char {
+        match self {
+            Op::Float => '-',
+            Op::Knit => 'K',
+            Op::Tuck => 'T',
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Gating {
+    /// Needle-to-needle: bN straight across fN.
+    Interlock,
+    /// Needle-to-trick: bN half a pitch right of fN.
+    Rib,
+}
+
+impl Gating {
+    pub fn name(self) -> &'static str {
+        match self {
+            Gating::Interlock => "interlock",
+            Gating::Rib => "rib",
+        }
+    }
+}
+
+/// A needle on one bed; `index` is 1-based (1..=wales).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Needle {
+    pub bed: Bed,
+    pub index: u32,
+}
+
+impl std::fmt::Display for Needle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}{}", self.bed.letter(), self.index)
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Yarn {
+    pub name: String,
+    pub color: [u8; 3],
+    /// Overrides `yarn_radius` when given.
+    pub radius: Option<f64>,
+    pub span: Span,
+}
+
+impl Yarn {
+    pub fn color_hex(&self) -> String {
+        let [r, g, b] = self.color;
+        format!("#{r:02x}{g:02x}{b:02x}")
+    }
+}
+
+/// One pass of one yarn across the bed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// Index into [`Diagram::yarns`].
+    pub yarn: u32,
+    pub direction: Direction,
+    /// 0-based pattern course.
+    pub course: u32,
+    /// The `row` statement (shared by every repetition of it).
+    pub span: Span,
+    /// Index of this row's first entry in [`Diagram::loops`]; a row's loops and tucks are
+    /// stored in column order (f1, b1, f2, b2, ...).
+    pub first_loop: u32,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum StitchKind {
+    Loop,
+    Tuck,
+}
+
+/// Index into [`Diagram::loops`].
+pub type LoopId = u32;
+
+/// A loop or a tuck, from where it was formed to where it was knitted off.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Loop {
+    /// 0-based knitting row that formed it.
+    pub row: u32,
+    /// The needle it was formed on.
+    pub formed: Needle,
+    pub kind: StitchKind,
+    /// The needle holding it when it was knitted off (after transfers), or at the end.
+    pub held: Needle,
+    knitted_off_by: LoopId,
+}
+
+const NOT_KNITTED_OFF: LoopId = LoopId::MAX;
+
+impl Loop {
+    /// The later loop that knitted this one off, if any.
+    pub fn knitted_off_by(&self) -> Option<LoopId> {
+        (self.knitted_off_by != NOT_KNITTED_OFF).then_some(self.knitted_off_by)
+    }
+
+    /// The column of the yarn-level model (MODEL.md §2): 2i-1 front, 2i back.
+    pub fn column(&self) -> u32 {
+        column(self.formed)
+    }
+}
+
+/// Column of a needle's unit: 2i-1 for the front, 2i for the back.
+pub fn column(needle: Needle) -> u32 {
+    match needle.bed {
+        Bed::Front => 2 * needle.index - 1,
+        Bed::Back => 2 * needle.index,
+    }
+}
+
+/// Something that happens between knitting rows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Event {
+    /// The row this event happens before (`rows.len()` for events after the last row).
+    pub before_row: u32,
+    /// The statement that caused it (an `xfer`, `rack` or `cable`).
+    pub span: Span,
+    pub kind: EventKind,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum EventKind {
+    Rack(i32),
+    /// All loops of `from` moved onto `to` (stacking on what `to` held).
+    Transfer {
+        from: Needle,
+        to: Needle,
+        /// Loops and tucks moved.
+        loops: u32,
+        racking: i32,
+    },
+}
+
+/// The lowered file. Rows are in knitting order (row 0 is the bottom row).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagram {
+    pub name: String,
+    pub gating: Gating,
+    pub wales: u32,
+    pub yarns: Vec<Yarn>,
+    pub params: Params,
+    pub rows: Vec<Row>,
+    /// One op per unit, `rows × 2 × wales`, row by row, the front bed's needles then the back's.
+    units: Vec<Op>,
+    pub loops: Vec<Loop>,
+    /// Sorted by `before_row`.
+    pub events: Vec<Event>,
+    /// Number of pattern courses.
+    pub courses: u32,
+}
+
+impl Diagram {
+    /// The ops of one bed in one row, needle 1 first.
+    pub fn row_ops(&self, row: usize, bed: Bed) -> &[Op] {
+        let w = self.wales as usize;
+        let start = row * 2 * w + if bed == Bed::Back { w } else { 0 };
+        &self.units[start..start + w]
+    }
+
+    /// The op at a needle (1-based) in a row.
+    pub fn op(&self, row: usize, needle: Needle) -> Op {
+        self.row_ops(row, needle.bed)[needle.index as usize - 1]
+    }
+
+    /// The loops and tucks formed in a row, in column order.
+    pub fn row_loops(&self, row: usize) -> std::ops::Range<usize> {
+        let start = self.rows[row].first_loop as usize;
+        let end = self
+            .rows
+            .get(row + 1)
+            .map_or(self.loops.len(), |r| r.first_loop as usize);
+        start..end
+    }
+
+    /// The loop or tuck formed at a needle in a row, if the op there formed one.
+    pub fn loop_at(&self, row: usize, needle: Needle) -> Option<LoopId> {
+        let range = self.row_loops(row);
+        let target = column(needle);
+        let loops = &self.loops[range.clone()];
+        loops
+            .binary_search_by_key(&target, Loop::column)
+            .ok()
+            .map(|i| (range.start + i) as LoopId)
+    }
+
+    /// Events that happen just before a row.
+    pub fn events_before(&self, row: usize) -> &[Event] {
+        let start = self
+            .events
+            .partition_point(|e| (e.before_row as usize) < row);
+        let end = self
+            .events
+            .partition_point(|e| (e.before_row as usize) <= row);
+        &self.events[start..end]
+    }
+
+    /// Loops formed by `K` (not tucks).
+    pub fn loop_count(&self) -> usize {
+        self.loops
+            .iter()
+            .filter(|l| l.kind == StitchKind::Loop)
+            .count()
+    }
+}
