@@ -1,0 +1,153 @@
+//! The real binary: exit codes, stdin, output formats, help.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn knitc(args: &[&str], stdin: Option<&[u8]>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_knitc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env_remove("NO_COLOR")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    if let Some(input) = stdin {
+        child.stdin.take().unwrap().write_all(input).unwrap();
+    }
+    drop(child.stdin.take());
+    child.wait_with_output().unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn check_exit_codes() {
+    let clean = knitc(
+        &["check", "examples/jersey.knit", "examples/rib1x1.knit"],
+        None,
+    );
+    assert_eq!(clean.status.code(), Some(0), "{}", text(&clean.stderr));
+    assert!(text(&clean.stderr).contains("checked 2 files: 0 errors, 0 warnings"));
+
+    let warnings = knitc(&["check", "tests/bad/warn_long_float.knit"], None);
+    assert_eq!(warnings.status.code(), Some(0));
+    assert!(text(&warnings.stderr).contains("1 warning"));
+
+    let errors = knitc(
+        &[
+            "check",
+            "examples/jersey.knit",
+            "tests/bad/unknown_yarn.knit",
+        ],
+        None,
+    );
+    assert_eq!(errors.status.code(), Some(1));
+
+    let usage = knitc(&["check"], None);
+    assert_eq!(usage.status.code(), Some(2));
+    let unknown = knitc(&["frobnicate"], None);
+    assert_eq!(unknown.status.code(), Some(2));
+
+    let missing = knitc(&["check", "no/such/file.knit"], None);
+    assert_eq!(missing.status.code(), Some(1));
+    assert!(text(&missing.stderr).contains("cannot read no/such/file.knit"));
+}
+
+#[test]
+fn diagnostics_are_plain_when_not_a_terminal_and_name_the_place() {
+    let out = knitc(&["check", "tests/bad/chart_too_short.knit"], None);
+    let stderr = text(&out.stderr);
+    assert!(!stderr.contains('\u{1b}'), "no colour in a pipe: {stderr}");
+    assert!(
+        stderr.contains("tests/bad/chart_too_short.knit:5:13"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("chart has 5 needles, wales is 6"));
+    assert!(stderr.contains("help: add 1 symbol"));
+    // --color always forces the fancy form even in a pipe.
+    let fancy = knitc(
+        &[
+            "--color",
+            "always",
+            "check",
+            "tests/bad/chart_too_short.knit",
+        ],
+        None,
+    );
+    assert!(text(&fancy.stderr).contains('\u{1b}'));
+}
+
+#[test]
+fn check_reads_stdin() {
+    let out = knitc(
+        &["check", "-"],
+        Some(b"wales 2\nyarn a\nrow a front \"K\"\n"),
+    );
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("<stdin>:3:13"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
+fn check_json_is_one_document_with_line_and_column() {
+    let out = knitc(
+        &[
+            "check",
+            "--format",
+            "json",
+            "tests/bad/multi_errors.knit",
+            "examples/jersey.knit",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let files = json["files"].as_array().unwrap();
+    assert_eq!(files.len(), 2);
+    let diagnostics = files[0]["diagnostics"].as_array().unwrap();
+    assert!(diagnostics.len() >= 3);
+    let first = &diagnostics[0];
+    assert_eq!(first["severity"], "error");
+    assert!(first["line"].as_u64().unwrap() >= 1);
+    assert!(first["column"].as_u64().unwrap() >= 1);
+    assert!(first["code"].as_str().unwrap().starts_with("knit::"));
+    assert_eq!(files[1]["errors"], 0);
+}
+
+#[test]
+fn diagram_prints_the_chart_top_row_first() {
+    let out = knitc(&["diagram", "examples/tiny_tuck.knit"], None);
+    assert_eq!(out.status.code(), Some(0));
+    let stdout = text(&out.stdout);
+    let rows: Vec<usize> = stdout
+        .lines()
+        .filter_map(|l| {
+            let mut words = l.split_whitespace();
+            let row = words.next()?.parse().ok()?;
+            let _course: usize = words.next()?.parse().ok()?;
+            Some(row)
+        })
+        .collect();
+    assert_eq!(rows, [4, 3, 2, 1]);
+    let loops = knitc(&["diagram", "--loops", "examples/tiny_tuck.knit"], None);
+    assert!(text(&loops.stdout).contains("knitted off by"));
+    let bad = knitc(&["diagram", "tests/bad/unknown_yarn.knit"], None);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(bad.stdout.is_empty());
+}
+
+#[test]
+fn every_subcommand_has_help_with_examples() {
+    for sub in ["check", "diagram"] {
+        let out = knitc(&[sub, "--help"], None);
+        assert_eq!(out.status.code(), Some(0));
+        assert!(text(&out.stdout).contains("Examples:"), "{sub}");
+    }
+}

@@ -1,0 +1,19 @@
+//! Integration tests, in one binary (as ripgrep does): examples, the bad-input corpus, the
+//! command line, and properties of the front end.
+
+mod bad;
+mod cli;
+mod contract;
+mod examples;
+mod properties;
+
+use std::path::Path;
+
+/// A path relative to the crate root, with `/` separators, for stable snapshot text.
+pub fn relative(path: &Path) -> String {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    path.strip_prefix(root)
+        .unwrap_or(path)
+        .to_string_lossy()
+        .replace('\\', "/")
+}

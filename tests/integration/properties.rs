@@ -1,0 +1,273 @@
+//! Properties of the front end: no input makes it panic, hang or allocate without bound, and
+//! generated valid files check clean with the rows and loops they were built with.
+
+use proptest::prelude::*;
+
+fn assert_well_formed(bytes: &[u8]) {
+    let compiled = knitc::compile("fuzz.knit", bytes);
+    let len = compiled.source.text.len() as u32;
+    for d in &compiled.diagnostics {
+        assert!(d.span.start <= d.span.end && d.span.end <= len, "{d:?}");
+        assert!(!d.message.is_empty());
+    }
+    // Rendering must not panic either.
+    let _ = knitc::diagnostics::render(
+        &compiled.source,
+        &compiled.diagnostics,
+        knitc::diagnostics::Style::Plain,
+        80,
+    );
+}
+
+const TOKENS: &[&str] = &[
+    "row",
+    "a",
+    "b",
+    "front",
+    "back",
+    "\"KK\"",
+    "\"K-T\"",
+    "\"",
+    "*",
+    "3",
+    "+",
+    "course",
+    "{",
+    "}",
+    "repeat",
+    "2",
+    "0",
+    "-1",
+    "xfer",
+    "f1",
+    "b2",
+    "f1..f3",
+    "->",
+    "<-",
+    "rack",
+    "1",
+    "wales",
+    "4",
+    "yarn",
+    "color",
+    "\"#aabbcc\"",
+    "radius",
+    "0.1",
+    "set",
+    "dt",
+    "=",
+    "1e999",
+    "pattern",
+    "gating",
+    "rib",
+    "interlock",
+    "cable",
+    "over",
+    "under",
+    "f2..f3",
+    "#",
+    "\n",
+    "99999999999999999999",
+    "\u{e9}",
+    "\\",
+    "..",
+    "f0",
+];
+
+fn token_soup() -> impl Strategy<Value = String> {
+    prop::collection::vec(prop::sample::select(TOKENS), 0..60).prop_map(|tokens| {
+        let mut text = String::from("wales 4\nyarn a\n");
+        for t in tokens {
+            text.push_str(t);
+            text.push(' ');
+        }
+        text
+    })
+}
+
+/// A small valid pattern, built from parts whose rows and loops we count independently.
+#[derive(Clone, Debug)]
+enum Part {
+    Row {
+        yarn: usize,
+        front: Option<String>,
+        back: Option<String>,
+    },
+    Course(Vec<(usize, String)>),
+    Repeat(u32, Vec<Part>),
+    Xfer {
+        bed_front: bool,
+        first: u32,
+        last: u32,
+    },
+    RackedXfer {
+        rack: i32,
+        needle: u32,
+    },
+}
+
+fn chart(wales: u32) -> impl Strategy<Value = String> {
+    prop::collection::vec(
+        prop::sample::select(&['K', 'T', '-', 'K'][..]),
+        wales as usize,
+    )
+    .prop_map(|c| c.into_iter().collect())
+}
+
+fn part(wales: u32, yarns: usize) -> impl Strategy<Value = Part> {
+    let row = (
+        0..yarns,
+        prop::option::of(chart(wales)),
+        prop::option::of(chart(wales)),
+    )
+        .prop_map(|(yarn, front, back)| {
+            let front = if front.is_none() && back.is_none() {
+                Some("K".repeat(front.map_or(0, |f| f.len()).max(1)))
+            } else {
+                front
+            };
+            Part::Row { yarn, front, back }
+        });
+    let course = prop::collection::vec((0..yarns, chart(wales)), 1..3).prop_map(Part::Course);
+    let xfer = (any::<bool>(), 1..=wales, 1..=wales).prop_map(|(bed_front, a, b)| Part::Xfer {
+        bed_front,
+        first: a.min(b),
+        last: a.max(b),
+    });
+    let racked = (-(wales as i32 - 1)..=(wales as i32 - 1), 1..=wales).prop_filter_map(
+        "target on the bed",
+        move |(rack, needle)| {
+            let target = needle as i32 - rack;
+            (1..=wales as i32)
+                .contains(&target)
+                .then_some(Part::RackedXfer { rack, needle })
+        },
+    );
+    let leaf = prop_oneof![4 => row, 2 => course, 1 => xfer, 1 => racked];
+    leaf.prop_recursive(2, 12, 4, |inner| {
+        (1..4u32, prop::collection::vec(inner, 1..4)).prop_map(|(n, body)| Part::Repeat(n, body))
+    })
+}
+
+fn write(part: &Part, wales: u32, out: &mut String, rows: &mut usize, loops: &mut usize) {
+    let count = |chart: &str| chart.chars().filter(|c| *c != '-').count();
+    match part {
+        Part::Row { yarn, front, back } => {
+            let yarn = (b'a' + *yarn as u8) as char;
+            out.push_str(&format!("row y{yarn}"));
+            for (bed, chart) in [("front", front), ("back", back)] {
+                if let Some(chart) = chart {
+                    let chart = if chart.len() == wales as usize {
+                        chart.clone()
+                    } else {
+                        "K".repeat(wales as usize)
+                    };
+                    *loops += count(&chart);
+                    out.push_str(&format!(" {bed} \"{chart}\""));
+                }
+            }
+            out.push('\n');
+            *rows += 1;
+        }
+        Part::Course(body) => {
+            out.push_str("course {\n");
+            for (yarn, chart) in body {
+                let yarn = (b'a' + *yarn as u8) as char;
+                out.push_str(&format!("  row y{yarn} front \"{chart}\"\n"));
+                *rows += 1;
+                *loops += count(chart);
+            }
+            out.push_str("}\n");
+        }
+        Part::Repeat(n, body) => {
+            out.push_str(&format!("repeat {n} {{\n"));
+            let (mut body_rows, mut body_loops) = (0, 0);
+            let mut text = String::new();
+            for p in body {
+                write(p, wales, &mut text, &mut body_rows, &mut body_loops);
+            }
+            out.push_str(&text);
+            out.push_str("}\n");
+            *rows += body_rows * *n as usize;
+            *loops += body_loops * *n as usize;
+        }
+        Part::Xfer {
+            bed_front,
+            first,
+            last,
+        } => {
+            let (from, to) = if *bed_front {
+                ('f', "back")
+            } else {
+                ('b', "front")
+            };
+            out.push_str(&format!("xfer {from}{first}..{from}{last} -> {to}\n"));
+        }
+        Part::RackedXfer { rack, needle } => {
+            out.push_str(&format!("rack {rack}\nxfer f{needle} -> back\nrack 0\n"));
+        }
+    }
+}
+
+fn valid_file() -> impl Strategy<Value = (String, usize, usize)> {
+    (1..8u32, 1..4usize)
+        .prop_flat_map(|(wales, yarns)| {
+            (
+                Just(wales),
+                Just(yarns),
+                prop::collection::vec(part(wales, yarns), 1..8),
+            )
+        })
+        .prop_map(|(wales, yarns, parts)| {
+            let mut text = format!("pattern \"generated\"\nwales {wales}\n");
+            for y in 0..yarns {
+                text.push_str(&format!(
+                    "yarn y{} color \"#10{y}0aa\"\n",
+                    (b'a' + y as u8) as char
+                ));
+            }
+            let (mut rows, mut loops) = (0, 0);
+            for p in &parts {
+                write(p, wales, &mut text, &mut rows, &mut loops);
+            }
+            (text, rows, loops)
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+        assert_well_formed(&bytes);
+    }
+
+    #[test]
+    fn arbitrary_text_never_panics(text in "\\PC{0,300}") {
+        assert_well_formed(text.as_bytes());
+    }
+
+    #[test]
+    fn token_soup_never_panics(text in token_soup()) {
+        assert_well_formed(text.as_bytes());
+    }
+
+    #[test]
+    fn generated_valid_files_check_clean((text, rows, loops) in valid_file()) {
+        let compiled = knitc::compile("generated.knit", text.as_bytes());
+        let errors: Vec<_> = compiled.diagnostics.iter().filter(|d| d.is_error()).collect();
+        prop_assert!(errors.is_empty(), "{text}\n{errors:#?}");
+        let diagram = compiled.diagram.unwrap();
+        prop_assert_eq!(diagram.rows.len(), rows);
+        prop_assert_eq!(diagram.loops.len(), loops);
+        // Every loop that was knitted off was knitted off by a later loop on the needle
+        // that held it.
+        for l in &diagram.loops {
+            if let Some(by) = l.knitted_off_by() {
+                let by = &diagram.loops[by as usize];
+                prop_assert!(by.row > l.row);
+                prop_assert_eq!(by.formed, l.held);
+            }
+        }
+    }
+}
