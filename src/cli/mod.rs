@@ -1,6 +1,7 @@
 //! The `knitc` command line: argument parsing (clap) and a thin dispatch to one file per
 //! command. This module and the editor are the only places that touch the terminal.
 
+mod build;
 mod check;
 mod diagram;
 mod output;
@@ -22,7 +23,7 @@ pub const EXIT_USAGE: u8 = 2;
     name = "knitc",
     version,
     about = "Compile weft-knitting diagrams (.knit) into yarn-level spring-mass models",
-    after_help = "Examples:\n  knitc check examples/*.knit\n  knitc diagram examples/rib1x1.knit\n\nExit status: 0 clean or warnings only, 1 errors in a file, 2 wrong usage."
+    after_help = "Examples:\n  knitc check examples/*.knit\n  knitc diagram examples/rib1x1.knit\n  knitc build examples/tuck_mesh.knit -o model.json\n\nExit status: 0 clean or warnings only, 1 errors in a file, 2 wrong usage."
 )]
 pub struct Cli {
     /// When to colour diagnostics (NO_COLOR is honoured under `auto`).
@@ -72,6 +73,23 @@ pub enum Command {
         #[arg(long)]
         loops: bool,
     },
+    /// Compile a file into its yarn-level and stitch-level spring-mass model.
+    #[command(
+        after_help = "Examples:\n  knitc build examples/tuck_mesh.knit            # summary: counts per row and kind\n  knitc build examples/cable2x2.knit -o cable.json\n  knitc build examples/tiny_tuck.knit -o - | jq '.springs | length'\n  knitc build examples/tiny_cable.knit --snapshot  # the text form used for snapshot tests"
+    )]
+    Build {
+        /// The file; `-` reads standard input.
+        file: String,
+        /// Write the model as JSON (MODEL.md §6) to this file; `-` is standard output.
+        #[arg(short, long, value_name = "MODEL.json")]
+        output: Option<String>,
+        /// Print counts per row and per kind (the default when nothing else is asked).
+        #[arg(long)]
+        summary: bool,
+        /// Print the model in its stable text form, for snapshot tests.
+        #[arg(long)]
+        snapshot: bool,
+    },
 }
 
 /// Runs the command line and returns the process exit code.
@@ -100,6 +118,20 @@ pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u
     match command {
         Command::Check { files, format } => check::run(&files, format, output),
         Command::Diagram { file, loops } => diagram::run(&file, loops, output),
+        Command::Build {
+            file,
+            output: path,
+            summary,
+            snapshot,
+        } => build::run(
+            &build::BuildArgs {
+                file,
+                output: path,
+                summary,
+                snapshot,
+            },
+            output,
+        ),
     }
 }
 

@@ -5,6 +5,8 @@ mod bad;
 mod cli;
 mod contract;
 mod examples;
+mod generate;
+mod model;
 mod properties;
 
 use std::path::Path;

@@ -1,0 +1,312 @@
+//! Building the model from the diagram: masses, initial positions, then the yarn, intermesh
+//! and shear springs, then the adjacency.
+
+use rustc_hash::FxHashSet;
+
+use super::*;
+use crate::diagnostics::Span;
+use crate::diagram::{Diagram, Needle, StitchKind};
+
+/// Most springs a model may have (about 12 million masses).
+pub const MAX_SPRINGS: usize = 50_000_000;
+
+const NO_MASS: MassId = MassId::MAX;
+
+/// Builds the yarn-level and stitch-level model of a diagram.
+pub fn build(diagram: &Diagram) -> Built {
+    let mut diagnostics = Vec::new();
+    let bound = spring_bound(diagram);
+    if bound > MAX_SPRINGS {
+        diagnostics.push(
+            Diagnostic::error(
+                "knit::model_limit",
+                format!(
+                    "the model would have up to {bound} springs ({} loops and tucks), the limit is {MAX_SPRINGS}",
+                    diagram.loops.len()
+                ),
+                diagram.rows.first().map_or(Span::new(0, 0), |r| r.span),
+            )
+            .with_label("the knitting starts here")
+            .with_help("build a smaller region of the pattern: fewer wales or fewer repeats"),
+        );
+        return Built {
+            model: None,
+            diagnostics,
+        };
+    }
+    let model = Builder::new(diagram).build();
+    Built {
+        model: Some(model),
+        diagnostics,
+    }
+}
+
+/// An upper bound on the springs, counted without building: every row joins its visited units
+/// in a chain, every loop has at most one intermesh spring, every yarn spring makes at most two
+/// shear springs.
+fn spring_bound(diagram: &Diagram) -> usize {
+    let yarn: usize = (0..diagram.rows.len())
+        .map(|r| diagram.row_loops(r).len().saturating_sub(1))
+        .sum();
+    let intermesh = diagram
+        .loops
+        .iter()
+        .filter(|l| l.kind == StitchKind::Loop && l.knitted_off_by().is_some())
+        .count();
+    3 * yarn + intermesh
+}
+
+struct Builder<'d> {
+    diagram: &'d Diagram,
+    params: Params,
+    offset: f64,
+    masses: Masses,
+    mass_of_loop: Vec<MassId>,
+    /// For every mass, the mass of the loop that knits it off.
+    up: Vec<MassId>,
+    springs: Springs,
+    tucks_tied: usize,
+    self_springs_skipped: usize,
+}
+
+impl<'d> Builder<'d> {
+    fn new(diagram: &'d Diagram) -> Builder<'d> {
+        let params = diagram.params;
+        let offset = match diagram.gating {
+            Gating::Interlock => 0.0,
+            Gating::Rib => params.wale_pitch / 2.0,
+        };
+        Builder {
+            diagram,
+            params,
+            offset,
+            masses: Masses::default(),
+            mass_of_loop: vec![NO_MASS; diagram.loops.len()],
+            up: Vec::new(),
+            springs: Springs::default(),
+            tucks_tied: 0,
+            self_springs_skipped: 0,
+        }
+    }
+
+    /// Nominal x of a needle's unit: (i - 1)·p, plus the gating offset on the back.
+    fn x(&self, needle: Needle) -> f64 {
+        let x = f64::from(needle.index - 1) * self.params.wale_pitch;
+        match needle.bed {
+            Bed::Front => x,
+            Bed::Back => x + self.offset,
+        }
+    }
+
+    /// z of a layer: 0 front, -g back.
+    fn z(&self, bed: Bed) -> f64 {
+        match bed {
+            Bed::Front => 0.0,
+            Bed::Back => -self.params.bed_gap,
+        }
+    }
+
+    fn build(mut self) -> Model {
+        self.masses();
+        let positions = self.positions();
+        self.springs();
+        let adjacency = Adjacency::new(self.masses.len(), &self.springs);
+        let d = self.diagram;
+        Model {
+            name: d.name.clone(),
+            gating: d.gating,
+            wales: d.wales,
+            params: self.params,
+            yarns: d.yarns.clone(),
+            masses: self.masses,
+            positions,
+            springs: self.springs,
+            adjacency,
+            mass_of_loop: self.mass_of_loop,
+            tucks_tied: self.tucks_tied,
+            self_springs_skipped: self.self_springs_skipped,
+        }
+    }
+
+    /// One mass per loop formed, and per tuck never knitted off; the other tucks are tied to
+    /// the mass of the loop that knits them off.
+    fn masses(&mut self) {
+        let d = self.diagram;
+        let count = d
+            .loops
+            .iter()
+            .filter(|l| l.kind == StitchKind::Loop || l.knitted_off_by().is_none())
+            .count();
+        let m = &mut self.masses;
+        for v in [
+            &mut m.row,
+            &mut m.course,
+            &mut m.needle,
+            &mut m.yarn,
+            &mut m.source_loop,
+        ] {
+            v.reserve_exact(count);
+        }
+        m.bed.reserve_exact(count);
+        m.kind.reserve_exact(count);
+        for (id, l) in d.loops.iter().enumerate() {
+            let kind = match (l.kind, l.knitted_off_by()) {
+                (StitchKind::Loop, _) => MassKind::Loop,
+                (StitchKind::Tuck, None) => MassKind::Tuck,
+                (StitchKind::Tuck, Some(_)) => continue,
+            };
+            let row = &d.rows[l.row as usize];
+            self.mass_of_loop[id] = m.row.len() as MassId;
+            m.row.push(l.row);
+            m.course.push(row.course);
+            m.needle.push(l.formed.index);
+            m.bed.push(l.formed.bed);
+            m.yarn.push(row.yarn);
+            m.source_loop.push(id as LoopId);
+            m.kind.push(kind);
+        }
+        for (id, l) in d.loops.iter().enumerate() {
+            if let (StitchKind::Tuck, Some(by)) = (l.kind, l.knitted_off_by()) {
+                self.mass_of_loop[id] = self.mass_of_loop[by as usize];
+                self.tucks_tied += 1;
+            }
+        }
+        self.up = m
+            .source_loop
+            .iter()
+            .map(|&l| {
+                d.loops[l as usize]
+                    .knitted_off_by()
+                    .map_or(NO_MASS, |by| self.mass_of_loop[by as usize])
+            })
+            .collect();
+    }
+
+    /// The regular, upright structure. (R) n loops of one column in one course sit at
+    /// y = h·(c + k/n), k in knitting order, so no two masses start at the same point.
+    fn positions(&self) -> Vec<[f64; 3]> {
+        let m = &self.masses;
+        let h = self.params.course_height;
+        let mut positions = Vec::with_capacity(m.len());
+        let mut count = vec![0u32; 2 * self.diagram.wales as usize + 1];
+        let mut seen = vec![0u32; count.len()];
+        let mut start = 0;
+        while start < m.len() {
+            // Masses are in knitting order and courses never go down, so a course is a run.
+            let course = m.course[start];
+            let end = start + m.course[start..].partition_point(|&c| c == course);
+            for i in start..end {
+                count[m.column(i as MassId) as usize] += 1;
+            }
+            for i in start..end {
+                let column = m.column(i as MassId) as usize;
+                let needle = Needle {
+                    bed: m.bed[i],
+                    index: m.needle[i],
+                };
+                let n = count[column];
+                let k = seen[column];
+                seen[column] += 1;
+                let y = h * (f64::from(course) + f64::from(k) / f64::from(n));
+                positions.push([self.x(needle), y, self.z(m.bed[i])]);
+            }
+            for i in start..end {
+                let column = m.column(i as MassId) as usize;
+                count[column] = 0;
+                seen[column] = 0;
+            }
+            start = end;
+        }
+        positions
+    }
+
+    fn springs(&mut self) {
+        let d = self.diagram;
+        let p = self.params;
+        let bound = spring_bound(d);
+        for v in [
+            &mut self.springs.a,
+            &mut self.springs.b,
+            &mut self.springs.row,
+        ] {
+            v.reserve(bound);
+        }
+        self.springs.rest.reserve(bound);
+        self.springs.k.reserve(bound);
+        self.springs.kind.reserve(bound);
+        let mut pairs: FxHashSet<(SpringKind, MassId, MassId)> = FxHashSet::default();
+        pairs.reserve(bound);
+        let key = |kind, a: MassId, b: MassId| (kind, a.min(b), a.max(b));
+
+        // Yarn springs: each row's visited units in column order; a tuck stands for the mass
+        // it is tied to, its rest length measured from its own needle.
+        for r in 0..d.rows.len() {
+            let range = d.row_loops(r);
+            for u in range.start..range.end.saturating_sub(1) {
+                let (lu, lv) = (&d.loops[u], &d.loops[u + 1]);
+                let (a, b) = (self.mass_of_loop[u], self.mass_of_loop[u + 1]);
+                if a == b {
+                    self.self_springs_skipped += 1;
+                    continue;
+                }
+                if !pairs.insert(key(SpringKind::Yarn, a, b)) {
+                    continue;
+                }
+                let dx = self.x(lv.formed) - self.x(lu.formed);
+                let dz = self.z(lv.formed.bed) - self.z(lu.formed.bed);
+                let rest = (dx * dx + dz * dz).sqrt();
+                let k = p.k_yarn * p.wale_pitch / rest;
+                self.springs.push(a, b, rest, k, SpringKind::Yarn, r as u32);
+            }
+        }
+        let yarn_springs = self.springs.len();
+
+        // Intermesh springs: every loop to the loop that knits it off.
+        let h = p.course_height;
+        for a in 0..self.masses.len() {
+            let b = self.up[a];
+            if b == NO_MASS {
+                continue;
+            }
+            let dz = self.z(self.masses.bed[b as usize]) - self.z(self.masses.bed[a]);
+            let rest = (h * h + dz * dz).sqrt();
+            let k = p.k_wale * h / rest;
+            let row = self.masses.row[a];
+            self.springs
+                .push(a as MassId, b, rest, k, SpringKind::Intermesh, row);
+        }
+
+        // Shear springs (R): for every yarn spring (a, b), a to the loop that knits b off and
+        // b to the loop that knits a off, unless that is a or b or already an intermesh pair.
+        let diagonal = (p.wale_pitch.powi(2) + h * h).sqrt();
+        for s in 0..yarn_springs {
+            let (a, b, row) = (self.springs.a[s], self.springs.b[s], self.springs.row[s]);
+            for (from, via) in [(a, b), (b, a)] {
+                let to = self.up[via as usize];
+                if to == NO_MASS || to == a || to == b || self.intermeshed(from, to) {
+                    continue;
+                }
+                if !pairs.insert(key(SpringKind::Shear, from, to)) {
+                    continue;
+                }
+                let (nf, nt) = (self.needle_of(from), self.needle_of(to));
+                let dx = self.x(nt) - self.x(nf);
+                let dz = self.z(nt.bed) - self.z(nf.bed);
+                let rest = (dx * dx + h * h + dz * dz).sqrt();
+                let k = p.k_shear * diagonal / rest;
+                self.springs.push(from, to, rest, k, SpringKind::Shear, row);
+            }
+        }
+    }
+
+    fn intermeshed(&self, a: MassId, b: MassId) -> bool {
+        self.up[a as usize] == b || self.up[b as usize] == a
+    }
+
+    fn needle_of(&self, mass: MassId) -> Needle {
+        Needle {
+            bed: self.masses.bed[mass as usize],
+            index: self.masses.needle[mass as usize],
+        }
+    }
+}

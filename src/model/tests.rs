@@ -1,0 +1,200 @@
+//! Hand-checked models of small patterns.
+
+use super::*;
+
+fn model(text: &str) -> Model {
+    let compiled = crate::compile("test.knit", text.as_bytes());
+    assert!(
+        !crate::diagnostics::has_errors(&compiled.diagnostics),
+        "{:#?}",
+        compiled.diagnostics
+    );
+    let built = build(&compiled.diagram.unwrap());
+    assert!(built.diagnostics.is_empty());
+    built.model.unwrap()
+}
+
+/// The springs of one kind as (a, b, rest, k), for comparing with hand-written lists.
+fn springs(m: &Model, kind: SpringKind) -> Vec<(MassId, MassId, f64, f64)> {
+    (0..m.springs.len())
+        .filter(|&s| m.springs.kind[s] == kind)
+        .map(|s| {
+            (
+                m.springs.a[s],
+                m.springs.b[s],
+                m.springs.rest[s],
+                m.springs.k[s],
+            )
+        })
+        .collect()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-12
+}
+
+fn has(list: &[(MassId, MassId, f64, f64)], a: MassId, b: MassId, rest: f64, k: f64) -> bool {
+    list.iter().any(|&(x, y, r, kk)| {
+        ((x, y) == (a, b) || (x, y) == (b, a)) && close(r, rest) && close(kk, k)
+    })
+}
+
+#[test]
+fn three_row_jersey_exactly() {
+    let m = model("wales 3\nyarn a\nrepeat 3 { row a front \"KKK\" }\n");
+    assert_eq!(m.masses.len(), 9);
+    for i in 0..9 {
+        let (row, needle) = (i / 3, i % 3);
+        assert_eq!(
+            m.positions[i],
+            [needle as f64, 0.8 * row as f64, 0.0],
+            "mass {i}"
+        );
+        assert_eq!(m.masses.column(i as MassId), 2 * (needle as u32 + 1) - 1);
+    }
+    let yarn = springs(&m, SpringKind::Yarn);
+    assert_eq!(yarn.len(), 6);
+    for r in 0..3 {
+        assert!(has(&yarn, 3 * r, 3 * r + 1, 1.0, 1.0));
+        assert!(has(&yarn, 3 * r + 1, 3 * r + 2, 1.0, 1.0));
+    }
+    let intermesh = springs(&m, SpringKind::Intermesh);
+    assert_eq!(intermesh.len(), 6);
+    for i in 0..6 {
+        assert!(has(&intermesh, i, i + 3, 0.8, 1.0), "intermesh {i}");
+    }
+    let shear = springs(&m, SpringKind::Shear);
+    let diagonal = (1.0f64 + 0.64).sqrt();
+    assert_eq!(shear.len(), 8);
+    for (a, b) in [
+        (0, 4),
+        (1, 3),
+        (1, 5),
+        (2, 4),
+        (3, 7),
+        (4, 6),
+        (4, 8),
+        (5, 7),
+    ] {
+        assert!(has(&shear, a, b, diagonal, 0.25), "shear {a}-{b}");
+    }
+    // The interior mass has its eight springs.
+    assert_eq!(m.adjacency.of(4).count(), 8);
+}
+
+#[test]
+fn a_tuck_joins_the_yarn_to_the_loop_that_knits_it_off() {
+    let m = model(
+        "wales 4\nyarn a\nrow a front \"KKKK\"\nrow a front \"KTKK\"\nrow a front \"KKKK\"\n",
+    );
+    // Row 2's f2 loop (mass 8: rows 0 and 1 have 4 + 3 masses) knits off the tuck and row 0's
+    // f2 loop.
+    assert_eq!(m.masses.len(), 11);
+    assert_eq!(m.tucks_tied, 1);
+    let knit_off = 8;
+    assert_eq!((m.masses.row[knit_off], m.masses.needle[knit_off]), (2, 2));
+    let yarn = springs(&m, SpringKind::Yarn);
+    // Row 1's yarn reaches up to the tied mass, rest lengths from the tuck's own needle f2.
+    assert!(has(&yarn, 4, knit_off as MassId, 1.0, 1.0));
+    assert!(has(&yarn, knit_off as MassId, 5, 1.0, 1.0));
+    let intermesh = springs(&m, SpringKind::Intermesh);
+    assert!(has(&intermesh, 1, knit_off as MassId, 0.8, 1.0));
+    // The tuck's mass starts two courses above the loop it knits off: held over courses.
+    let stretched = m.positions[knit_off][1] - m.positions[1][1];
+    assert!(close(stretched, 1.6));
+}
+
+#[test]
+fn a_racked_transfer_makes_an_inclined_intermesh_spring_with_its_rest_length() {
+    let m = model(
+        "wales 4\nyarn a\nrow a front \"KKKK\"\nxfer f2 -> back\nrack 1\nxfer b2 -> front\nrack 0\nrow a front \"KKKK\"\n",
+    );
+    // Row 0 f2 (mass 1) and f3 (mass 2) are both knitted off by row 1 f3 (mass 6).
+    let intermesh = springs(&m, SpringKind::Intermesh);
+    assert!(has(&intermesh, 1, 6, 0.8, 1.0));
+    assert!(has(&intermesh, 2, 6, 0.8, 1.0));
+    let s = (0..m.springs.len())
+        .find(|&s| m.springs.kind[s] == SpringKind::Intermesh && m.springs.a[s] == 1)
+        .unwrap();
+    // Inclined: one pitch across, one course up, longer than its rest length.
+    assert!(close(m.length(&m.positions, s), (1.0f64 + 0.64).sqrt()));
+    // f2 in row 1 had nothing to knit off.
+    assert!(!intermesh.iter().any(|&(_, b, _, _)| b == 5));
+}
+
+#[test]
+fn a_birdseye_course_spreads_back_loops_in_y() {
+    let m = model(
+        "gating interlock\nwales 2\nyarn a\nyarn b\ncourse {\n row a front \"KK\" back \"K-\"\n row b back \"-K\"\n row a back \"K-\"\n}\nrow a front \"KK\" back \"KK\"\n",
+    );
+    let back_b1: Vec<f64> = (0..m.masses.len())
+        .filter(|&i| {
+            m.masses.bed[i] == Bed::Back && m.masses.needle[i] == 1 && m.masses.course[i] == 0
+        })
+        .map(|i| m.positions[i][1])
+        .collect();
+    assert_eq!(back_b1, [0.0, 0.4]);
+    let back_b2: Vec<f64> = (0..m.masses.len())
+        .filter(|&i| {
+            m.masses.bed[i] == Bed::Back && m.masses.needle[i] == 2 && m.masses.course[i] == 0
+        })
+        .map(|i| m.positions[i][1])
+        .collect();
+    assert_eq!(back_b2, [0.0]);
+    for i in 0..m.masses.len() {
+        let z = if m.masses.bed[i] == Bed::Back {
+            -0.5
+        } else {
+            0.0
+        };
+        assert_eq!(m.positions[i][2], z);
+    }
+}
+
+#[test]
+fn a_stack_of_two_loops_knitted_off_together_gives_two_springs() {
+    let m = model(
+        "wales 2\nyarn a\nrow a front \"KK\"\nrow a back \"KK\"\nxfer f1 -> back\nrow a back \"KK\"\n",
+    );
+    // Masses: f1 0, f2 1, b1 2, b2 3, then row 2: b1 4, b2 5.
+    let intermesh = springs(&m, SpringKind::Intermesh);
+    let dz_rest = (0.64f64 + 0.25).sqrt();
+    assert!(has(&intermesh, 2, 4, 0.8, 1.0));
+    assert!(has(&intermesh, 0, 4, dz_rest, 0.8 / dz_rest));
+    assert!(has(&intermesh, 3, 5, 0.8, 1.0));
+    assert_eq!(intermesh.len(), 3, "f2 is never knitted off");
+}
+
+#[test]
+fn rib_gating_offsets_the_back_layer_by_half_a_pitch() {
+    let m = model("gating rib\nwales 2\nyarn a\nrow a front \"K-\" back \"-K\"\n");
+    assert_eq!(m.positions, [[0.0, 0.0, 0.0], [1.5, 0.0, -0.5]]);
+    let yarn = springs(&m, SpringKind::Yarn);
+    let rest = (1.5f64 * 1.5 + 0.25).sqrt();
+    assert!(has(&yarn, 0, 1, rest, 1.0 / rest));
+}
+
+#[test]
+fn a_tuck_never_knitted_off_gets_its_own_mass() {
+    let m = model("wales 2\nyarn a\nrow a front \"KK\"\nrow a front \"TK\"\n");
+    assert_eq!(m.masses.len(), 4);
+    assert_eq!(m.masses.kind[2], MassKind::Tuck);
+    assert_eq!(m.tucks_tied, 0);
+}
+
+#[test]
+fn forces_obey_newtons_third_law_and_vanish_at_rest() {
+    let m = model("wales 4\nyarn a\nrepeat 4 { row a front \"KTKK\" }\nrow a front \"KKKK\"\n");
+    let f = m.forces(&m.positions);
+    for c in 0..3 {
+        let total: f64 = f.iter().map(|v| v[c]).sum();
+        assert!(total.abs() < 1e-12, "component {c}: {total}");
+    }
+    let jersey = model("wales 4\nyarn a\nrepeat 4 { row a front \"KKKK\" }\n");
+    assert!(
+        jersey
+            .forces(&jersey.positions)
+            .iter()
+            .all(|v| v.iter().all(|c| c.abs() < 1e-12))
+    );
+}
