@@ -79,7 +79,7 @@ pub fn summary(model: &Model) -> String {
     let count = |kind| s.kind.iter().filter(|&&k| k == kind).count();
     let _ = writeln!(
         out,
-        "model \"{}\": {} masses (front {front}, back {}), {} springs (yarn {}, intermesh {}, shear {}), {} tucks tied",
+        "model \"{}\": {} masses (front {front}, back {}), {} springs (yarn {}, intermesh {}, shear {}), {} tuck{} tied",
         model.name,
         m.len(),
         m.len() - front,
@@ -87,7 +87,8 @@ pub fn summary(model: &Model) -> String {
         count(SpringKind::Yarn),
         count(SpringKind::Intermesh),
         count(SpringKind::Shear),
-        model.tucks_tied
+        model.tucks_tied,
+        if model.tucks_tied == 1 { "" } else { "s" }
     );
     let open_tucks = m
         .kind

@@ -1,8 +1,6 @@
 //! Building the model from the diagram: masses, initial positions, then the yarn, intermesh
 //! and shear springs, then the adjacency.
 
-use rustc_hash::FxHashSet;
-
 use super::*;
 use crate::diagnostics::Span;
 use crate::diagram::{Diagram, Needle, StitchKind};
@@ -14,14 +12,19 @@ const NO_MASS: MassId = MassId::MAX;
 
 /// Builds the yarn-level and stitch-level model of a diagram.
 pub fn build(diagram: &Diagram) -> Built {
+    build_limited(diagram, MAX_SPRINGS)
+}
+
+/// [`build`] with another spring limit (the editor builds regions; tests use small limits).
+pub fn build_limited(diagram: &Diagram, max_springs: usize) -> Built {
     let mut diagnostics = Vec::new();
     let bound = spring_bound(diagram);
-    if bound > MAX_SPRINGS {
+    if bound > max_springs {
         diagnostics.push(
             Diagnostic::error(
                 "knit::model_limit",
                 format!(
-                    "the model would have up to {bound} springs ({} loops and tucks), the limit is {MAX_SPRINGS}",
+                    "the model would have up to {bound} springs ({} loops and tucks), the limit is {max_springs}",
                     diagram.loops.len()
                 ),
                 diagram.rows.first().map_or(Span::new(0, 0), |r| r.span),
@@ -234,9 +237,17 @@ impl<'d> Builder<'d> {
         self.springs.rest.reserve(bound);
         self.springs.k.reserve(bound);
         self.springs.kind.reserve(bound);
-        let mut pairs: FxHashSet<(SpringKind, MassId, MassId)> = FxHashSet::default();
-        pairs.reserve(bound);
-        let key = |kind, a: MassId, b: MassId| (kind, a.min(b), a.max(b));
+        // A yarn pair can repeat only when both masses have tucks tied to them (a mass
+        // without tucks appears in its own row's chain alone, once), so only those pairs are
+        // looked up; shear pairs are all looked up.
+        let mut tuck_target = vec![false; self.masses.len()];
+        for (id, l) in d.loops.iter().enumerate() {
+            if l.kind == StitchKind::Tuck && l.knitted_off_by().is_some() {
+                tuck_target[self.mass_of_loop[id] as usize] = true;
+            }
+        }
+        let mut yarn_pairs = PairIndex::new(self.masses.len(), 0);
+        let mut shear_pairs = PairIndex::new(self.masses.len(), 2 * bound / 3);
 
         // Yarn springs: each row's visited units in column order; a tuck stands for the mass
         // it is tied to, its rest length measured from its own needle.
@@ -249,8 +260,11 @@ impl<'d> Builder<'d> {
                     self.self_springs_skipped += 1;
                     continue;
                 }
-                if !pairs.insert(key(SpringKind::Yarn, a, b)) {
-                    continue;
+                if tuck_target[a as usize] && tuck_target[b as usize] {
+                    if yarn_pairs.contains(&self.springs, a, b) {
+                        continue;
+                    }
+                    yarn_pairs.add(self.springs.len(), a, b);
                 }
                 let dx = self.x(lv.formed) - self.x(lu.formed);
                 let dz = self.z(lv.formed.bed) - self.z(lu.formed.bed);
@@ -286,9 +300,10 @@ impl<'d> Builder<'d> {
                 if to == NO_MASS || to == a || to == b || self.intermeshed(from, to) {
                     continue;
                 }
-                if !pairs.insert(key(SpringKind::Shear, from, to)) {
+                if shear_pairs.contains(&self.springs, from, to) {
                     continue;
                 }
+                shear_pairs.add(self.springs.len(), from, to);
                 let (nf, nt) = (self.needle_of(from), self.needle_of(to));
                 let dx = self.x(nt) - self.x(nf);
                 let dz = self.z(nt.bed) - self.z(nf.bed);
@@ -308,5 +323,49 @@ impl<'d> Builder<'d> {
             bed: self.masses.bed[mass as usize],
             index: self.masses.needle[mass as usize],
         }
+    }
+}
+
+/// The springs of one kind at each mass as intrusive linked lists, to find whether a pair
+/// already has one by walking a mass's few springs (no hashing of millions of pairs).
+struct PairIndex {
+    head: Vec<u32>,
+    /// For spring s: the next spring at its `a` end and at its `b` end (springs of other kinds
+    /// have unused entries).
+    next: Vec<[u32; 2]>,
+}
+
+const END: u32 = u32::MAX;
+
+impl PairIndex {
+    fn new(masses: usize, springs: usize) -> PairIndex {
+        PairIndex {
+            head: vec![END; masses],
+            next: Vec::with_capacity(springs),
+        }
+    }
+
+    fn contains(&self, springs: &Springs, a: MassId, b: MassId) -> bool {
+        let mut s = self.head[a as usize];
+        while s != END {
+            let i = s as usize;
+            let at_a = springs.a[i] == a;
+            let other = if at_a { springs.b[i] } else { springs.a[i] };
+            if other == b {
+                return true;
+            }
+            s = self.next[i][usize::from(!at_a)];
+        }
+        false
+    }
+
+    /// Records spring `s` (about to be pushed) between a and b.
+    fn add(&mut self, s: usize, a: MassId, b: MassId) {
+        if self.next.len() <= s {
+            self.next.resize(s + 1, [END; 2]);
+        }
+        self.next[s] = [self.head[a as usize], self.head[b as usize]];
+        self.head[a as usize] = s as u32;
+        self.head[b as usize] = s as u32;
     }
 }

@@ -11,7 +11,7 @@ mod build;
 pub mod json;
 mod snapshot;
 
-pub use build::{MAX_SPRINGS, build};
+pub use build::{MAX_SPRINGS, build, build_limited};
 pub use snapshot::snapshot_text;
 
 use serde::Serialize;

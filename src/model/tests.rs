@@ -198,3 +198,17 @@ fn forces_obey_newtons_third_law_and_vanish_at_rest() {
             .all(|v| v.iter().all(|c| c.abs() < 1e-12))
     );
 }
+
+#[test]
+fn a_model_over_the_spring_limit_is_an_error_naming_the_size() {
+    let compiled = crate::compile(
+        "big.knit",
+        b"wales 10\nyarn a\nrepeat 10 { row a front \"K\" * 10 }\n",
+    );
+    let built = build_limited(&compiled.diagram.unwrap(), 100);
+    assert!(built.model.is_none());
+    let d = &built.diagnostics[0];
+    assert!(d.is_error());
+    assert!(d.message.contains("the limit is 100"), "{}", d.message);
+    assert!(d.message.contains("100 loops"), "{}", d.message);
+}

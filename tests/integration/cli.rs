@@ -145,9 +145,65 @@ fn diagram_prints_the_chart_top_row_first() {
 
 #[test]
 fn every_subcommand_has_help_with_examples() {
-    for sub in ["check", "diagram"] {
+    for sub in ["check", "diagram", "build"] {
         let out = knitc(&[sub, "--help"], None);
         assert_eq!(out.status.code(), Some(0));
         assert!(text(&out.stdout).contains("Examples:"), "{sub}");
     }
+}
+
+#[test]
+fn build_writes_json_summary_and_snapshot() {
+    let out = knitc(&["build", "examples/tiny_tuck.knit"], None);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let summary = text(&out.stdout);
+    assert!(
+        summary.contains("14 masses (front 14, back 0)"),
+        "{summary}"
+    );
+    assert!(summary.contains("2 tucks tied"), "{summary}");
+    assert!(summary.contains("largest initial strain"), "{summary}");
+
+    let json = knitc(&["build", "examples/tiny_tuck.knit", "-o", "-"], None);
+    assert_eq!(json.status.code(), Some(0));
+    let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(value["format"], "knitc-model");
+    assert_eq!(value["masses"].as_array().unwrap().len(), 14);
+
+    let dir = std::env::temp_dir().join(format!("knitc-build-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("model.json");
+    let file = knitc(
+        &[
+            "build",
+            "examples/tiny_tuck.knit",
+            "-o",
+            path.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(file.status.code(), Some(0));
+    assert!(
+        file.stdout.is_empty(),
+        "nothing on stdout when writing a file"
+    );
+    let written: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&path).unwrap()).unwrap();
+    assert_eq!(written, value);
+    std::fs::remove_dir_all(&dir).unwrap();
+
+    let snapshot = knitc(&["build", "examples/tiny_tuck.knit", "--snapshot"], None);
+    let snapshot = text(&snapshot.stdout);
+    assert!(snapshot.starts_with("model \"Tiny tuck\""), "{snapshot}");
+    assert_eq!(
+        snapshot
+            .lines()
+            .filter(|l| l.starts_with('m') && l.contains(" row "))
+            .count(),
+        14
+    );
+
+    let bad = knitc(&["build", "tests/bad/unknown_yarn.knit", "-o", "-"], None);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(bad.stdout.is_empty());
 }
