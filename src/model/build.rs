@@ -237,9 +237,10 @@ impl<'d> Builder<'d> {
         self.springs.rest.reserve(bound);
         self.springs.k.reserve(bound);
         self.springs.kind.reserve(bound);
-        // A yarn pair can repeat only when both masses have tucks tied to them (a mass
-        // without tucks appears in its own row's chain alone, once), so only those pairs are
-        // looked up; shear pairs are all looked up.
+        // A mass without tucks tied to it appears once in all the rows' chains (as its own
+        // loop), so a yarn pair can repeat only when one of its masses has tucks tied to it
+        // (it stands in the chain once per tuck): only those pairs are looked up. Shear pairs
+        // are all looked up.
         let mut tuck_target = vec![false; self.masses.len()];
         for (id, l) in d.loops.iter().enumerate() {
             if l.kind == StitchKind::Tuck && l.knitted_off_by().is_some() {
@@ -260,7 +261,7 @@ impl<'d> Builder<'d> {
                     self.self_springs_skipped += 1;
                     continue;
                 }
-                if tuck_target[a as usize] && tuck_target[b as usize] {
+                if tuck_target[a as usize] || tuck_target[b as usize] {
                     if yarn_pairs.contains(&self.springs, a, b) {
                         continue;
                     }

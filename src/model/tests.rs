@@ -212,3 +212,21 @@ fn a_model_over_the_spring_limit_is_an_error_naming_the_size() {
     assert!(d.message.contains("the limit is 100"), "{}", d.message);
     assert!(d.message.contains("100 loops"), "{}", d.message);
 }
+
+#[test]
+fn two_tucks_tied_to_one_mass_in_one_row_give_one_yarn_spring_per_pair() {
+    // f2's tuck is transferred onto b3, which holds a tuck too: both are knitted off by row 1's
+    // b3 loop, which then stands twice in row 0's chain (b2 between its two tuck nodes).
+    let m = model(
+        "wales 4\nyarn a\nrow a front \"KT-K\" back \"KKTK\"\nrack -1\nxfer f2 -> back\nrack 0\nrow a back \"KKKK\"\n",
+    );
+    let yarn = springs(&m, SpringKind::Yarn);
+    let mut pairs: Vec<(MassId, MassId)> = yarn
+        .iter()
+        .map(|&(a, b, _, _)| (a.min(b), a.max(b)))
+        .collect();
+    let before = pairs.len();
+    pairs.sort_unstable();
+    pairs.dedup();
+    assert_eq!(pairs.len(), before, "{yarn:?}");
+}
