@@ -9,6 +9,7 @@ pub mod compile;
 pub mod diagnostics;
 pub mod diagram;
 pub mod model;
+pub mod relax;
 pub mod syntax;
 
 pub use compile::{Compiled, compile};

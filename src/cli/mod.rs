@@ -5,6 +5,7 @@ mod build;
 mod check;
 mod diagram;
 mod output;
+mod relax;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -73,6 +74,35 @@ pub enum Command {
         #[arg(long)]
         loops: bool,
     },
+    /// Relax the model to equilibrium and print a summary (or write the relaxed JSON).
+    #[command(
+        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver auto\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n\nSolvers: verlet (the paper's damped Verlet, default), auto (Verlet, then Newton), newton, fire.\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far."
+    )]
+    Relax {
+        /// The file; `-` reads standard input.
+        file: String,
+        /// Write the model with `relaxed` positions and `stats` as JSON; `-` is standard output.
+        #[arg(short, long, value_name = "RELAXED.json")]
+        output: Option<String>,
+        /// verlet, auto, newton or fire.
+        #[arg(long, default_value = "verlet", value_parser = relax::parse_solver)]
+        solver: crate::relax::Solver,
+        /// Stop when the relative residual is below this.
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Time step (0 chooses it from the stability bound).
+        #[arg(long)]
+        dt: Option<f64>,
+        /// Velocity damping coefficient.
+        #[arg(long)]
+        damping: Option<f64>,
+        /// Give up after this many steps.
+        #[arg(long)]
+        max_steps: Option<u64>,
+        /// Refuse a dt above the stability bound instead of clamping it.
+        #[arg(long)]
+        strict: bool,
+    },
     /// Compile a file into its yarn-level and stitch-level spring-mass model.
     #[command(
         after_help = "Examples:\n  knitc build examples/tuck_mesh.knit            # summary: counts per row and kind\n  knitc build examples/cable2x2.knit -o cable.json\n  knitc build examples/tiny_tuck.knit -o - | jq '.springs | length'\n  knitc build examples/tiny_cable.knit --snapshot  # the text form used for snapshot tests"
@@ -118,6 +148,31 @@ pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u
     match command {
         Command::Check { files, format } => check::run(&files, format, output),
         Command::Diagram { file, loops } => diagram::run(&file, loops, output),
+        Command::Relax {
+            file,
+            output: path,
+            solver,
+            tolerance,
+            dt,
+            damping,
+            max_steps,
+            strict,
+        } => relax::run(
+            &relax::RelaxArgs {
+                file,
+                output: path,
+                options: crate::relax::RelaxOptions {
+                    solver,
+                    tolerance,
+                    dt,
+                    damping,
+                    max_steps,
+                    strict,
+                    ..Default::default()
+                },
+            },
+            output,
+        ),
         Command::Build {
             file,
             output: path,

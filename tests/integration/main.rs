@@ -8,6 +8,7 @@ mod examples;
 mod generate;
 mod model;
 mod properties;
+mod relax;
 
 use std::path::Path;
 

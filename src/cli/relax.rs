@@ -1,0 +1,163 @@
+//! `knitc relax FILE [-o RELAXED.json] [--solver NAME] [--tolerance X] [--dt X] [--max-steps N]`
+
+use std::io::{IsTerminal, Write};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::{EXIT_ERRORS, EXIT_OK, Output, read_input};
+use crate::diagnostics::has_errors;
+use crate::model::{self, json::RelaxStats as JsonStats};
+use crate::relax::{self, Progress, RelaxOptions, Relaxed, Solver};
+
+pub struct RelaxArgs {
+    pub file: String,
+    pub output: Option<String>,
+    pub options: RelaxOptions,
+}
+
+/// Set by Ctrl-C: the run stops at its next progress report and keeps its state.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u8 {
+    let (name, bytes) = match read_input(&args.file) {
+        Ok(input) => input,
+        Err(error) => {
+            let _ = writeln!(output.err, "error: cannot read {}: {error}", args.file);
+            return EXIT_ERRORS;
+        }
+    };
+    let compiled = crate::compile(&name, &bytes);
+    output.diagnostics(&compiled.source, &compiled.diagnostics);
+    let Some(diagram) = &compiled.diagram else {
+        return EXIT_ERRORS;
+    };
+    let built = model::build(diagram);
+    output.diagnostics(&compiled.source, &built.diagnostics);
+    let Some(model) = built.model.filter(|_| !has_errors(&built.diagnostics)) else {
+        return EXIT_ERRORS;
+    };
+    let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
+    let relaxed = relax_with_progress(&model, &args.options);
+    output.diagnostics(&compiled.source, &relaxed.diagnostics);
+    if let Some(path) = &args.output {
+        let stats = JsonStats {
+            solver: relaxed.stats.solver.name().to_owned(),
+            steps: relaxed.stats.steps,
+            residual: relaxed.stats.residual,
+            converged: relaxed.stats.converged,
+            seconds: relaxed.stats.seconds,
+        };
+        let result = if path == "-" {
+            model::json::write_json(&model, Some((&relaxed.positions, &stats)), &mut output.out)
+                .map_err(std::io::Error::from)
+                .and_then(|()| writeln!(output.out))
+        } else {
+            std::fs::File::create(path).and_then(|file| {
+                let mut writer = std::io::BufWriter::new(file);
+                model::json::write_json(&model, Some((&relaxed.positions, &stats)), &mut writer)?;
+                writeln!(writer)?;
+                writer.flush()
+            })
+        };
+        if let Err(error) = result {
+            let _ = writeln!(output.err, "error: cannot write {path}: {error}");
+            return EXIT_ERRORS;
+        }
+    }
+    let summary = summary(&relaxed);
+    if args.output.as_deref() == Some("-") {
+        let _ = output.err.write_all(summary.as_bytes());
+    } else {
+        let _ = output.out.write_all(summary.as_bytes());
+    }
+    if has_errors(&relaxed.diagnostics) {
+        EXIT_ERRORS
+    } else {
+        EXIT_OK
+    }
+}
+
+/// Runs the relaxation with a progress bar on a terminal once it has taken a second.
+fn relax_with_progress(model: &model::Model, options: &RelaxOptions) -> Relaxed {
+    let started = Instant::now();
+    let terminal = std::io::stderr().is_terminal();
+    let bar: Arc<std::sync::Mutex<Option<ProgressBar>>> = Arc::default();
+    let shared = bar.clone();
+    let mut report = move |progress: &Progress| {
+        if terminal && started.elapsed() > Duration::from_secs(1) {
+            let mut slot = shared.lock().unwrap_or_else(|e| e.into_inner());
+            let bar = slot.get_or_insert_with(|| {
+                let bar = ProgressBar::new(progress.max_steps);
+                bar.set_style(
+                    ProgressStyle::with_template(
+                        "{spinner} {msg} [{elapsed_precise}] step {pos}/{len}",
+                    )
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+                );
+                bar
+            });
+            bar.set_position(progress.step);
+            bar.set_message(format!(
+                "{} residual {:.2e} → {:.0e}",
+                progress.solver.name(),
+                progress.residual,
+                progress.tolerance
+            ));
+        }
+        !INTERRUPTED.load(Ordering::SeqCst)
+    };
+    let relaxed = relax::relax_from(model, options, &model.positions, &mut report);
+    if let Some(bar) = bar.lock().unwrap_or_else(|e| e.into_inner()).take() {
+        bar.finish_and_clear();
+    }
+    relaxed
+}
+
+/// The one-paragraph summary of a run.
+pub fn summary(relaxed: &Relaxed) -> String {
+    let s = &relaxed.stats;
+    let state = if s.cancelled {
+        "interrupted (state so far kept)"
+    } else if s.converged {
+        "converged"
+    } else {
+        "did not converge"
+    };
+    format!(
+        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products), residual {residual:.3e}, estimated displacement error {error} pitches; masses moved {low:.4}–{high:.4} pitches; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}\n",
+        solver = s.solver.name(),
+        steps = s.steps,
+        forces = s.force_evaluations,
+        products = s.hessian_products,
+        residual = s.residual,
+        error = if s.error_estimate.is_nan() {
+            "not estimated".to_owned()
+        } else {
+            format!("{:.2e}", s.error_estimate)
+        },
+        low = s.displacement.1,
+        high = s.displacement.0,
+        energy = s.energy,
+        dt = s.dt,
+        seconds = s.seconds,
+        zero = if s.zero_length_springs > 0 {
+            format!(
+                "; {} zero-length spring ends skipped",
+                s.zero_length_springs
+            )
+        } else {
+            String::new()
+        }
+    )
+}
+
+/// Parses `--solver`.
+pub fn parse_solver(name: &str) -> Result<Solver, String> {
+    Solver::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = Solver::ALL.iter().map(|s| s.name()).collect();
+        format!("unknown solver `{name}`; solvers are {}", names.join(", "))
+    })
+}

@@ -1,0 +1,271 @@
+//! The force kernel: every spring end packed in adjacency order (other mass, stiffness, rest
+//! length), so the gather for one mass reads one contiguous run. Forces are gathered per mass,
+//! so each mass's sum has a fixed order and the result is the same on any number of threads.
+
+use rayon::prelude::*;
+
+use crate::model::Model;
+
+/// Above this many masses the force loop runs on rayon's threads.
+pub const PARALLEL_THRESHOLD: usize = 20_000;
+/// Masses per parallel task: large enough that scheduling is noise.
+const CHUNK: usize = 4096;
+
+/// One spring seen from one of its masses: the other mass, the stiffness, the rest length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct End {
+    other: u32,
+    k: f64,
+    rest: f64,
+}
+
+pub struct Kernel {
+    offsets: Vec<u32>,
+    ends: Vec<End>,
+    /// Springs shorter than this exert no force (MODEL.md §4: 1e-12·p).
+    tiny: f64,
+    /// One unit of yarn tension, k_y·p, the residual's scale.
+    unit_force: f64,
+}
+
+/// Forces and what was learned computing them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ForceReport {
+    /// Largest |F_i|.
+    pub max_force: f64,
+    /// The mass with the largest force.
+    pub worst_mass: usize,
+    /// Spring ends skipped for being shorter than 1e-12·p.
+    pub zero_length: usize,
+}
+
+impl Kernel {
+    pub fn new(model: &Model) -> Kernel {
+        let adjacency = &model.adjacency;
+        let ends = adjacency
+            .other
+            .iter()
+            .zip(&adjacency.spring)
+            .map(|(&other, &s)| End {
+                other,
+                k: model.springs.k[s as usize],
+                rest: model.springs.rest[s as usize],
+            })
+            .collect();
+        Kernel {
+            offsets: adjacency.offsets.clone(),
+            ends,
+            tiny: 1e-12 * model.params.wale_pitch,
+            unit_force: model.params.k_yarn * model.params.wale_pitch,
+        }
+    }
+
+    pub fn masses(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// Spring ends (twice the springs).
+    pub fn ends(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// ρ for a largest force: relative to one unit of yarn tension.
+    pub fn residual(&self, max_force: f64) -> f64 {
+        max_force / self.unit_force
+    }
+
+    /// λ̄ = max_i Σ_j 2·k_ij, the Gershgorin bound on the stiffness matrix's largest eigenvalue.
+    pub fn gershgorin(&self) -> f64 {
+        (0..self.masses())
+            .map(|i| {
+                self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+                    .iter()
+                    .map(|e| 2.0 * e.k)
+                    .sum::<f64>()
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// Net spring force on every mass, written into `forces`.
+    pub fn forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> ForceReport {
+        let n = self.masses();
+        let chunk_report = |start: usize, out: &mut [[f64; 3]]| {
+            let mut report = ForceReport::default();
+            for (offset, f) in out.iter_mut().enumerate() {
+                let i = start + offset;
+                let (value, skipped) = self.force_on(i, positions);
+                *f = value;
+                report.zero_length += skipped;
+                let magnitude =
+                    (value[0] * value[0] + value[1] * value[1] + value[2] * value[2]).sqrt();
+                if worse(magnitude, report.max_force) {
+                    report.max_force = magnitude;
+                    report.worst_mass = i;
+                }
+            }
+            report
+        };
+        let merge = |a: ForceReport, b: ForceReport| ForceReport {
+            max_force: if worse(b.max_force, a.max_force) {
+                b.max_force
+            } else {
+                a.max_force
+            },
+            worst_mass: if worse(b.max_force, a.max_force) {
+                b.worst_mass
+            } else {
+                a.worst_mass
+            },
+            zero_length: a.zero_length + b.zero_length,
+        };
+        if n < PARALLEL_THRESHOLD {
+            chunk_report(0, &mut forces[..n])
+        } else {
+            forces[..n]
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .map(|(c, out)| chunk_report(c * CHUNK, out))
+                .reduce(ForceReport::default, merge)
+        }
+    }
+
+    #[inline]
+    fn force_on(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
+        let x = positions[i];
+        let mut f = [0.0; 3];
+        let mut skipped = 0;
+        for end in &self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
+            let y = positions[end.other as usize];
+            let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+            let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            if length < self.tiny {
+                skipped += 1;
+                continue;
+            }
+            let scale = end.k * (length - end.rest) / length;
+            f[0] += scale * d[0];
+            f[1] += scale * d[1];
+            f[2] += scale * d[2];
+        }
+        (f, skipped)
+    }
+
+    /// Elastic energy Σ ½·k·(|d| − L)², each spring counted once.
+    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+        let per_mass = |i: usize| {
+            let x = positions[i];
+            self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+                .iter()
+                .filter(|e| (e.other as usize) > i)
+                .map(|e| {
+                    let y = positions[e.other as usize];
+                    let length =
+                        ((y[0] - x[0]).powi(2) + (y[1] - x[1]).powi(2) + (y[2] - x[2]).powi(2))
+                            .sqrt();
+                    0.5 * e.k * (length - e.rest).powi(2)
+                })
+                .sum::<f64>()
+        };
+        let n = self.masses();
+        if n < PARALLEL_THRESHOLD {
+            (0..n).map(per_mass).sum()
+        } else {
+            // Fixed chunks summed in order: the same total on any number of threads.
+            let partial: Vec<f64> = (0..n.div_ceil(CHUNK))
+                .into_par_iter()
+                .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(n)).map(per_mass).sum())
+                .collect();
+            partial.iter().sum()
+        }
+    }
+
+    /// The clamped (positive semi-definite) Hessian times a vector: Σ over springs of
+    /// k·[(1 − L/l)₊ (I − uuᵀ) + uuᵀ]·(v_i − v_j), gathered per mass.
+    pub fn hessian_times(&self, positions: &[[f64; 3]], v: &[[f64; 3]], out: &mut [[f64; 3]]) {
+        let n = self.masses();
+        let row = |i: usize| {
+            let x = positions[i];
+            let vi = v[i];
+            let mut r = [0.0; 3];
+            for end in &self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
+                let j = end.other as usize;
+                let y = positions[j];
+                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                if length < self.tiny {
+                    continue;
+                }
+                let u = [d[0] / length, d[1] / length, d[2] / length];
+                let w = [vi[0] - v[j][0], vi[1] - v[j][1], vi[2] - v[j][2]];
+                let along = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+                let transverse = (1.0 - end.rest / length).max(0.0);
+                for c in 0..3 {
+                    r[c] += end.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
+                }
+            }
+            r
+        };
+        if n < PARALLEL_THRESHOLD {
+            for (i, o) in out[..n].iter_mut().enumerate() {
+                *o = row(i);
+            }
+        } else {
+            out[..n]
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, chunk)| {
+                    for (k, o) in chunk.iter_mut().enumerate() {
+                        *o = row(c * CHUNK + k);
+                    }
+                });
+        }
+    }
+
+    /// Diagonal 3×3 blocks of the clamped Hessian, inverted, for the block-Jacobi
+    /// preconditioner; `shift` is added to the diagonal (the Levenberg–Marquardt damping).
+    pub fn block_jacobi(&self, positions: &[[f64; 3]], shift: f64) -> Vec<[[f64; 3]; 3]> {
+        (0..self.masses())
+            .map(|i| {
+                let x = positions[i];
+                let mut b = [[0.0; 3]; 3];
+                for end in &self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
+                    let y = positions[end.other as usize];
+                    let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+                    let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                    if length < self.tiny {
+                        continue;
+                    }
+                    let u = [d[0] / length, d[1] / length, d[2] / length];
+                    let transverse = (1.0 - end.rest / length).max(0.0);
+                    for r in 0..3 {
+                        for c in 0..3 {
+                            let identity = if r == c { 1.0 } else { 0.0 };
+                            b[r][c] +=
+                                end.k * (transverse * (identity - u[r] * u[c]) + u[r] * u[c]);
+                        }
+                    }
+                }
+                for (r, row) in b.iter_mut().enumerate() {
+                    row[r] += shift;
+                }
+                invert3(b)
+            })
+            .collect()
+    }
+}
+
+/// True when `candidate` should replace `current` as the largest force; a NaN always does, so
+/// that a non-finite force is reported with its mass.
+fn worse(candidate: f64, current: f64) -> bool {
+    candidate.is_nan() || candidate > current
+}
+
+/// Inverse of a symmetric positive-definite 3×3 block (identity if it is singular).
+fn invert3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let matrix = nalgebra::Matrix3::from_fn(|r, c| m[r][c]);
+    let inverse = matrix
+        .try_inverse()
+        .filter(|inv| inv.iter().all(|x| x.is_finite()))
+        .unwrap_or_else(nalgebra::Matrix3::identity);
+    std::array::from_fn(|r| std::array::from_fn(|c| inverse[(r, c)]))
+}

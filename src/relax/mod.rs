@@ -1,0 +1,447 @@
+//! Stage 4: relaxation of the spring-mass model to equilibrium (MODEL.md §4).
+//!
+//! Solvers: the paper's damped position Verlet (`verlet`, the reference and the default), FIRE
+//! (`fire`), Levenberg–Marquardt-damped Newton on the clamped spring Hessian with block-Jacobi
+//! preconditioned CG and a trust radius (`newton`), and `auto`: Verlet from the initial state
+//! until the residual is small, then Newton, so that it lands in the equilibrium Verlet is
+//! heading to (a double-bed fabric without bending springs has several) and reaches it to a
+//! bounded displacement error rather than to a residual. Measured on the examples
+//! (docs/performance.md), only `auto` on single-bed and small patterns is both faster and
+//! closer to the converged Verlet result; on double-bed patterns it is not yet, so Verlet stays
+//! the default. Every run reports an estimate of its remaining displacement error: one Newton
+//! step from the final state.
+
+mod kernel;
+mod newton;
+mod verlet;
+
+use std::time::Instant;
+
+use crate::diagnostics::{Diagnostic, Span};
+use crate::model::Model;
+pub use kernel::{ForceReport, Kernel, PARALLEL_THRESHOLD};
+
+/// The solvers, by the names `--solver` takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Solver {
+    Auto,
+    Verlet,
+    Fire,
+    Newton,
+}
+
+impl Solver {
+    pub const ALL: [Solver; 4] = [Solver::Auto, Solver::Verlet, Solver::Fire, Solver::Newton];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Solver::Auto => "auto",
+            Solver::Verlet => "verlet",
+            Solver::Fire => "fire",
+            Solver::Newton => "newton",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Solver> {
+        Solver::ALL.into_iter().find(|s| s.name() == name)
+    }
+}
+
+/// How to relax; `None` fields fall back to the model's parameters (the file's `set` values).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RelaxOptions {
+    pub solver: Solver,
+    pub tolerance: Option<f64>,
+    pub dt: Option<f64>,
+    pub damping: Option<f64>,
+    pub max_steps: Option<u64>,
+    /// Refuse a `dt` above the stability bound instead of clamping it.
+    pub strict: bool,
+    /// `auto` and `newton` also stop only when the estimated displacement error is below
+    /// this many wale pitches.
+    pub displacement_tolerance: f64,
+    /// Residual at which `auto` hands over from Verlet to Newton.
+    pub switch_residual: f64,
+}
+
+impl Default for RelaxOptions {
+    fn default() -> RelaxOptions {
+        RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: None,
+            dt: None,
+            damping: None,
+            max_steps: None,
+            strict: false,
+            displacement_tolerance: 1e-6,
+            switch_residual: 1e-4,
+        }
+    }
+}
+
+/// What the caller learns while a relaxation runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    pub solver: Solver,
+    pub step: u64,
+    pub max_steps: u64,
+    pub residual: f64,
+    pub tolerance: f64,
+}
+
+/// The end of a run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RelaxStats {
+    pub solver: Solver,
+    /// Time steps (Verlet, FIRE) plus Newton iterations.
+    pub steps: u64,
+    pub force_evaluations: u64,
+    /// Hessian-vector products (Newton's CG iterations).
+    pub hessian_products: u64,
+    pub residual: f64,
+    pub converged: bool,
+    /// Stopped by the caller (Ctrl-C, a newer edit): the state is the last one reached.
+    pub cancelled: bool,
+    pub seconds: f64,
+    pub dt: f64,
+    pub energy: f64,
+    /// Estimated distance to the equilibrium, in wale pitches (largest over masses, from one
+    /// Newton step at the final state); NaN when the run did not converge.
+    pub error_estimate: f64,
+    /// Spring ends skipped in the last force evaluation for being shorter than 1e-12·p.
+    pub zero_length_springs: usize,
+    /// Largest and smallest displacement from the initial state, in wale pitches.
+    pub displacement: (f64, f64),
+}
+
+/// A finished relaxation: the positions (never non-finite), statistics and diagnostics
+/// (clamped Δt, divergence, no convergence).
+#[derive(Clone, Debug)]
+pub struct Relaxed {
+    pub positions: Vec<[f64; 3]>,
+    pub stats: RelaxStats,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Relaxes from the initial positions without progress reports.
+pub fn relax(model: &Model, options: &RelaxOptions) -> Relaxed {
+    relax_from(model, options, &model.positions, &mut |_| true)
+}
+
+/// Relaxes from `start` (the initial positions, or a warm start from a previous equilibrium),
+/// calling `progress` now and then; it returns false to stop (the state so far is kept).
+pub fn relax_from(
+    model: &Model,
+    options: &RelaxOptions,
+    start: &[[f64; 3]],
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Relaxed {
+    let clock = Instant::now();
+    let kernel = Kernel::new(model);
+    let mut run = Run::new(model, &kernel, options, start);
+    let mut diagnostics = Vec::new();
+    let dt = run.time_step(options, &mut diagnostics);
+    if let Some(dt) = dt {
+        match options.solver {
+            Solver::Verlet => verlet::run(&mut run, dt, progress),
+            Solver::Fire => verlet::fire(&mut run, dt, progress),
+            Solver::Newton => newton::run(&mut run, progress),
+            Solver::Auto => {
+                let handover = Run {
+                    tolerance: run.tolerance.max(options.switch_residual),
+                    ..run.shallow()
+                };
+                let mut first = handover;
+                verlet::run(&mut first, dt, progress);
+                run.adopt(first);
+                if run.failure.is_none() && !run.cancelled {
+                    newton::run(&mut run, progress);
+                }
+            }
+        }
+    }
+    run.finish(model, options, dt.unwrap_or(0.0), clock, diagnostics)
+}
+
+/// The state of one run, shared by the solvers.
+pub(crate) struct Run<'a> {
+    pub kernel: &'a Kernel,
+    pub positions: Vec<[f64; 3]>,
+    pub forces: Vec<[f64; 3]>,
+    pub report: ForceReport,
+    pub tolerance: f64,
+    pub max_steps: u64,
+    pub mass: f64,
+    pub damping: f64,
+    pub wale_pitch: f64,
+    pub displacement_tolerance: f64,
+    pub steps: u64,
+    pub force_evaluations: u64,
+    pub hessian_products: u64,
+    pub converged: bool,
+    pub cancelled: bool,
+    /// A divergence: the step and the mass where it was seen, and what happened.
+    pub failure: Option<(u64, usize, String)>,
+    pub error_estimate: Option<f64>,
+    pub solver: Solver,
+}
+
+impl<'a> Run<'a> {
+    fn new(
+        model: &Model,
+        kernel: &'a Kernel,
+        options: &RelaxOptions,
+        start: &[[f64; 3]],
+    ) -> Run<'a> {
+        let p = &model.params;
+        let mut positions = start.to_vec();
+        if positions.len() != model.masses.len()
+            || positions.iter().flatten().any(|c| !c.is_finite())
+        {
+            positions = model.positions.clone();
+        }
+        let mut run = Run {
+            kernel,
+            forces: vec![[0.0; 3]; positions.len()],
+            positions,
+            report: ForceReport::default(),
+            tolerance: options.tolerance.unwrap_or(p.tolerance),
+            max_steps: options.max_steps.unwrap_or(p.max_steps),
+            mass: p.mass,
+            damping: options.damping.unwrap_or(p.damping),
+            wale_pitch: p.wale_pitch,
+            displacement_tolerance: options.displacement_tolerance,
+            steps: 0,
+            force_evaluations: 0,
+            hessian_products: 0,
+            converged: false,
+            cancelled: false,
+            failure: None,
+            error_estimate: None,
+            solver: options.solver,
+        };
+        run.evaluate();
+        run
+    }
+
+    /// A copy sharing the kernel, for a phase of a composite solver.
+    fn shallow(&self) -> Run<'a> {
+        Run {
+            kernel: self.kernel,
+            positions: self.positions.clone(),
+            forces: self.forces.clone(),
+            report: self.report,
+            tolerance: self.tolerance,
+            max_steps: self.max_steps,
+            mass: self.mass,
+            damping: self.damping,
+            wale_pitch: self.wale_pitch,
+            displacement_tolerance: self.displacement_tolerance,
+            steps: 0,
+            force_evaluations: 0,
+            hessian_products: 0,
+            converged: false,
+            cancelled: false,
+            failure: None,
+            error_estimate: None,
+            solver: self.solver,
+        }
+    }
+
+    /// Takes over the state and counts of a finished phase.
+    fn adopt(&mut self, phase: Run<'a>) {
+        self.positions = phase.positions;
+        self.forces = phase.forces;
+        self.report = phase.report;
+        self.steps += phase.steps;
+        self.force_evaluations += phase.force_evaluations;
+        self.hessian_products += phase.hessian_products;
+        self.cancelled = phase.cancelled;
+        self.failure = phase.failure;
+    }
+
+    /// Recomputes the forces at the current positions.
+    pub fn evaluate(&mut self) -> f64 {
+        self.report = self.kernel.forces(&self.positions, &mut self.forces);
+        self.force_evaluations += 1;
+        self.residual()
+    }
+
+    pub fn residual(&self) -> f64 {
+        self.kernel.residual(self.report.max_force)
+    }
+
+    /// Δt: automatic from the Gershgorin bound, or the user's, clamped (or refused).
+    fn time_step(&self, options: &RelaxOptions, diagnostics: &mut Vec<Diagnostic>) -> Option<f64> {
+        let lambda = self.kernel.gershgorin();
+        if lambda <= 0.0 {
+            return Some(1.0); // no springs: nothing moves
+        }
+        let bound = 0.9 * 2.0 * (self.mass / lambda).sqrt();
+        let asked = options.dt.unwrap_or(0.0);
+        if asked <= 0.0 {
+            return Some(bound);
+        }
+        if asked <= bound {
+            return Some(asked);
+        }
+        let message = format!(
+            "dt = {asked} is above the stability bound {bound:.6} (0.9·2·sqrt(m/λ̄), λ̄ = {lambda:.6})"
+        );
+        if options.strict {
+            diagnostics.push(
+                Diagnostic::error("knit::dt_unstable", message, Span::new(0, 0))
+                    .with_label("refused under --strict")
+                    .with_help(format!(
+                        "use dt ≤ {bound:.6}, or 0 to choose it automatically"
+                    )),
+            );
+            None
+        } else {
+            diagnostics.push(
+                Diagnostic::warning(
+                    "knit::dt_clamped",
+                    format!("{message}; clamped to the bound"),
+                    Span::new(0, 0),
+                )
+                .with_label("dt clamped")
+                .with_help(format!(
+                    "use dt ≤ {bound:.6}, or 0 to choose it automatically"
+                )),
+            );
+            Some(bound)
+        }
+    }
+
+    fn finish(
+        mut self,
+        model: &Model,
+        options: &RelaxOptions,
+        dt: f64,
+        clock: Instant,
+        mut diagnostics: Vec<Diagnostic>,
+    ) -> Relaxed {
+        if let Some((step, mass, what)) = self.failure.take() {
+            let m = &model.masses;
+            let place = if mass < m.len() {
+                format!(
+                    " at mass {mass} (row {}, {}{})",
+                    m.row[mass] + 1,
+                    m.bed[mass].letter(),
+                    m.needle[mass]
+                )
+            } else {
+                String::new()
+            };
+            diagnostics.push(
+                Diagnostic::error(
+                    "knit::diverged",
+                    format!("relaxation diverged at step {step}{place}: {what}"),
+                    Span::new(0, 0),
+                )
+                .with_label("stopped; the last finite state is kept")
+                .with_help(
+                    "lower dt (0 chooses the stable step), raise damping, or use --solver newton",
+                ),
+            );
+        } else if self.error_estimate.is_none()
+            && !self.cancelled
+            && self.residual() < self.tolerance
+            && !crate::diagnostics::has_errors(&diagnostics)
+        {
+            // Estimated only for converged runs: far from equilibrium one Newton step says
+            // little, and on a huge model it costs as much as many time steps.
+            self.error_estimate = Some(newton::error_estimate(&mut self));
+        }
+        let converged = self.residual() < self.tolerance && !self.cancelled;
+        if !converged && !self.cancelled && !crate::diagnostics::has_errors(&diagnostics) {
+            diagnostics.push(
+                Diagnostic::warning(
+                    "knit::not_converged",
+                    format!(
+                        "relaxation stopped after {} steps with residual {:.3e} (tolerance {:.1e})",
+                        self.steps,
+                        self.residual(),
+                        self.tolerance
+                    ),
+                    Span::new(0, 0),
+                )
+                .with_label("not converged")
+                .with_help("raise max_steps, or use the default solver (auto)"),
+            );
+        }
+        let p = self.wale_pitch;
+        let displacement = self
+            .positions
+            .iter()
+            .zip(&model.positions)
+            .map(|(a, b)| {
+                ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt() / p
+            })
+            .fold((0.0f64, f64::INFINITY), |(hi, lo), d| {
+                (hi.max(d), lo.min(d))
+            });
+        let energy = self.kernel.energy(&self.positions);
+        Relaxed {
+            stats: RelaxStats {
+                solver: options.solver,
+                steps: self.steps,
+                force_evaluations: self.force_evaluations,
+                hessian_products: self.hessian_products,
+                residual: self.residual(),
+                converged,
+                cancelled: self.cancelled,
+                seconds: clock.elapsed().as_secs_f64(),
+                dt,
+                energy,
+                error_estimate: self.error_estimate.unwrap_or(f64::NAN),
+                zero_length_springs: self.report.zero_length,
+                displacement: if displacement.1.is_finite() {
+                    displacement
+                } else {
+                    (0.0, 0.0)
+                },
+            },
+            positions: self.positions,
+            diagnostics,
+        }
+    }
+}
+
+/// Largest distance between two states after removing the rigid motion between them
+/// (Kabsch: best rotation and translation), in wale pitches.
+pub fn rigid_distance(a: &[[f64; 3]], b: &[[f64; 3]], wale_pitch: f64) -> f64 {
+    use nalgebra::{Matrix3, Vector3};
+    let n = a.len().min(b.len());
+    if n == 0 {
+        return 0.0;
+    }
+    let centre = |s: &[[f64; 3]]| {
+        s[..n]
+            .iter()
+            .fold(Vector3::zeros(), |acc, p| acc + Vector3::from(*p))
+            / n as f64
+    };
+    let (ca, cb) = (centre(a), centre(b));
+    let mut h = Matrix3::zeros();
+    for i in 0..n {
+        h += (Vector3::from(a[i]) - ca) * (Vector3::from(b[i]) - cb).transpose();
+    }
+    let svd = h.svd(true, true);
+    let rotation = match (svd.u, svd.v_t) {
+        (Some(u), Some(v_t)) => {
+            let mut r = v_t.transpose() * u.transpose();
+            if r.determinant() < 0.0 {
+                let mut v = v_t.transpose();
+                v.column_mut(2).neg_mut();
+                r = v * u.transpose();
+            }
+            r
+        }
+        _ => Matrix3::identity(),
+    };
+    (0..n)
+        .map(|i| (rotation * (Vector3::from(a[i]) - ca) - (Vector3::from(b[i]) - cb)).norm())
+        .fold(0.0, f64::max)
+        / wale_pitch
+}

@@ -1,0 +1,185 @@
+//! Time-stepping solvers: the paper's damped position Verlet, and FIRE.
+
+use rayon::prelude::*;
+
+use super::{PARALLEL_THRESHOLD, Progress, Run, Solver};
+
+/// One mass's current and previous position, force, and next position.
+type StepItem<'a> = (
+    &'a [f64; 3],
+    (&'a [f64; 3], (&'a [f64; 3], &'a mut [f64; 3])),
+);
+
+/// Steps between progress reports and energy checks.
+const REPORT_EVERY: u64 = 128;
+/// Energy above this multiple of the starting energy (plus one unit) means divergence.
+const ENERGY_GROWTH: f64 = 1e3;
+
+/// Damped position Verlet (MODEL.md §4):
+/// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest.
+pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
+    let n = run.positions.len();
+    let mut previous = run.positions.clone();
+    let mut next = vec![[0.0; 3]; n];
+    let keep = 1.0 - run.damping * dt / run.mass;
+    let push = dt * dt / run.mass;
+    let start_energy = run.kernel.energy(&run.positions);
+    loop {
+        let residual = run.residual();
+        if !residual.is_finite() {
+            run.failure = Some((
+                run.steps,
+                run.report.worst_mass,
+                "a force became non-finite".into(),
+            ));
+            run.positions.clone_from(&previous);
+            run.evaluate();
+            return;
+        }
+        if residual < run.tolerance {
+            run.converged = true;
+            return;
+        }
+        if run.steps >= run.max_steps {
+            return;
+        }
+        if run.steps % REPORT_EVERY == 0 && run.steps > 0 {
+            let energy = run.kernel.energy(&run.positions);
+            if !energy.is_finite() || energy > ENERGY_GROWTH * (start_energy + 1.0) {
+                run.failure = Some((
+                    run.steps,
+                    run.report.worst_mass,
+                    format!("the energy grew from {start_energy:.3e} to {energy:.3e}"),
+                ));
+                run.positions.clone_from(&previous);
+                run.evaluate();
+                return;
+            }
+            let report = Progress {
+                solver: Solver::Verlet,
+                step: run.steps,
+                max_steps: run.max_steps,
+                residual,
+                tolerance: run.tolerance,
+            };
+            if !progress(&report) {
+                run.cancelled = true;
+                return;
+            }
+        }
+        let step = |(x, (p, (f, out))): StepItem| {
+            for c in 0..3 {
+                out[c] = x[c] + keep * (x[c] - p[c]) + push * f[c];
+            }
+        };
+        if n < PARALLEL_THRESHOLD {
+            run.positions
+                .iter()
+                .zip(previous.iter().zip(run.forces.iter().zip(next.iter_mut())))
+                .for_each(step);
+        } else {
+            run.positions
+                .par_iter()
+                .zip(
+                    previous
+                        .par_iter()
+                        .zip(run.forces.par_iter().zip(next.par_iter_mut())),
+                )
+                .for_each(step);
+        }
+        // previous ← current ← next
+        std::mem::swap(&mut previous, &mut run.positions);
+        std::mem::swap(&mut run.positions, &mut next);
+        run.steps += 1;
+        run.evaluate();
+    }
+}
+
+/// FIRE (fast inertial relaxation engine, Bitzek et al. 2006, with the 2020 "FIRE 2.0"
+/// half-step correction): dynamics whose velocity is steered along the force and reset when it
+/// points uphill, with an adaptive time step.
+pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
+    let n = run.positions.len();
+    let mut velocity = vec![[0.0f64; 3]; n];
+    let (dt_max, dt_min) = (4.0 * dt, 0.02 * dt);
+    let mut step_dt = dt;
+    let mut alpha = 0.1;
+    let mut downhill = 0u32;
+    loop {
+        let residual = run.residual();
+        if !residual.is_finite() {
+            run.failure = Some((
+                run.steps,
+                run.report.worst_mass,
+                "a force became non-finite".into(),
+            ));
+            return;
+        }
+        if residual < run.tolerance {
+            run.converged = true;
+            return;
+        }
+        if run.steps >= run.max_steps {
+            return;
+        }
+        if run.steps % REPORT_EVERY == 0 && run.steps > 0 {
+            let report = Progress {
+                solver: Solver::Fire,
+                step: run.steps,
+                max_steps: run.max_steps,
+                residual,
+                tolerance: run.tolerance,
+            };
+            if !progress(&report) {
+                run.cancelled = true;
+                return;
+            }
+        }
+        let power: f64 = run
+            .forces
+            .iter()
+            .zip(&velocity)
+            .map(|(f, v)| f[0] * v[0] + f[1] * v[1] + f[2] * v[2])
+            .sum();
+        if power > 0.0 {
+            downhill += 1;
+            if downhill > 5 {
+                step_dt = (step_dt * 1.1).min(dt_max);
+                alpha *= 0.99;
+            }
+        } else {
+            downhill = 0;
+            step_dt = (step_dt * 0.5).max(dt_min);
+            alpha = 0.1;
+            for (x, v) in run.positions.iter_mut().zip(velocity.iter_mut()) {
+                for c in 0..3 {
+                    x[c] -= 0.5 * step_dt * v[c];
+                    v[c] = 0.0;
+                }
+            }
+        }
+        let norm = |s: &[[f64; 3]]| s.iter().flatten().map(|c| c * c).sum::<f64>().sqrt();
+        for (v, f) in velocity.iter_mut().zip(&run.forces) {
+            for c in 0..3 {
+                v[c] += step_dt * f[c] / run.mass;
+            }
+        }
+        if power > 0.0 {
+            let (v_norm, f_norm) = (norm(&velocity), norm(&run.forces));
+            if f_norm > 0.0 {
+                for (v, f) in velocity.iter_mut().zip(&run.forces) {
+                    for c in 0..3 {
+                        v[c] = (1.0 - alpha) * v[c] + alpha * v_norm * f[c] / f_norm;
+                    }
+                }
+            }
+        }
+        for (x, v) in run.positions.iter_mut().zip(&velocity) {
+            for c in 0..3 {
+                x[c] += step_dt * v[c];
+            }
+        }
+        run.steps += 1;
+        run.evaluate();
+    }
+}

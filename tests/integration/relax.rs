@@ -1,0 +1,355 @@
+//! The relaxation: convergence, agreement with the paper's Verlet, determinism across thread
+//! counts, and stability under hostile parameters (each run converges or stops with a clear
+//! error, never a non-finite number).
+
+use knitc::diagnostics::has_errors;
+use knitc::model::{self, Model};
+use knitc::relax::{self, RelaxOptions, Solver, rigid_distance};
+
+fn model_of(text: &str) -> Model {
+    let compiled = knitc::compile("relax.knit", text.as_bytes());
+    assert!(
+        !has_errors(&compiled.diagnostics),
+        "{:#?}",
+        compiled.diagnostics
+    );
+    model::build(&compiled.diagram.unwrap()).model.unwrap()
+}
+
+fn example(name: &str) -> Model {
+    let path = format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"));
+    model_of(&std::fs::read_to_string(path).unwrap())
+}
+
+fn all_finite(positions: &[[f64; 3]]) -> bool {
+    positions.iter().flatten().all(|c| c.is_finite())
+}
+
+const TUCKS: &str = "wales 12\nyarn a\nyarn b\nrepeat 3 { row a front \"K\" * 12 }\nrepeat 2 { row b front \"KKKT\" * 3 }\nrepeat 3 { row a front \"K\" * 12 }\n";
+
+#[test]
+fn verlet_converges_and_lowers_the_energy() {
+    let model = model_of(TUCKS);
+    let options = RelaxOptions::default();
+    let relaxed = relax::relax(&model, &options);
+    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
+    assert!(relaxed.stats.residual < 1e-6);
+    assert!(relaxed.diagnostics.is_empty(), "{:#?}", relaxed.diagnostics);
+    let kernel = relax::Kernel::new(&model);
+    assert!(kernel.energy(&relaxed.positions) < kernel.energy(&model.positions));
+    assert!(relaxed.stats.displacement.0 > 0.01, "tucks move the loops");
+    assert!(relaxed.stats.error_estimate < 1e-4);
+    // The centre of mass never moves (no external forces, from rest).
+    let centre = |p: &[[f64; 3]]| {
+        let n = p.len() as f64;
+        [0, 1, 2].map(|c| p.iter().map(|x| x[c]).sum::<f64>() / n)
+    };
+    let (a, b) = (centre(&model.positions), centre(&relaxed.positions));
+    for c in 0..3 {
+        assert!((a[c] - b[c]).abs() < 1e-9, "centre moved on axis {c}");
+    }
+}
+
+#[test]
+fn auto_reaches_the_converged_verlet_equilibrium_on_single_bed_and_cable_patterns() {
+    for model in [
+        model_of(TUCKS),
+        example("tuck_mesh.knit"),
+        example("tiny_cable.knit"),
+    ] {
+        let reference = relax::relax(
+            &model,
+            &RelaxOptions {
+                tolerance: Some(1e-10),
+                max_steps: Some(2_000_000),
+                ..RelaxOptions::default()
+            },
+        );
+        assert!(reference.stats.converged);
+        let auto = relax::relax(
+            &model,
+            &RelaxOptions {
+                solver: Solver::Auto,
+                ..RelaxOptions::default()
+            },
+        );
+        assert!(auto.stats.converged, "{:?}", auto.stats);
+        let distance = rigid_distance(&auto.positions, &reference.positions, 1.0);
+        assert!(
+            distance < 1e-5,
+            "auto ends {distance} pitches from Verlet's equilibrium"
+        );
+        // Stopping Verlet at the same residual is further away: the reason for `auto`.
+        let verlet = relax::relax(&model, &RelaxOptions::default());
+        let verlet_distance = rigid_distance(&verlet.positions, &reference.positions, 1.0);
+        assert!(
+            distance <= verlet_distance.max(1e-5),
+            "{distance} vs {verlet_distance}"
+        );
+    }
+}
+
+#[test]
+fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
+    let model = example("tiny_cable.knit");
+    let reference = relax::relax(
+        &model,
+        &RelaxOptions {
+            tolerance: Some(1e-11),
+            max_steps: Some(2_000_000),
+            ..RelaxOptions::default()
+        },
+    );
+    let early = relax::relax(
+        &model,
+        &RelaxOptions {
+            tolerance: Some(1e-4),
+            ..RelaxOptions::default()
+        },
+    );
+    let distance = rigid_distance(&early.positions, &reference.positions, 1.0);
+    let estimate = early.stats.error_estimate;
+    assert!(
+        estimate > 0.2 * distance && estimate < 5.0 * distance,
+        "estimate {estimate} vs actual {distance}"
+    );
+}
+
+#[test]
+fn forces_do_not_depend_on_the_thread_count() {
+    // Above the parallel threshold so that rayon splits the work.
+    let text = "wales 200\nyarn a\nrepeat 75 { row a front \"K\" * 200\n row a front \"KKKT\" * 50 }\nrow a front \"K\" * 200\n";
+    let model = model_of(text);
+    assert!(model.masses.len() > relax::PARALLEL_THRESHOLD);
+    let options = RelaxOptions {
+        max_steps: Some(40),
+        ..RelaxOptions::default()
+    };
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| relax::relax(&model, &options))
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(
+        one.positions, two.positions,
+        "bitwise identical on 1 and 2 threads"
+    );
+    assert_eq!(one.stats.residual, two.stats.residual);
+    assert_eq!(one.stats.energy, two.stats.energy);
+}
+
+#[test]
+fn time_steps_from_a_tenth_to_a_hundred_times_the_bound() {
+    let model = example("tiny_cable.knit");
+    let bound = relax::relax(&model, &RelaxOptions::default()).stats.dt;
+    for factor in [0.1, 0.5, 1.0, 2.0, 10.0, 100.0] {
+        let dt = bound * factor;
+        let relaxed = relax::relax(
+            &model,
+            &RelaxOptions {
+                dt: Some(dt),
+                ..RelaxOptions::default()
+            },
+        );
+        assert!(all_finite(&relaxed.positions));
+        assert!(relaxed.stats.converged, "dt ×{factor}: {:?}", relaxed.stats);
+        let clamped = relaxed
+            .diagnostics
+            .iter()
+            .any(|d| d.code == "knit::dt_clamped");
+        assert_eq!(
+            clamped,
+            factor > 1.0 / 0.9 + 1e-9 || (factor > 1.0 && dt > bound),
+            "dt ×{factor}"
+        );
+        let strict = relax::relax(
+            &model,
+            &RelaxOptions {
+                dt: Some(dt),
+                strict: true,
+                ..RelaxOptions::default()
+            },
+        );
+        assert_eq!(
+            has_errors(&strict.diagnostics),
+            dt > bound,
+            "strict dt ×{factor}"
+        );
+        assert!(all_finite(&strict.positions));
+    }
+}
+
+#[test]
+fn damping_zero_or_huge_never_writes_a_non_finite_number() {
+    let model = example("tiny_cable.knit");
+    for damping in [0.0, 1e-6, 1.0, 3.0, 10.0, 1e6] {
+        let relaxed = relax::relax(
+            &model,
+            &RelaxOptions {
+                damping: Some(damping),
+                max_steps: Some(20_000),
+                ..RelaxOptions::default()
+            },
+        );
+        assert!(all_finite(&relaxed.positions), "damping {damping}");
+        assert!(relaxed.stats.residual.is_finite());
+        let diverged = relaxed
+            .diagnostics
+            .iter()
+            .any(|d| d.code == "knit::diverged");
+        if diverged {
+            let d = relaxed
+                .diagnostics
+                .iter()
+                .find(|d| d.code == "knit::diverged")
+                .unwrap();
+            assert!(d.message.contains("step"), "{}", d.message);
+            assert!(d.help.is_some());
+        } else {
+            assert!(
+                relaxed.stats.converged
+                    || relaxed
+                        .diagnostics
+                        .iter()
+                        .any(|d| d.code == "knit::not_converged"),
+                "damping {damping}: {:?}",
+                relaxed.stats
+            );
+        }
+    }
+}
+
+#[test]
+fn stiffness_ratios_from_1e_minus_4_to_1e4() {
+    for ratio in [1e-4f64, 1e-2, 1.0, 1e2, 1e4] {
+        let text = format!(
+            "wales 6\nyarn a\nset k_shear = {ratio}\nset k_wale = {}\nrepeat 2 {{ row a front \"KKKKKK\" }}\nrow a front \"KTKTKK\"\nrepeat 2 {{ row a front \"KKKKKK\" }}\n",
+            1.0 / ratio.sqrt()
+        );
+        let model = model_of(&text);
+        let relaxed = relax::relax(
+            &model,
+            &RelaxOptions {
+                max_steps: Some(400_000),
+                ..RelaxOptions::default()
+            },
+        );
+        assert!(all_finite(&relaxed.positions), "ratio {ratio}");
+        assert!(
+            relaxed.stats.converged
+                || relaxed
+                    .diagnostics
+                    .iter()
+                    .any(|d| d.code == "knit::not_converged" || d.code == "knit::diverged"),
+            "ratio {ratio}"
+        );
+    }
+}
+
+#[test]
+fn coincident_masses_and_zero_length_springs_are_counted_not_divided_by() {
+    let mut model = example("tiny_tuck.knit");
+    // Put a mass exactly on its yarn neighbour: a zero-length spring.
+    let (a, b) = (model.springs.a[0] as usize, model.springs.b[0] as usize);
+    model.positions[b] = model.positions[a];
+    let relaxed = relax::relax(
+        &model,
+        &RelaxOptions {
+            max_steps: Some(0),
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(all_finite(&relaxed.positions));
+    assert_eq!(
+        relaxed.stats.zero_length_springs, 2,
+        "both ends of the spring"
+    );
+    let relaxed = relax::relax(&model, &RelaxOptions::default());
+    assert!(all_finite(&relaxed.positions));
+}
+
+#[test]
+fn perturbing_the_initial_state_does_not_change_a_single_bed_equilibrium() {
+    let model = model_of(TUCKS);
+    let tight = RelaxOptions {
+        tolerance: Some(1e-10),
+        max_steps: Some(2_000_000),
+        ..RelaxOptions::default()
+    };
+    let reference = relax::relax(&model, &tight);
+    let mut seed = 12345u64;
+    let mut noise = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.02
+    };
+    for _ in 0..3 {
+        let start: Vec<[f64; 3]> = model
+            .positions
+            .iter()
+            .map(|p| [p[0] + noise(), p[1] + noise(), p[2]])
+            .collect();
+        let relaxed = relax::relax_from(&model, &tight, &start, &mut |_| true);
+        assert!(relaxed.stats.converged);
+        let distance = rigid_distance(&relaxed.positions, &reference.positions, 1.0);
+        assert!(
+            distance < 1e-6,
+            "perturbed start ends {distance} pitches away"
+        );
+    }
+}
+
+#[test]
+fn a_million_mass_model_takes_steps_without_trouble() {
+    let text = "wales 1000\nyarn a\nrepeat 500 { row a front \"K\" * 1000\n row a front \"KKKT\" * 250 }\nrow a front \"K\" * 1000\n";
+    let model = model_of(text);
+    assert!(model.masses.len() > 800_000);
+    let relaxed = relax::relax(
+        &model,
+        &RelaxOptions {
+            max_steps: Some(5),
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(all_finite(&relaxed.positions));
+    assert_eq!(relaxed.stats.steps, 5);
+    assert!(!relaxed.stats.converged);
+}
+
+#[test]
+fn a_cancelled_run_keeps_its_state() {
+    let model = example("cable2x2.knit");
+    let mut calls = 0;
+    let relaxed = relax::relax_from(
+        &model,
+        &RelaxOptions::default(),
+        &model.positions,
+        &mut |_| {
+            calls += 1;
+            calls < 3
+        },
+    );
+    assert!(relaxed.stats.cancelled);
+    assert!(!relaxed.stats.converged);
+    assert!(relaxed.stats.steps > 0);
+    assert!(all_finite(&relaxed.positions));
+    assert_ne!(relaxed.positions, model.positions);
+}
+
+#[test]
+fn a_warm_start_from_the_equilibrium_needs_no_steps() {
+    let model = model_of(TUCKS);
+    let first = relax::relax(&model, &RelaxOptions::default());
+    let again = relax::relax_from(
+        &model,
+        &RelaxOptions::default(),
+        &first.positions,
+        &mut |_| true,
+    );
+    assert!(again.stats.converged);
+    assert_eq!(again.stats.steps, 0);
+}
