@@ -8,6 +8,7 @@ pub mod cli;
 pub mod compile;
 pub mod diagnostics;
 pub mod diagram;
+pub mod knitout;
 pub mod model;
 pub mod relax;
 pub mod syntax;

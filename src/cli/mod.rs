@@ -4,6 +4,8 @@
 mod build;
 mod check;
 mod diagram;
+mod import;
+mod knitout;
 mod output;
 mod relax;
 
@@ -120,6 +122,28 @@ pub enum Command {
         #[arg(long)]
         snapshot: bool,
     },
+    /// Write a file as a knitout program for a V-bed knitting machine.
+    #[command(
+        after_help = "Examples:\n  knitc knitout examples/rib1x1.knit -o rib.k\n  knitc knitout examples/tiny_cable.knit -o - | grep xfer\n\nWale N is knitout needle N on both beds; rib is knitted at rack 0.25 (docs/knitout.md)."
+    )]
+    Knitout {
+        /// The `.knit` file; `-` reads standard input.
+        file: String,
+        /// The knitout program; `-` is standard output.
+        #[arg(short, long, value_name = "OUT.k")]
+        output: String,
+    },
+    /// Read a knitout program and write it as a `.knit` file.
+    #[command(
+        after_help = "Examples:\n  knitc import pattern.k -o pattern.knit\n  knitc import pattern.k -o - | knitc diagram -\n\nWhat a diagram cannot represent (split, sliders, plating, knitting both beds while racked) is an error at its line (docs/knitout.md)."
+    )]
+    Import {
+        /// The knitout program; `-` reads standard input.
+        file: String,
+        /// The `.knit` file; `-` is standard output.
+        #[arg(short, long, value_name = "OUT.knit")]
+        output: String,
+    },
 }
 
 /// Runs the command line and returns the process exit code.
@@ -146,6 +170,8 @@ pub fn main() -> ExitCode {
 /// Dispatches one command.
 pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u8 {
     match command {
+        Command::Knitout { file, output: path } => knitout::run(&file, &path, output),
+        Command::Import { file, output: path } => import::run(&file, &path, output),
         Command::Check { files, format } => check::run(&files, format, output),
         Command::Diagram { file, loops } => diagram::run(&file, loops, output),
         Command::Relax {

@@ -145,7 +145,7 @@ fn diagram_prints_the_chart_top_row_first() {
 
 #[test]
 fn every_subcommand_has_help_with_examples() {
-    for sub in ["check", "diagram", "build"] {
+    for sub in ["check", "diagram", "build", "relax"] {
         let out = knitc(&[sub, "--help"], None);
         assert_eq!(out.status.code(), Some(0));
         assert!(text(&out.stdout).contains("Examples:"), "{sub}");
@@ -206,4 +206,63 @@ fn build_writes_json_summary_and_snapshot() {
     let bad = knitc(&["build", "tests/bad/unknown_yarn.knit", "-o", "-"], None);
     assert_eq!(bad.status.code(), Some(1));
     assert!(bad.stdout.is_empty());
+}
+
+#[test]
+fn relax_prints_a_summary_and_writes_relaxed_json() {
+    let out = knitc(&["relax", "examples/tiny_tuck.knit"], None);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let summary = text(&out.stdout);
+    assert!(summary.starts_with("verlet: converged after"), "{summary}");
+    assert!(
+        summary.contains("estimated displacement error"),
+        "{summary}"
+    );
+
+    let json = knitc(
+        &[
+            "relax",
+            "examples/tiny_tuck.knit",
+            "-o",
+            "-",
+            "--solver",
+            "auto",
+            "--tolerance",
+            "1e-9",
+        ],
+        None,
+    );
+    assert_eq!(json.status.code(), Some(0), "{}", text(&json.stderr));
+    let value: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    let masses = value["masses"].as_array().unwrap().len();
+    assert_eq!(value["relaxed"].as_array().unwrap().len(), masses);
+    assert_eq!(value["stats"]["solver"], "auto");
+    assert_eq!(value["stats"]["converged"], true);
+    assert!(value["stats"]["residual"].as_f64().unwrap() < 1e-9);
+    assert!(
+        text(&json.stderr).contains("auto: converged"),
+        "summary goes to stderr with -o -"
+    );
+
+    let strict = knitc(
+        &[
+            "relax",
+            "examples/tiny_tuck.knit",
+            "--dt",
+            "100",
+            "--strict",
+        ],
+        None,
+    );
+    assert_eq!(strict.status.code(), Some(1));
+    assert!(text(&strict.stderr).contains("above the stability bound"));
+    let clamped = knitc(&["relax", "examples/tiny_tuck.knit", "--dt", "100"], None);
+    assert_eq!(clamped.status.code(), Some(0));
+    assert!(text(&clamped.stderr).contains("clamped"));
+
+    let unknown = knitc(
+        &["relax", "examples/tiny_tuck.knit", "--solver", "magic"],
+        None,
+    );
+    assert_eq!(unknown.status.code(), Some(2));
 }

@@ -6,6 +6,7 @@ mod cli;
 mod contract;
 mod examples;
 mod generate;
+mod knitout;
 mod model;
 mod properties;
 mod relax;

@@ -1,0 +1,77 @@
+//! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
+//! threads, and time to a residual of 1e-6 for Verlet and auto on a 100 × 100 tuck pattern.
+//! Results: docs/performance.md.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use knitc::relax::{Kernel, RelaxOptions, Solver, relax};
+
+/// A single-bed tuck pattern of about `wales × rows × 7/8` masses.
+fn tuck_pattern(wales: usize, rows: usize) -> knitc::model::Model {
+    let text = format!(
+        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
+        rows / 2,
+        wales / 4
+    );
+    let diagram = knitc::compile("bench.knit", text.as_bytes())
+        .diagram
+        .unwrap();
+    knitc::model::build(&diagram).model.unwrap()
+}
+
+fn kernel(c: &mut Criterion) {
+    let mut group = c.benchmark_group("force_kernel");
+    group.sample_size(20);
+    group.measurement_time(Duration::from_secs(5));
+    for side in [108, 340, 1076] {
+        let model = tuck_pattern(side, side);
+        let kernel = Kernel::new(&model);
+        let mut forces = vec![[0.0; 3]; model.masses.len()];
+        // Each spring is evaluated once from each end by the per-mass gather.
+        group.throughput(Throughput::Elements(kernel.ends() as u64));
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let id = BenchmarkId::new(format!("{threads}_threads"), model.masses.len());
+            group.bench_with_input(id, &model.positions, |b, positions| {
+                pool.install(|| {
+                    b.iter(|| black_box(kernel.forces(black_box(positions), &mut forces)))
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+fn time_to_tolerance(c: &mut Criterion) {
+    let mut group = c.benchmark_group("relax_100x100_tucks");
+    group.sample_size(10);
+    group.measurement_time(Duration::from_secs(10));
+    let model = tuck_pattern(100, 100);
+    for solver in [Solver::Verlet, Solver::Auto] {
+        let options = RelaxOptions {
+            solver,
+            ..RelaxOptions::default()
+        };
+        let result = relax(&model, &options);
+        eprintln!(
+            "{}: {} masses, {} steps, residual {:.2e}, estimated error {:.2e} pitches",
+            solver.name(),
+            model.masses.len(),
+            result.stats.steps,
+            result.stats.residual,
+            result.stats.error_estimate
+        );
+        group.bench_function(solver.name(), |b| {
+            b.iter(|| black_box(relax(&model, &options)))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, kernel, time_to_tolerance);
+criterion_main!(benches);

@@ -1,0 +1,379 @@
+//! Diagram → knitout: every row one carriage pass, transfers and racks between them.
+
+use std::fmt::Write as _;
+
+use super::{NeedleMap, knitting_racking, racking_text};
+use crate::diagram::{Bed, Diagram, Direction, EventKind, Needle, Op, Params, column};
+
+/// The machine named in the header: a 15-gauge Shima Seiki SWG091N2 with ten carriers is what
+/// knitout programs are most often written for, and what knitout-interpreter simulates.
+const MACHINE: &str = "SWG091N2";
+const GAUGE: u32 = 15;
+const MACHINE_CARRIERS: usize = 10;
+
+/// Prefix of the comments that carry what knitout has no place for (pattern name, parameters,
+/// exact yarn names and colours, courses); [`super::import`] reads them back.
+pub(super) const META: &str = ";knitc ";
+
+/// The knitout program for a diagram. Wale N is needle N on both beds; yarn i (0-based) is
+/// carrier i + 1.
+pub fn export(diagram: &Diagram) -> String {
+    let mut out = String::new();
+    header(diagram, &mut out);
+    let mut writer = PassWriter {
+        diagram,
+        out,
+        racking: 0.0,
+        carriers: vec![CarrierState::Out; diagram.yarns.len()],
+    };
+    for row in 0..diagram.rows.len() {
+        writer.events(row);
+        writer.row(row);
+    }
+    writer.events(diagram.rows.len());
+    let mut out = writer.out;
+    for (yarn, state) in writer.carriers.iter().enumerate() {
+        match state {
+            CarrierState::Out => {}
+            CarrierState::Hooked | CarrierState::Released => {
+                let _ = writeln!(out, "outhook {}", yarn + 1);
+            }
+            CarrierState::In => {
+                let _ = writeln!(out, "out {}", yarn + 1);
+            }
+        }
+    }
+    out
+}
+
+fn header(diagram: &Diagram, out: &mut String) {
+    let _ = writeln!(out, ";!knitout-2");
+    let _ = writeln!(out, ";;Machine: {MACHINE}");
+    let _ = writeln!(out, ";;Gauge: {GAUGE}");
+    let _ = writeln!(out, ";;Position: Keep");
+    for (i, yarn) in diagram.yarns.iter().enumerate() {
+        // knitout-interpreter reads this header as `COUNT-COUNT NAME`; knitc does not know the
+        // yarn count, hence 0-0, and the name must be a plain identifier there.
+        let plain: String = yarn
+            .name
+            .chars()
+            .map(|c| if c == '-' { '_' } else { c })
+            .collect();
+        let _ = writeln!(out, ";;Yarn-{}: 0-0 {plain}", i + 1);
+    }
+    let carriers = (1..=diagram.yarns.len().max(MACHINE_CARRIERS))
+        .map(|c| c.to_string())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let _ = writeln!(out, ";;Carriers: {carriers}");
+    let _ = writeln!(out, "{META}pattern {}", quoted(&diagram.name));
+    let _ = writeln!(out, "{META}wales {}", diagram.wales);
+    for (i, yarn) in diagram.yarns.iter().enumerate() {
+        let radius = yarn
+            .radius
+            .map_or(String::new(), |r| format!(" radius {r}"));
+        let _ = writeln!(
+            out,
+            "{META}yarn {} {} color \"{}\"{radius}",
+            i + 1,
+            yarn.name,
+            yarn.color_hex()
+        );
+    }
+    for (key, value) in changed_params(&diagram.params) {
+        let _ = writeln!(out, "{META}set {key} = {value}");
+    }
+}
+
+/// The parameters that differ from their defaults, as `set` would write them.
+fn changed_params(params: &Params) -> Vec<(&'static str, String)> {
+    let defaults = Params::default();
+    let pairs = [
+        ("wale_pitch", params.wale_pitch, defaults.wale_pitch),
+        (
+            "course_height",
+            params.course_height,
+            defaults.course_height,
+        ),
+        ("bed_gap", params.bed_gap, defaults.bed_gap),
+        ("yarn_radius", params.yarn_radius, defaults.yarn_radius),
+        ("k_yarn", params.k_yarn, defaults.k_yarn),
+        ("k_wale", params.k_wale, defaults.k_wale),
+        ("k_shear", params.k_shear, defaults.k_shear),
+        ("mass", params.mass, defaults.mass),
+        ("damping", params.damping, defaults.damping),
+        ("dt", params.dt, defaults.dt),
+        ("tolerance", params.tolerance, defaults.tolerance),
+    ];
+    let mut changed: Vec<(&'static str, String)> = pairs
+        .into_iter()
+        .filter(|(_, value, default)| value != default)
+        .map(|(key, value, _)| (key, format!("{value:?}")))
+        .collect();
+    if params.max_steps != defaults.max_steps {
+        changed.push(("max_steps", params.max_steps.to_string()));
+    }
+    changed
+}
+
+/// A string as a `.knit` string literal.
+pub(super) fn quoted(text: &str) -> String {
+    format!("\"{}\"", text.replace('\\', "\\\\").replace('"', "\\\""))
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum CarrierState {
+    Out,
+    /// Brought in with `inhook`, the hook still holding it.
+    Hooked,
+    /// Brought in with `inhook`, hook released.
+    Released,
+    /// Brought in with `in`.
+    In,
+}
+
+struct PassWriter<'a> {
+    diagram: &'a Diagram,
+    out: String,
+    /// The machine's racking.
+    racking: f64,
+    carriers: Vec<CarrierState>,
+}
+
+impl PassWriter<'_> {
+    fn rack(&mut self, racking: f64) {
+        if self.racking != racking {
+            self.racking = racking;
+            let _ = writeln!(self.out, "rack {}", racking_text(racking));
+        }
+    }
+
+    /// The transfers and racks before a row, in diagram order.
+    fn events(&mut self, row: usize) {
+        let map = NeedleMap::IDENTITY;
+        for event in self.diagram.events_before(row) {
+            match event.kind {
+                EventKind::Rack(r) => self.rack(map.knitout_racking(i64::from(r)) as f64),
+                EventKind::Transfer {
+                    from, to, racking, ..
+                } => {
+                    self.rack(map.knitout_racking(i64::from(racking)) as f64);
+                    let _ = writeln!(self.out, "xfer {} {}", knitout(from), knitout(to));
+                }
+            }
+        }
+    }
+
+    fn row(&mut self, r: usize) {
+        let diagram = self.diagram;
+        let row = &diagram.rows[r];
+        let carrier = row.yarn as usize + 1;
+        let sign = sign(row.direction);
+        let _ = writeln!(self.out, "{META}course {}", row.course);
+        self.rack(knitting_racking(diagram.gating));
+        let state = &mut self.carriers[row.yarn as usize];
+        if *state == CarrierState::Out {
+            // The yarn-inserting hook brings a carrier in from the right, so it needs a leftward
+            // first pass; a rightward one takes the carrier in without the hook.
+            let (opcode, next) = match row.direction {
+                Direction::Left => ("inhook", CarrierState::Hooked),
+                Direction::Right => ("in", CarrierState::In),
+            };
+            *state = next;
+            let _ = writeln!(self.out, "{opcode} {carrier}");
+        }
+        let stitches = stitches_in_pass_order(diagram, r);
+        for (needle, op) in &stitches {
+            let opcode = if *op == Op::Knit { "knit" } else { "tuck" };
+            let _ = writeln!(self.out, "{opcode} {sign} {} {carrier}", knitout(*needle));
+        }
+        for needle in self.misses(r, &stitches) {
+            let _ = writeln!(self.out, "miss {sign} {} {carrier}", knitout(needle));
+        }
+        let state = &mut self.carriers[row.yarn as usize];
+        if *state == CarrierState::Hooked {
+            *state = CarrierState::Released;
+            let _ = writeln!(self.out, "releasehook {carrier}");
+        }
+    }
+
+    /// Where the yarn must be carried past needles it does not stitch: across the whole bed
+    /// in a row of floats only, and on to where the yarn's next row starts when that row comes
+    /// back from beyond this row's last stitch.
+    fn misses(&self, r: usize, stitches: &[(Needle, Op)]) -> Vec<Needle> {
+        let diagram = self.diagram;
+        let row = &diagram.rows[r];
+        let Some(&(last, _)) = stitches.last() else {
+            let ends = [1, diagram.wales].map(|index| Needle {
+                bed: Bed::Front,
+                index,
+            });
+            let mut ends = match row.direction {
+                Direction::Right => ends.to_vec(),
+                Direction::Left => vec![ends[1], ends[0]],
+            };
+            ends.dedup();
+            return ends;
+        };
+        let next = diagram.rows[r + 1..]
+            .iter()
+            .position(|n| n.yarn == row.yarn);
+        let Some(next) = next.map(|i| r + 1 + i) else {
+            return Vec::new();
+        };
+        if diagram.rows[next].direction == row.direction {
+            return Vec::new();
+        }
+        let start = stitches_in_pass_order(diagram, next)
+            .first()
+            .map(|&(needle, _)| needle)
+            .unwrap_or(Needle {
+                bed: Bed::Front,
+                index: match row.direction {
+                    Direction::Right => diagram.wales,
+                    Direction::Left => 1,
+                },
+            });
+        let beyond = match row.direction {
+            Direction::Right => column(start) > column(last),
+            Direction::Left => column(start) < column(last),
+        };
+        if beyond { vec![start] } else { Vec::new() }
+    }
+}
+
+/// The loops and tucks of a row in the order the carriage meets them: column order (f1, b1,
+/// f2, b2, …) rightward, reversed leftward. At rib racking this is the needles' order along
+/// the bed; at rack 0 a front needle and the back needle facing it stand together.
+fn stitches_in_pass_order(diagram: &Diagram, r: usize) -> Vec<(Needle, Op)> {
+    let front = diagram.row_ops(r, Bed::Front);
+    let back = diagram.row_ops(r, Bed::Back);
+    let mut stitches = Vec::new();
+    for i in 0..diagram.wales as usize {
+        for (bed, ops) in [(Bed::Front, front), (Bed::Back, back)] {
+            if ops[i] != Op::Float {
+                let index = i as u32 + 1;
+                stitches.push((Needle { bed, index }, ops[i]));
+            }
+        }
+    }
+    if diagram.rows[r].direction == Direction::Left {
+        stitches.reverse();
+    }
+    stitches
+}
+
+fn sign(direction: Direction) -> char {
+    match direction {
+        Direction::Right => '+',
+        Direction::Left => '-',
+    }
+}
+
+/// A needle in knitout notation under the export numbering.
+fn knitout(needle: Needle) -> String {
+    let number = NeedleMap::IDENTITY.needle(needle.bed, i64::from(needle.index));
+    format!("{}{number}", needle.bed.letter())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn export_text(source: &str) -> String {
+        let compiled = crate::compile("t.knit", source.as_bytes());
+        export(&compiled.diagram.expect("test file compiles"))
+    }
+
+    fn body(program: &str) -> Vec<&str> {
+        program.lines().filter(|l| !l.starts_with(';')).collect()
+    }
+
+    #[test]
+    fn rows_are_passes_in_their_direction_and_carriers_come_and_go() {
+        let program = export_text(
+            "wales 3 yarn a\nrow a <- front \"KTK\"\nrow a front \"K-K\" back \"-K-\"\n",
+        );
+        assert!(program.starts_with(";!knitout-2\n;;Machine: SWG091N2\n;;Gauge: 15\n"));
+        assert!(program.contains(";;Yarn-1: 0-0 a\n"));
+        assert!(program.contains(";;Carriers: 1 2 3 4 5 6 7 8 9 10\n"));
+        assert_eq!(
+            body(&program),
+            [
+                "inhook 1",
+                "knit - f3 1",
+                "tuck - f2 1",
+                "knit - f1 1",
+                "releasehook 1",
+                "knit + f1 1",
+                "knit + b2 1",
+                "knit + f3 1",
+                "outhook 1",
+            ]
+        );
+    }
+
+    #[test]
+    fn rib_knits_at_quarter_pitch_and_transfers_at_whole_racking() {
+        let program = export_text(
+            "gating rib wales 2 yarn a\nrow a front \"K-\" back \"-K\"\n\
+             rack 1 xfer b1 -> front rack 0\nrow a front \"KK\"\n",
+        );
+        assert_eq!(
+            body(&program),
+            [
+                "rack 0.25",
+                "in 1",
+                "knit + f1 1",
+                "knit + b2 1",
+                "rack 1",
+                "xfer b1 f2",
+                "rack 0",
+                "rack 0.25",
+                "knit - f2 1",
+                "knit - f1 1",
+                "out 1",
+            ]
+        );
+    }
+
+    #[test]
+    fn misses_carry_the_yarn_where_it_floats() {
+        // A row of floats passes the whole bed; a row that ends short of where the next row
+        // of its yarn starts carries the yarn on.
+        let program = export_text(
+            "wales 4 yarn a yarn b\nrow b front \"----\"\nrow a front \"KK--\"\n\
+             row a front \"--KK\"\n",
+        );
+        assert_eq!(
+            body(&program),
+            [
+                "in 2",
+                "miss + f1 2",
+                "miss + f4 2",
+                "in 1",
+                "knit + f1 1",
+                "knit + f2 1",
+                "miss + f4 1",
+                "knit - f4 1",
+                "knit - f3 1",
+                "out 1",
+                "out 2",
+            ]
+        );
+    }
+
+    #[test]
+    fn the_header_comments_carry_what_knitout_cannot() {
+        let program = export_text(
+            "pattern \"Say \\\"hi\\\"\" wales 1 yarn my-yarn color \"#102030\" radius 0.2\n\
+             set bed_gap = 0.7 set max_steps = 10\nrow my-yarn front \"K\"\n",
+        );
+        assert!(program.contains(";;Yarn-1: 0-0 my_yarn\n"));
+        assert!(program.contains(";knitc pattern \"Say \\\"hi\\\"\"\n"));
+        assert!(program.contains(";knitc wales 1\n"));
+        assert!(program.contains(";knitc yarn 1 my-yarn color \"#102030\" radius 0.2\n"));
+        assert!(program.contains(";knitc set bed_gap = 0.7\n;knitc set max_steps = 10\n"));
+        assert!(program.contains(";knitc course 0\n"));
+    }
+}

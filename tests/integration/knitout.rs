@@ -1,0 +1,367 @@
+//! knitout interop: the outside corpus (programs written for knitout-interpreter) is imported
+//! or refused with a located reason; every example survives `.knit` → knitout → `.knit`; the
+//! exported programs run in an independent knitout implementation.
+
+use std::path::Path;
+use std::process::Command;
+
+use knitc::diagnostics::{Diagnostic, SourceFile, Style, has_errors, render};
+use knitc::diagram::{Bed, Diagram, EventKind};
+use knitc::relax::{RelaxOptions, relax};
+use proptest::prelude::*;
+
+use crate::generate::valid_file;
+
+const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/corpus/knitout");
+const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
+
+fn file_name(path: &Path) -> String {
+    path.file_name().unwrap().to_string_lossy().into_owned()
+}
+
+fn rendered(name: &str, text: &str, diagnostics: &[Diagnostic]) -> String {
+    render(&SourceFile::new(name, text), diagnostics, Style::Plain, 100)
+}
+
+fn example_paths() -> Vec<std::path::PathBuf> {
+    let mut paths: Vec<_> = std::fs::read_dir(EXAMPLES)
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "knit"))
+        .collect();
+    paths.sort();
+    paths
+}
+
+fn compile_example(path: &Path) -> Diagram {
+    let compiled = knitc::compile(&file_name(path), &std::fs::read(path).unwrap());
+    compiled.diagram.expect("examples compile")
+}
+
+#[test]
+fn every_corpus_program_is_imported_checked_and_relaxed_or_refused_with_a_located_reason() {
+    insta::glob!("../../../shared/corpus/knitout", "*.k", |path| {
+        let name = file_name(path);
+        let text = std::fs::read_to_string(path).unwrap();
+        let (source, diagnostics) = knitc::knitout::import(&text);
+        let report = rendered(&name, &text, &diagnostics);
+        let Some(source) = source else {
+            let error = diagnostics
+                .iter()
+                .find(|d| d.is_error())
+                .unwrap_or_else(|| panic!("{name}: refused without an error"));
+            assert!(error.code.starts_with("knitout::"), "{name}: {error:?}");
+            assert!(
+                !error.span.is_empty() && error.span.end as usize <= text.len(),
+                "{name}: the refusal points at the text: {error:?}"
+            );
+            assert!(report.contains(&format!("{name}:")), "{report}");
+            insta::assert_snapshot!(report);
+            return;
+        };
+        assert!(!has_errors(&diagnostics), "{name}: {report}");
+        let knit_name = format!("{name}.knit");
+        let compiled = knitc::compile(&knit_name, source.as_bytes());
+        assert!(
+            !has_errors(&compiled.diagnostics),
+            "{name}: the imported file does not check:\n{source}\n{}",
+            rendered(&knit_name, &source, &compiled.diagnostics)
+        );
+        let diagram = compiled
+            .diagram
+            .expect("a file without errors has a diagram");
+        let built = knitc::model::build(&diagram);
+        assert!(
+            !has_errors(&built.diagnostics),
+            "{name}: {:?}",
+            built.diagnostics
+        );
+        let model = built.model.expect("a model");
+        let relaxed = relax(&model, &RelaxOptions::default());
+        assert!(
+            !has_errors(&relaxed.diagnostics),
+            "{name}: {:?}",
+            relaxed.diagnostics
+        );
+        assert!(
+            relaxed.positions.iter().flatten().all(|c| c.is_finite()),
+            "{name}: relaxed positions are finite"
+        );
+        insta::assert_snapshot!(format!("{source}\n--- import diagnostics ---\n{report}"));
+    });
+}
+
+#[test]
+fn the_corpus_files_refused_are_the_malformed_ones_and_split() {
+    let mut refused = Vec::new();
+    for entry in std::fs::read_dir(CORPUS).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "k") {
+            let (source, _) = knitc::knitout::import(&std::fs::read_to_string(&path).unwrap());
+            if source.is_none() {
+                refused.push(file_name(&path));
+            }
+        }
+    }
+    refused.sort();
+    assert_eq!(refused, ["bad_ko.k", "bp_on_error.k", "split_pocket.k"]);
+}
+
+#[test]
+fn bad_ko_is_refused_at_the_second_inhook() {
+    let text = std::fs::read_to_string(format!("{CORPUS}/bad_ko.k")).unwrap();
+    let (source, diagnostics) = knitc::knitout::import(&text);
+    assert!(source.is_none());
+    let error = diagnostics.iter().find(|d| d.is_error()).unwrap();
+    assert_eq!(error.code, "knitout::hook");
+    let file = SourceFile::new("bad_ko.k", text.as_str());
+    assert_eq!(file.line_column(error.span.start), (8, 1));
+    assert!(error.message.contains("still holds carrier 1"), "{error:?}");
+}
+
+/// Which events two diagrams must share.
+#[derive(Clone, Copy, PartialEq)]
+enum Events {
+    Every,
+    /// Transfers that move loops: a rack no transfer uses and a transfer from an empty
+    /// needle change nothing, and import does not write them back.
+    Moving,
+}
+
+/// Everything the diagram says except where in the source it was said.
+fn assert_same_diagram(name: &str, a: &Diagram, b: &Diagram, compared: Events) {
+    assert_eq!(a.name, b.name, "{name}: pattern name");
+    assert_eq!(a.gating, b.gating, "{name}: gating");
+    assert_eq!(a.wales, b.wales, "{name}: wales");
+    assert_eq!(a.params, b.params, "{name}: parameters");
+    assert_eq!(a.courses, b.courses, "{name}: courses");
+    let yarns = |d: &Diagram| {
+        d.yarns
+            .iter()
+            .map(|y| (y.name.clone(), y.color, y.radius))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(yarns(a), yarns(b), "{name}: yarns");
+    assert_eq!(a.rows.len(), b.rows.len(), "{name}: rows");
+    for r in 0..a.rows.len() {
+        let (x, y) = (&a.rows[r], &b.rows[r]);
+        assert_eq!(
+            (x.yarn, x.direction, x.course),
+            (y.yarn, y.direction, y.course),
+            "{name}: row {r}"
+        );
+        for bed in [Bed::Front, Bed::Back] {
+            assert_eq!(
+                a.row_ops(r, bed),
+                b.row_ops(r, bed),
+                "{name}: row {r} {bed:?}"
+            );
+        }
+    }
+    let events = |d: &Diagram| {
+        d.events
+            .iter()
+            .filter(|e| {
+                compared == Events::Every
+                    || matches!(e.kind, EventKind::Transfer { loops, .. } if loops > 0)
+            })
+            .map(|e| (e.before_row, e.kind))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(events(a), events(b), "{name}: transfers and racks");
+    assert_eq!(a.loops, b.loops, "{name}: loops");
+}
+
+#[test]
+fn every_example_survives_knitout_and_back() {
+    for path in example_paths() {
+        let name = file_name(&path);
+        let original = compile_example(&path);
+        let program = knitc::knitout::export(&original);
+        let (source, diagnostics) = knitc::knitout::import(&program);
+        assert!(
+            diagnostics.is_empty(),
+            "{name}: {}",
+            rendered("exported.k", &program, &diagnostics)
+        );
+        let source = source.expect("an exported program imports");
+        let compiled = knitc::compile(&name, source.as_bytes());
+        assert!(
+            compiled.diagnostics.is_empty(),
+            "{name}:\n{source}\n{:#?}",
+            compiled.diagnostics
+        );
+        assert_same_diagram(&name, &original, &compiled.diagram.unwrap(), Events::Every);
+    }
+}
+
+#[test]
+fn the_tiny_cable_program_is_pinned() {
+    let diagram = compile_example(&Path::new(EXAMPLES).join("tiny_cable.knit"));
+    insta::assert_snapshot!(knitc::knitout::export(&diagram));
+}
+
+/// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
+/// a Python that has it; .ci/run sets that up in `target/kovenv`.
+#[test]
+fn exported_examples_run_in_knitout_interpreter() {
+    let Some(python) = std::env::var_os("KNITOUT_PYTHON") else {
+        println!(
+            "note: KNITOUT_PYTHON is not set, so exported programs are not run through \
+             knitout-interpreter (.ci/run installs it)"
+        );
+        return;
+    };
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("knitout-export");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut programs = Vec::new();
+    for path in example_paths() {
+        let program = knitc::knitout::export(&compile_example(&path));
+        let out = dir.join(file_name(&path).replace(".knit", ".k"));
+        std::fs::write(&out, program).unwrap();
+        programs.push(out);
+    }
+    const SCRIPT: &str = "\
+import sys, warnings
+from knitout_interpreter.run_knitout import run_knitout
+warnings.simplefilter('ignore')
+failed = False
+for path in sys.argv[1:]:
+    try:
+        run_knitout(path)
+        print('ok', path)
+    except Exception as error:
+        failed = True
+        print('FAILED', path, type(error).__name__, error)
+sys.exit(1 if failed else 0)
+";
+    let output = Command::new(&python)
+        .arg("-c")
+        .arg(SCRIPT)
+        .args(&programs)
+        .output()
+        .expect("KNITOUT_PYTHON runs");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "knitout-interpreter refused an exported program:\n{stdout}\n{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert_eq!(
+        stdout.lines().filter(|l| l.starts_with("ok ")).count(),
+        programs.len()
+    );
+}
+
+fn knitc(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_knitc"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn the_knitout_and_import_commands() {
+    let exported = knitc(&["knitout", "examples/tiny_cable.knit", "-o", "-"]);
+    assert_eq!(exported.status.code(), Some(0));
+    let program = String::from_utf8_lossy(&exported.stdout).into_owned();
+    assert!(program.starts_with(";!knitout-2\n"), "{program}");
+
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("knitout-cli");
+    std::fs::create_dir_all(&dir).unwrap();
+    let k = dir.join("tiny_cable.k");
+    std::fs::write(&k, &program).unwrap();
+    let knit = dir.join("tiny_cable.knit");
+    let imported = knitc(&["import", k.to_str().unwrap(), "-o", knit.to_str().unwrap()]);
+    assert_eq!(imported.status.code(), Some(0), "{imported:?}");
+    let checked = knitc(&["check", knit.to_str().unwrap()]);
+    assert_eq!(checked.status.code(), Some(0), "{checked:?}");
+
+    let bad = format!("{CORPUS}/bad_ko.k");
+    let refused = knitc(&["import", &bad, "-o", "-"]);
+    assert_eq!(refused.status.code(), Some(1));
+    assert!(refused.stdout.is_empty());
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(stderr.contains("bad_ko.k:8:1"), "{stderr}");
+
+    for command in ["knitout", "import"] {
+        let help = knitc(&[command, "--help"]);
+        assert_eq!(help.status.code(), Some(0));
+        assert!(String::from_utf8_lossy(&help.stdout).contains("Examples:"));
+    }
+}
+
+/// One line of a random knitout program: mostly stitches on a few needles by two carriers,
+/// with transfers to nearby needles, racks and an occasional drop or carrier operation.
+fn knitout_line() -> impl Strategy<Value = String> {
+    let bed = prop::sample::select(vec!["f", "b"]);
+    let needle = (bed.clone(), -2i32..6).prop_map(|(b, n)| format!("{b}{n}"));
+    let direction = prop::sample::select(vec!["+", "-"]);
+    let carrier = prop::sample::select(vec!["1", "2"]);
+    let racking = prop::sample::select(vec!["-1", "-0.75", "0", "0", "0.25", "1", "2"]);
+    let stitch = prop::sample::select(vec!["knit", "knit", "tuck"]);
+    let carrier_op = prop::sample::select(vec!["in", "inhook", "releasehook", "out", "outhook"]);
+    prop_oneof![
+        10 => (stitch, direction.clone(), needle.clone(), carrier.clone())
+            .prop_map(|(op, d, n, c)| format!("{op} {d} {n} {c}")),
+        1 => (direction, needle.clone(), carrier.clone())
+            .prop_map(|(d, n, c)| format!("miss {d} {n} {c}")),
+        3 => (bed, -2i32..6, -2i32..=2).prop_map(|(b, n, d)| {
+            let other = if b == "f" { "b" } else { "f" };
+            format!("xfer {b}{n} {other}{}", n + d)
+        }),
+        3 => racking.prop_map(|r| format!("rack {r}")),
+        1 => needle.prop_map(|n| format!("drop {n}")),
+        1 => (carrier_op, carrier).prop_map(|(op, c)| format!("{op} {c}")),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+
+    /// Generated `.knit` files survive knitout and back: rows, courses, loops and every
+    /// transfer that moves loops.
+    #[test]
+    fn generated_files_survive_knitout_and_back((text, _, _) in valid_file()) {
+        let compiled = knitc::compile("generated.knit", text.as_bytes());
+        let original = compiled.diagram.expect("generated files compile");
+        prop_assume!(!original.loops.is_empty());
+        let program = knitc::knitout::export(&original);
+        let (source, diagnostics) = knitc::knitout::import(&program);
+        prop_assert!(diagnostics.is_empty(), "{}\n{:#?}", program, diagnostics);
+        let again = knitc::compile("generated.knit", source.expect("imports").as_bytes());
+        let again = again.diagram.expect("a diagram");
+        assert_same_diagram("generated file", &original, &again, Events::Moving);
+    }
+
+    /// Import never panics, its diagnostics point into the text, and whatever it accepts
+    /// checks clean as a `.knit` file and survives export and import again.
+    #[test]
+    fn whatever_import_accepts_checks_clean_and_round_trips(
+        lines in prop::collection::vec(knitout_line(), 0..40)
+    ) {
+        let text = format!(";!knitout-2\n;;Carriers: 1 2\nin 1\nin 2\n{}\n", lines.join("\n"));
+        let (source, diagnostics) = knitc::knitout::import(&text);
+        for d in &diagnostics {
+            prop_assert!(d.span.end as usize <= text.len(), "{:?}", d);
+        }
+        if let Some(source) = source {
+            let compiled = knitc::compile("imported.knit", source.as_bytes());
+            prop_assert!(
+                !has_errors(&compiled.diagnostics),
+                "{}\n{}\n{}",
+                text,
+                source,
+                rendered("imported.knit", &source, &compiled.diagnostics)
+            );
+            let diagram = compiled.diagram.expect("a diagram");
+            let program = knitc::knitout::export(&diagram);
+            let (again, diagnostics) = knitc::knitout::import(&program);
+            prop_assert!(diagnostics.is_empty(), "{}\n{:#?}", program, diagnostics);
+            let again = knitc::compile("imported.knit", again.expect("imports").as_bytes());
+            let again = again.diagram.expect("a diagram");
+            assert_same_diagram("random program", &diagram, &again, Events::Every);
+        }
+    }
+}
