@@ -8,9 +8,12 @@ pub mod cli;
 pub mod compile;
 pub mod diagnostics;
 pub mod diagram;
+pub mod export;
+pub mod geometry;
 pub mod knitout;
 pub mod model;
 pub mod relax;
 pub mod syntax;
+pub mod tui;
 
 pub use compile::{Compiled, compile};

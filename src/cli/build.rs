@@ -2,8 +2,7 @@
 
 use std::io::Write;
 
-use super::{EXIT_ERRORS, EXIT_OK, Output, read_input};
-use crate::diagnostics::has_errors;
+use super::{EXIT_ERRORS, EXIT_OK, Output, build_model, compile_input};
 use crate::model::{self, Model, SpringKind};
 
 pub struct BuildArgs {
@@ -14,22 +13,9 @@ pub struct BuildArgs {
 }
 
 pub fn run<O: Write, E: Write>(args: &BuildArgs, output: &mut Output<O, E>) -> u8 {
-    let (name, bytes) = match read_input(&args.file) {
-        Ok(input) => input,
-        Err(error) => {
-            let _ = writeln!(output.err, "error: cannot read {}: {error}", args.file);
-            return EXIT_ERRORS;
-        }
-    };
-    let compiled = crate::compile(&name, &bytes);
-    output.diagnostics(&compiled.source, &compiled.diagnostics);
-    let Some(diagram) = &compiled.diagram else {
-        return EXIT_ERRORS;
-    };
-    let built = model::build(diagram);
-    output.diagnostics(&compiled.source, &built.diagnostics);
-    let Some(model) = built.model.filter(|_| !has_errors(&built.diagnostics)) else {
-        return EXIT_ERRORS;
+    let model = match compile_input(&args.file, output).and_then(|c| build_model(&c, output)) {
+        Ok(model) => model,
+        Err(code) => return code,
     };
     if let Some(path) = &args.output {
         if let Err(error) = write_model(&model, path, output) {

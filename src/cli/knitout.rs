@@ -2,21 +2,15 @@
 
 use std::io::Write;
 
-use super::{EXIT_ERRORS, EXIT_OK, Output, read_input};
+use super::{EXIT_ERRORS, EXIT_OK, Output, compile_input};
 
 pub fn run<O: Write, E: Write>(path: &str, out_path: &str, output: &mut Output<O, E>) -> u8 {
-    let (name, bytes) = match read_input(path) {
-        Ok(input) => input,
-        Err(error) => {
-            let _ = writeln!(output.err, "error: cannot read {path}: {error}");
-            return EXIT_ERRORS;
-        }
-    };
-    let compiled = crate::compile(&name, &bytes);
-    output.diagnostics(&compiled.source, &compiled.diagnostics);
-    match &compiled.diagram {
-        Some(diagram) => write_text(out_path, &crate::knitout::export(diagram), output),
-        None => EXIT_ERRORS,
+    match compile_input(path, output) {
+        Ok(compiled) => match &compiled.diagram {
+            Some(diagram) => write_text(out_path, &crate::knitout::export(diagram), output),
+            None => EXIT_ERRORS,
+        },
+        Err(code) => code,
     }
 }
 

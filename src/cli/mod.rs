@@ -4,10 +4,14 @@
 mod build;
 mod check;
 mod diagram;
+mod edit;
+mod export;
 mod import;
 mod knitout;
 mod output;
 mod relax;
+mod render;
+mod scene;
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -122,6 +126,63 @@ pub enum Command {
         #[arg(long)]
         snapshot: bool,
     },
+    /// Edit a file in the terminal: stitch grid, source, diagnostics and a live relaxed preview.
+    #[command(
+        after_help = "Examples:\n  knitc edit examples/tuck_mesh.knit\n  knitc edit new_pattern.knit   # a new file from a template\n\nPress ? in the editor for every key. Ctrl-S saves, Ctrl-Q quits. After a crash or a signal\nthe unsaved text is in FILE.recover, which the next knitc edit FILE offers to restore."
+    )]
+    Edit {
+        /// The `.knit` file; started from a template when it does not exist.
+        file: String,
+    },
+    /// Draw the yarns as a picture (SVG or PNG): relaxed, undeformed, or both side by side.
+    #[command(
+        after_help = "Examples:\n  knitc render examples/tuck_mesh.knit -o tuck.png --compare   # undeformed | relaxed\n  knitc render examples/cable2x2.knit -o cable.svg --undeformed # never relaxes\n  knitc render examples/rib1x1.knit -o rib_back.png --side back --size 800\n  knitc render examples/transfer_jacquard.knit -o corner.png --region 1-12,1-16 --timings\n\n--region takes 1-based WALES,ROWS ranges; either side may be left empty for all (,5-10)."
+    )]
+    Render {
+        /// The file; `-` reads standard input.
+        file: String,
+        /// The picture: .svg or .png; `-` writes SVG to standard output.
+        #[arg(short, long, value_name = "OUT.svg|OUT.png")]
+        output: String,
+        /// Draw the initial (undeformed) structure; the model is not relaxed.
+        #[arg(long)]
+        undeformed: bool,
+        /// The face to look at; stitches of the other layer hidden behind it are not built.
+        #[arg(long, value_enum, default_value_t = render::Face::Front)]
+        side: render::Face,
+        /// Picture width in pixels (the height follows).
+        #[arg(long, value_name = "W", default_value_t = 1200, value_parser = clap::value_parser!(u32).range(16..=16384))]
+        size: u32,
+        /// Only these wales and rows, e.g. 1-12,1-20.
+        #[arg(long, value_name = "WALES,ROWS", value_parser = scene::parse_region)]
+        region: Option<scene::RegionArg>,
+        /// Undeformed on the left, relaxed on the right, at one scale.
+        #[arg(long, conflicts_with = "undeformed")]
+        compare: bool,
+        /// Print the paper's Table 1 figures for this run.
+        #[arg(long)]
+        timings: bool,
+    },
+    /// Export the yarns as a tube mesh (OBJ with MTL, PLY) or as control points and curves (JSON).
+    #[command(
+        after_help = "Examples:\n  knitc export examples/cable3x3.knit -o cable.obj           # also writes cable.mtl\n  knitc export examples/tuck_mesh.knit -o tuck.ply --undeformed\n  knitc export examples/tiny_tuck.knit -o - | jq '.rows[0].control | length'\n  knitc export examples/birdseye_jacquard.knit -o corner.json --region 1-8,1-12 --timings"
+    )]
+    Export {
+        /// The file; `-` reads standard input.
+        file: String,
+        /// The file: .obj (with .mtl beside it), .ply or .json; `-` writes JSON to standard output.
+        #[arg(short, long, value_name = "OUT.obj|OUT.ply|OUT.json")]
+        output: String,
+        /// Export the initial (undeformed) structure; the model is not relaxed.
+        #[arg(long)]
+        undeformed: bool,
+        /// Only these wales and rows, e.g. 1-12,1-20.
+        #[arg(long, value_name = "WALES,ROWS", value_parser = scene::parse_region)]
+        region: Option<scene::RegionArg>,
+        /// Print the paper's Table 1 figures for this run.
+        #[arg(long)]
+        timings: bool,
+    },
     /// Write a file as a knitout program for a V-bed knitting machine.
     #[command(
         after_help = "Examples:\n  knitc knitout examples/rib1x1.knit -o rib.k\n  knitc knitout examples/tiny_cable.knit -o - | grep xfer\n\nWale N is knitout needle N on both beds; rib is knitted at rack 0.25 (docs/knitout.md)."
@@ -170,8 +231,6 @@ pub fn main() -> ExitCode {
 /// Dispatches one command.
 pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u8 {
     match command {
-        Command::Knitout { file, output: path } => knitout::run(&file, &path, output),
-        Command::Import { file, output: path } => import::run(&file, &path, output),
         Command::Check { files, format } => check::run(&files, format, output),
         Command::Diagram { file, loops } => diagram::run(&file, loops, output),
         Command::Relax {
@@ -213,6 +272,47 @@ pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u
             },
             output,
         ),
+        Command::Edit { file } => edit::run(&file, output),
+        Command::Render {
+            file,
+            output: path,
+            undeformed,
+            side,
+            size,
+            region,
+            compare,
+            timings,
+        } => render::run(
+            &render::RenderArgs {
+                file,
+                output: path,
+                undeformed,
+                side,
+                size,
+                region,
+                compare,
+                timings,
+            },
+            output,
+        ),
+        Command::Export {
+            file,
+            output: path,
+            undeformed,
+            region,
+            timings,
+        } => export::run(
+            &export::ExportArgs {
+                file,
+                output: path,
+                undeformed,
+                region,
+                timings,
+            },
+            output,
+        ),
+        Command::Knitout { file, output: path } => knitout::run(&file, &path, output),
+        Command::Import { file, output: path } => import::run(&file, &path, output),
     }
 }
 
@@ -225,4 +325,37 @@ fn read_input(path: &str) -> std::io::Result<(String, Vec<u8>)> {
     } else {
         Ok((path.to_owned(), std::fs::read(path)?))
     }
+}
+
+/// Reads and compiles a file, printing its diagnostics; the result when it has a diagram (no
+/// errors), else the exit code to return.
+fn compile_input<O: Write, E: Write>(
+    path: &str,
+    output: &mut Output<O, E>,
+) -> Result<crate::Compiled, u8> {
+    let (name, bytes) = read_input(path).map_err(|error| {
+        let _ = writeln!(output.err, "error: cannot read {path}: {error}");
+        EXIT_ERRORS
+    })?;
+    let compiled = crate::compile(&name, &bytes);
+    output.diagnostics(&compiled.source, &compiled.diagnostics);
+    if compiled.diagram.is_some() {
+        Ok(compiled)
+    } else {
+        Err(EXIT_ERRORS)
+    }
+}
+
+/// Builds the model of a compiled file, printing the model's diagnostics.
+fn build_model<O: Write, E: Write>(
+    compiled: &crate::Compiled,
+    output: &mut Output<O, E>,
+) -> Result<crate::model::Model, u8> {
+    let diagram = compiled.diagram.as_ref().ok_or(EXIT_ERRORS)?;
+    let built = crate::model::build(diagram);
+    output.diagnostics(&compiled.source, &built.diagnostics);
+    built
+        .model
+        .filter(|_| !crate::diagnostics::has_errors(&built.diagnostics))
+        .ok_or(EXIT_ERRORS)
 }

@@ -7,7 +7,7 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{EXIT_ERRORS, EXIT_OK, Output, read_input};
+use super::{EXIT_ERRORS, EXIT_OK, Output, build_model, compile_input};
 use crate::diagnostics::has_errors;
 use crate::model::{self, json::RelaxStats as JsonStats};
 use crate::relax::{self, Progress, RelaxOptions, Relaxed, Solver};
@@ -22,22 +22,13 @@ pub struct RelaxArgs {
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u8 {
-    let (name, bytes) = match read_input(&args.file) {
-        Ok(input) => input,
-        Err(error) => {
-            let _ = writeln!(output.err, "error: cannot read {}: {error}", args.file);
-            return EXIT_ERRORS;
-        }
+    let compiled = match compile_input(&args.file, output) {
+        Ok(compiled) => compiled,
+        Err(code) => return code,
     };
-    let compiled = crate::compile(&name, &bytes);
-    output.diagnostics(&compiled.source, &compiled.diagnostics);
-    let Some(diagram) = &compiled.diagram else {
-        return EXIT_ERRORS;
-    };
-    let built = model::build(diagram);
-    output.diagnostics(&compiled.source, &built.diagnostics);
-    let Some(model) = built.model.filter(|_| !has_errors(&built.diagnostics)) else {
-        return EXIT_ERRORS;
+    let model = match build_model(&compiled, output) {
+        Ok(model) => model,
+        Err(code) => return code,
     };
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let relaxed = relax_with_progress(&model, &args.options);

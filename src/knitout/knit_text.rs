@@ -169,7 +169,7 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
 fn chart(ops: &[Op]) -> String {
     let symbols: String = ops.iter().map(|op| op.symbol()).collect();
     let n = symbols.len();
-    let period = (1..=n / 2).filter(|p| n % p == 0).find(|&p| {
+    let period = (1..=n / 2).filter(|p| n.is_multiple_of(*p)).find(|&p| {
         symbols
             .as_bytes()
             .chunks(p)

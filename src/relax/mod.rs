@@ -62,6 +62,9 @@ pub struct RelaxOptions {
     pub displacement_tolerance: f64,
     /// Residual at which `auto` hands over from Verlet to Newton.
     pub switch_residual: f64,
+    /// Estimate the remaining displacement error at the end (one Newton step: about as much
+    /// work as a few hundred time steps). A live preview turns it off.
+    pub estimate_error: bool,
 }
 
 impl Default for RelaxOptions {
@@ -75,6 +78,7 @@ impl Default for RelaxOptions {
             strict: false,
             displacement_tolerance: 1e-6,
             switch_residual: 1e-4,
+            estimate_error: true,
         }
     }
 }
@@ -260,6 +264,25 @@ impl<'a> Run<'a> {
         self.failure = phase.failure;
     }
 
+    /// Tells the caller how far the run is; false (and the run marked cancelled) when the
+    /// caller asks to stop.
+    pub fn tell_progress(
+        &mut self,
+        solver: Solver,
+        progress: &mut dyn FnMut(&Progress) -> bool,
+    ) -> bool {
+        let report = Progress {
+            solver,
+            step: self.steps,
+            max_steps: self.max_steps,
+            residual: self.residual(),
+            tolerance: self.tolerance,
+        };
+        let go_on = progress(&report);
+        self.cancelled |= !go_on;
+        go_on
+    }
+
     /// Recomputes the forces at the current positions.
     pub fn evaluate(&mut self) -> f64 {
         self.report = self.kernel.forces(&self.positions, &mut self.forces);
@@ -345,6 +368,7 @@ impl<'a> Run<'a> {
                 ),
             );
         } else if self.error_estimate.is_none()
+            && options.estimate_error
             && !self.cancelled
             && self.residual() < self.tolerance
             && !crate::diagnostics::has_errors(&diagnostics)

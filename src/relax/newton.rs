@@ -34,15 +34,7 @@ pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
         if run.steps >= run.max_steps || rejects > MAX_REJECTS {
             return;
         }
-        let report = Progress {
-            solver: Solver::Newton,
-            step: run.steps,
-            max_steps: run.max_steps,
-            residual,
-            tolerance: run.tolerance,
-        };
-        if !progress(&report) {
-            run.cancelled = true;
+        if !run.tell_progress(Solver::Newton, progress) {
             return;
         }
         let forcing = (residual.sqrt()).clamp(1e-10, 0.1);

@@ -43,7 +43,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
         if run.steps >= run.max_steps {
             return;
         }
-        if run.steps % REPORT_EVERY == 0 && run.steps > 0 {
+        if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {
             let energy = run.kernel.energy(&run.positions);
             if !energy.is_finite() || energy > ENERGY_GROWTH * (start_energy + 1.0) {
                 run.failure = Some((
@@ -55,15 +55,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
                 run.evaluate();
                 return;
             }
-            let report = Progress {
-                solver: Solver::Verlet,
-                step: run.steps,
-                max_steps: run.max_steps,
-                residual,
-                tolerance: run.tolerance,
-            };
-            if !progress(&report) {
-                run.cancelled = true;
+            if !run.tell_progress(Solver::Verlet, progress) {
                 return;
             }
         }
@@ -122,18 +114,11 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
         if run.steps >= run.max_steps {
             return;
         }
-        if run.steps % REPORT_EVERY == 0 && run.steps > 0 {
-            let report = Progress {
-                solver: Solver::Fire,
-                step: run.steps,
-                max_steps: run.max_steps,
-                residual,
-                tolerance: run.tolerance,
-            };
-            if !progress(&report) {
-                run.cancelled = true;
-                return;
-            }
+        if run.steps.is_multiple_of(REPORT_EVERY)
+            && run.steps > 0
+            && !run.tell_progress(Solver::Fire, progress)
+        {
+            return;
         }
         let power: f64 = run
             .forces

@@ -6,10 +6,12 @@ mod cli;
 mod contract;
 mod examples;
 mod generate;
+mod geometry;
 mod knitout;
 mod model;
 mod properties;
 mod relax;
+mod tui;
 
 use std::path::Path;
 
