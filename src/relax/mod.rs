@@ -283,6 +283,11 @@ impl<'a> Run<'a> {
         go_on
     }
 
+    /// Stops the run as diverged at the current step, naming the mass with the largest force.
+    pub fn fail(&mut self, what: impl Into<String>) {
+        self.failure = Some((self.steps, self.report.worst_mass, what.into()));
+    }
+
     /// Recomputes the forces at the current positions.
     pub fn evaluate(&mut self) -> f64 {
         self.report = self.kernel.forces(&self.positions, &mut self.forces);
@@ -344,6 +349,14 @@ impl<'a> Run<'a> {
         clock: Instant,
         mut diagnostics: Vec<Diagnostic>,
     ) -> Relaxed {
+        // The last line of defence for "never a non-finite number in any output".
+        if self.positions.iter().flatten().any(|c| !c.is_finite()) {
+            if self.failure.is_none() {
+                self.fail("a position became non-finite");
+            }
+            self.positions.clone_from(&model.positions);
+            self.evaluate();
+        }
         if let Some((step, mass, what)) = self.failure.take() {
             let m = &model.masses;
             let place = if mass < m.len() {

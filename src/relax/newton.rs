@@ -24,11 +24,7 @@ pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
-            run.failure = Some((
-                run.steps,
-                run.report.worst_mass,
-                "a force became non-finite".into(),
-            ));
+            run.fail("a force became non-finite");
             return;
         }
         if run.steps >= run.max_steps || rejects > MAX_REJECTS {

@@ -27,11 +27,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
-            run.failure = Some((
-                run.steps,
-                run.report.worst_mass,
-                "a force became non-finite".into(),
-            ));
+            run.fail("a force became non-finite");
             run.positions.clone_from(&previous);
             run.evaluate();
             return;
@@ -46,10 +42,8 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
         if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {
             let energy = run.kernel.energy(&run.positions);
             if !energy.is_finite() || energy > ENERGY_GROWTH * (start_energy + 1.0) {
-                run.failure = Some((
-                    run.steps,
-                    run.report.worst_mass,
-                    format!("the energy grew from {start_energy:.3e} to {energy:.3e}"),
+                run.fail(format!(
+                    "the energy grew from {start_energy:.3e} to {energy:.3e}"
                 ));
                 run.positions.clone_from(&previous);
                 run.evaluate();
@@ -97,14 +91,13 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
     let mut step_dt = dt;
     let mut alpha = 0.1;
     let mut downhill = 0u32;
+    let mut last_finite = run.positions.clone();
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
-            run.failure = Some((
-                run.steps,
-                run.report.worst_mass,
-                "a force became non-finite".into(),
-            ));
+            run.fail("a force became non-finite");
+            run.positions.clone_from(&last_finite);
+            run.evaluate();
             return;
         }
         if residual < run.tolerance {
@@ -114,11 +107,11 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
         if run.steps >= run.max_steps {
             return;
         }
-        if run.steps.is_multiple_of(REPORT_EVERY)
-            && run.steps > 0
-            && !run.tell_progress(Solver::Fire, progress)
-        {
-            return;
+        if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {
+            last_finite.clone_from(&run.positions);
+            if !run.tell_progress(Solver::Fire, progress) {
+                return;
+            }
         }
         let power: f64 = run
             .forces

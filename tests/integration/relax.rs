@@ -353,3 +353,32 @@ fn a_warm_start_from_the_equilibrium_needs_no_steps() {
     assert!(again.stats.converged);
     assert_eq!(again.stats.steps, 0);
 }
+
+#[test]
+fn every_solver_keeps_its_output_finite_under_hostile_parameters() {
+    let model = example("tiny_cable.knit");
+    for solver in Solver::ALL {
+        for (damping, dt) in [(1e6, None), (0.0, Some(1e3)), (10.0, Some(0.01))] {
+            let relaxed = relax::relax(
+                &model,
+                &RelaxOptions {
+                    solver,
+                    damping: Some(damping),
+                    dt,
+                    max_steps: Some(3_000),
+                    ..RelaxOptions::default()
+                },
+            );
+            assert!(
+                all_finite(&relaxed.positions),
+                "{} damping {damping}",
+                solver.name()
+            );
+            assert!(
+                relaxed.stats.residual.is_finite(),
+                "{} damping {damping}",
+                solver.name()
+            );
+        }
+    }
+}
