@@ -48,16 +48,8 @@ fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>)
             return Err(EXIT_ERRORS);
         }
     };
-    let scene = scene::load(&args.file, output)?;
-    let region = scene::region(args.region.as_ref(), &scene.diagram).map_err(|message| {
-        let _ = writeln!(output.err, "error: {message}");
-        EXIT_ERRORS
-    })?;
-    let relaxation = if args.undeformed {
-        None
-    } else {
-        Some(scene::relax(&scene, output)?)
-    };
+    let (scene, region, relaxation) =
+        scene::prepare(&args.file, args.region.as_ref(), args.undeformed, output)?;
     let positions = relaxation
         .as_ref()
         .map_or(&scene.model.positions, |r| &r.positions);

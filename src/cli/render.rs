@@ -58,16 +58,8 @@ fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> R
             return Err(EXIT_ERRORS);
         }
     };
-    let scene = scene::load(&args.file, output)?;
-    let region = scene::region(args.region.as_ref(), &scene.diagram).map_err(|message| {
-        let _ = writeln!(output.err, "error: {message}");
-        EXIT_ERRORS
-    })?;
-    let relaxation = if args.undeformed {
-        None
-    } else {
-        Some(scene::relax(&scene, output)?)
-    };
+    let (scene, region, relaxation) =
+        scene::prepare(&args.file, args.region.as_ref(), args.undeformed, output)?;
     let (side, view) = match args.side {
         Face::Front => (Side::Front, View::Front),
         Face::Back => (Side::Back, View::Back),

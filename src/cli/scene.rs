@@ -4,7 +4,7 @@
 use std::io::Write;
 use std::time::{Duration, Instant};
 
-use super::{EXIT_ERRORS, Output, read_input};
+use super::{EXIT_ERRORS, Output, build_model, compile_input};
 use crate::diagnostics::has_errors;
 use crate::diagram::Diagram;
 use crate::geometry::Region;
@@ -20,27 +20,38 @@ pub struct Scene {
 
 /// Reads, compiles and builds the model, printing diagnostics; `Err` holds the exit code.
 pub fn load<O: Write, E: Write>(file: &str, output: &mut Output<O, E>) -> Result<Scene, u8> {
-    let (name, bytes) = read_input(file).map_err(|error| {
-        let _ = writeln!(output.err, "error: cannot read {file}: {error}");
-        EXIT_ERRORS
-    })?;
-    let compiled = crate::compile(&name, &bytes);
-    output.diagnostics(&compiled.source, &compiled.diagnostics);
-    let diagram = compiled.diagram.ok_or(EXIT_ERRORS)?;
+    let mut compiled = compile_input(file, output)?;
     let clock = Instant::now();
-    let built = crate::model::build(&diagram);
+    let model = build_model(&compiled, output)?;
     let model_time = clock.elapsed();
-    output.diagnostics(&compiled.source, &built.diagnostics);
-    let model = built
-        .model
-        .filter(|_| !has_errors(&built.diagnostics))
-        .ok_or(EXIT_ERRORS)?;
+    let diagram = compiled.diagram.take().ok_or(EXIT_ERRORS)?;
     Ok(Scene {
         diagram,
         model,
         source: compiled.source,
         model_time,
     })
+}
+
+/// What `render` and `export` both start with: the scene, the `--region` asked for, and the
+/// relaxation unless `--undeformed` (which never relaxes).
+pub fn prepare<O: Write, E: Write>(
+    file: &str,
+    region_arg: Option<&RegionArg>,
+    undeformed: bool,
+    output: &mut Output<O, E>,
+) -> Result<(Scene, Option<Region>, Option<Relaxation>), u8> {
+    let scene = load(file, output)?;
+    let region = region(region_arg, &scene.diagram).map_err(|message| {
+        let _ = writeln!(output.err, "error: {message}");
+        EXIT_ERRORS
+    })?;
+    let relaxation = if undeformed {
+        None
+    } else {
+        Some(relax(&scene, output)?)
+    };
+    Ok((scene, region, relaxation))
 }
 
 /// The relaxation's result and how long it took.

@@ -168,6 +168,7 @@ pub fn relax_from(
 }
 
 /// The state of one run, shared by the solvers.
+#[derive(Clone)]
 pub(crate) struct Run<'a> {
     pub kernel: &'a Kernel,
     pub positions: Vec<[f64; 3]>,
@@ -187,7 +188,6 @@ pub(crate) struct Run<'a> {
     /// A divergence: the step and the mass where it was seen, and what happened.
     pub failure: Option<(u64, usize, String)>,
     pub error_estimate: Option<f64>,
-    pub solver: Solver,
 }
 
 impl<'a> Run<'a> {
@@ -222,25 +222,14 @@ impl<'a> Run<'a> {
             cancelled: false,
             failure: None,
             error_estimate: None,
-            solver: options.solver,
         };
         run.evaluate();
         run
     }
 
-    /// A copy sharing the kernel, for a phase of a composite solver.
+    /// A copy sharing the kernel, with fresh counts, for a phase of a composite solver.
     fn shallow(&self) -> Run<'a> {
         Run {
-            kernel: self.kernel,
-            positions: self.positions.clone(),
-            forces: self.forces.clone(),
-            report: self.report,
-            tolerance: self.tolerance,
-            max_steps: self.max_steps,
-            mass: self.mass,
-            damping: self.damping,
-            wale_pitch: self.wale_pitch,
-            displacement_tolerance: self.displacement_tolerance,
             steps: 0,
             force_evaluations: 0,
             hessian_products: 0,
@@ -248,7 +237,7 @@ impl<'a> Run<'a> {
             cancelled: false,
             failure: None,
             error_estimate: None,
-            solver: self.solver,
+            ..self.clone()
         }
     }
 
