@@ -118,11 +118,12 @@ pub fn summary(relaxed: &Relaxed) -> String {
         "did not converge"
     };
     format!(
-        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products), residual {residual:.3e}, estimated displacement error {error} pitches; masses moved {low:.4}–{high:.4} pitches; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}\n",
+        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products, {factorizations} factorizations), residual {residual:.3e}, estimated displacement error {error} pitches; masses moved {low:.4}–{high:.4} pitches; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}\n",
         solver = s.solver.name(),
         steps = s.steps,
         forces = s.force_evaluations,
         products = s.hessian_products,
+        factorizations = s.factorizations,
         residual = s.residual,
         error = if s.error_estimate.is_nan() {
             "not estimated".to_owned()

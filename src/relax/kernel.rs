@@ -221,27 +221,58 @@ impl Kernel {
         }
     }
 
+    /// The spring ends of mass `i`, as indices for `end_other` and `end_block`.
+    pub fn end_range(&self, i: usize) -> std::ops::Range<usize> {
+        self.offsets[i] as usize..self.offsets[i + 1] as usize
+    }
+
+    /// The mass at the other end of spring end `e`.
+    pub fn end_other(&self, e: usize) -> u32 {
+        self.ends[e].other
+    }
+
+    /// The Hessian block k·[(1 − L/l)(I − uuᵀ) + uuᵀ] of spring end `e` of mass `i`, with
+    /// the transverse term of a compressed spring (l < L) clamped to zero when `clamped` (then
+    /// the block is positive semi-definite); None for a spring shorter than 1e-12·p.
+    #[inline]
+    pub fn end_block(
+        &self,
+        e: usize,
+        i: usize,
+        positions: &[[f64; 3]],
+        clamped: bool,
+    ) -> Option<[[f64; 3]; 3]> {
+        let end = self.ends[e];
+        let x = positions[i];
+        let y = positions[end.other as usize];
+        let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+        let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        if length < self.tiny {
+            return None;
+        }
+        let u = [d[0] / length, d[1] / length, d[2] / length];
+        let exact = 1.0 - end.rest / length;
+        let transverse = if clamped { exact.max(0.0) } else { exact };
+        Some(std::array::from_fn(|r| {
+            std::array::from_fn(|c| {
+                let identity = if r == c { 1.0 } else { 0.0 };
+                end.k * (transverse * (identity - u[r] * u[c]) + u[r] * u[c])
+            })
+        }))
+    }
+
     /// Diagonal 3×3 blocks of the clamped Hessian, inverted, for the block-Jacobi
     /// preconditioner; `shift` is added to the diagonal (the Levenberg–Marquardt damping).
     pub fn block_jacobi(&self, positions: &[[f64; 3]], shift: f64) -> Vec<[[f64; 3]; 3]> {
         (0..self.masses())
             .map(|i| {
-                let x = positions[i];
                 let mut b = [[0.0; 3]; 3];
-                for end in &self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
-                    let y = positions[end.other as usize];
-                    let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-                    let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                    if length < self.tiny {
-                        continue;
-                    }
-                    let u = [d[0] / length, d[1] / length, d[2] / length];
-                    let transverse = (1.0 - end.rest / length).max(0.0);
-                    for r in 0..3 {
-                        for c in 0..3 {
-                            let identity = if r == c { 1.0 } else { 0.0 };
-                            b[r][c] +=
-                                end.k * (transverse * (identity - u[r] * u[c]) + u[r] * u[c]);
+                for e in self.end_range(i) {
+                    if let Some(block) = self.end_block(e, i, positions, true) {
+                        for r in 0..3 {
+                            for c in 0..3 {
+                                b[r][c] += block[r][c];
+                            }
                         }
                     }
                 }

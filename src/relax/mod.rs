@@ -1,16 +1,18 @@
 //! Stage 4: relaxation of the spring-mass model to equilibrium (MODEL.md §4).
 //!
-//! Solvers: the paper's damped position Verlet (`verlet`, the reference and the default), FIRE
-//! (`fire`), Levenberg–Marquardt-damped Newton on the clamped spring Hessian with block-Jacobi
-//! preconditioned CG and a trust radius (`newton`), and `auto`: Verlet from the initial state
-//! until the residual is small, then Newton, so that it lands in the equilibrium Verlet is
-//! heading to (a double-bed fabric without bending springs has several) and reaches it to a
-//! bounded displacement error rather than to a residual. Measured on the examples
-//! (docs/performance.md), only `auto` on single-bed and small patterns is both faster and
-//! closer to the converged Verlet result; on double-bed patterns it is not yet, so Verlet stays
-//! the default. Every run reports an estimate of its remaining displacement error: one Newton
-//! step from the final state.
+//! Solvers: the paper's damped position Verlet (`verlet`, the reference), FIRE (`fire`),
+//! trust-region Levenberg–Marquardt Newton (`newton`: the exact spring Hessian where it is
+//! positive definite, else the clamped one, factored by sparse Cholesky up to
+//! `MAX_DIRECT_MASSES`, block-Jacobi CG above), and `auto`, the default: from the initial
+//! state, Verlet until a Newton step says it is within 0.01 pitches of the equilibrium it is
+//! heading to (a double-bed fabric without bending springs has several), then Newton to a
+//! bounded displacement error; from a warm start (a previous equilibrium after an edit),
+//! Newton at once. Measured on the examples (docs/performance.md): it ends 10³–10⁶ times
+//! closer to the equilibrium than Verlet stopped at the same residual, in about Verlet's time
+//! from cold and in a tenth of it from a warm start. Every run reports an estimate of its
+//! remaining displacement error: one Newton step from the final state.
 
+mod direct;
 mod kernel;
 mod newton;
 mod verlet;
@@ -62,6 +64,9 @@ pub struct RelaxOptions {
     pub displacement_tolerance: f64,
     /// Residual at which `auto` hands over from Verlet to Newton.
     pub switch_residual: f64,
+    /// The start given to `relax_from` is a previous equilibrium (after an edit): `auto` goes
+    /// straight to Newton, with long steps.
+    pub warm: bool,
     /// Estimate the remaining displacement error at the end (one Newton step: about as much
     /// work as a few hundred time steps). A live preview turns it off.
     pub estimate_error: bool,
@@ -70,7 +75,7 @@ pub struct RelaxOptions {
 impl Default for RelaxOptions {
     fn default() -> RelaxOptions {
         RelaxOptions {
-            solver: Solver::Verlet,
+            solver: Solver::Auto,
             tolerance: None,
             dt: None,
             damping: None,
@@ -78,6 +83,7 @@ impl Default for RelaxOptions {
             strict: false,
             displacement_tolerance: 1e-6,
             switch_residual: 1e-4,
+            warm: false,
             estimate_error: true,
         }
     }
@@ -102,6 +108,8 @@ pub struct RelaxStats {
     pub force_evaluations: u64,
     /// Hessian-vector products (Newton's CG iterations).
     pub hessian_products: u64,
+    /// Sparse Cholesky factorizations of the Hessian (Newton's direct solves).
+    pub factorizations: u64,
     pub residual: f64,
     pub converged: bool,
     /// Stopped by the caller (Ctrl-C, a newer edit): the state is the last one reached.
@@ -150,21 +158,58 @@ pub fn relax_from(
             Solver::Verlet => verlet::run(&mut run, dt, progress),
             Solver::Fire => verlet::fire(&mut run, dt, progress),
             Solver::Newton => newton::run(&mut run, progress),
-            Solver::Auto => {
-                let handover = Run {
-                    tolerance: run.tolerance.max(options.switch_residual),
-                    ..run.shallow()
-                };
-                let mut first = handover;
-                verlet::run(&mut first, dt, progress);
-                run.adopt(first);
-                if run.failure.is_none() && !run.cancelled {
-                    newton::run(&mut run, progress);
-                }
-            }
+            Solver::Auto => auto(&mut run, dt, options, progress),
         }
     }
     run.finish(model, options, dt.unwrap_or(0.0), clock, diagnostics)
+}
+
+/// Estimated displacement error (wale pitches) below which `auto` hands over from Verlet to
+/// Newton: close enough that Newton converges to the equilibrium Verlet is heading to.
+const HANDOVER_ERROR: f64 = 1e-2;
+/// Most Newton iterations `auto` spends before leaving the rest to Verlet.
+const NEWTON_BUDGET: u64 = 100;
+
+/// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
+/// state, the paper's Verlet until a Newton step says the state is within `HANDOVER_ERROR`
+/// of its equilibrium (checked at ρ = `switch_residual` and every tenfold fall after it), then
+/// Newton to a bounded displacement error. If Newton cannot finish within `NEWTON_BUDGET`
+/// iterations, Verlet does, to the residual criterion.
+fn auto(
+    run: &mut Run,
+    dt: f64,
+    options: &RelaxOptions,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
+    if run.residual() < run.tolerance {
+        return;
+    }
+    if !run.warm {
+        let tolerance = run.tolerance;
+        let mut handover = options.switch_residual.max(tolerance);
+        loop {
+            run.tolerance = handover;
+            verlet::run(run, dt, progress);
+            run.tolerance = tolerance;
+            if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
+                return;
+            }
+            if handover <= tolerance || newton::error_estimate(run) < HANDOVER_ERROR {
+                break;
+            }
+            handover = (handover / 10.0).max(tolerance);
+        }
+    }
+    // Newton within a budget: in the nearly flat valleys of a double-bed fabric it can creep
+    // for thousands of steps; then Verlet finishes to the residual criterion instead.
+    let max_steps = run.max_steps;
+    run.max_steps = max_steps.min(run.steps + NEWTON_BUDGET);
+    newton::run(run, progress);
+    run.max_steps = max_steps;
+    let residual_met = run.residual() < run.tolerance;
+    if !run.converged && !residual_met && run.failure.is_none() && !run.cancelled {
+        verlet::run(run, dt, progress);
+    }
 }
 
 /// The state of one run, shared by the solvers.
@@ -183,11 +228,17 @@ pub(crate) struct Run<'a> {
     pub steps: u64,
     pub force_evaluations: u64,
     pub hessian_products: u64,
+    pub factorizations: u64,
     pub converged: bool,
     pub cancelled: bool,
     /// A divergence: the step and the mass where it was seen, and what happened.
     pub failure: Option<(u64, usize, String)>,
     pub error_estimate: Option<f64>,
+    /// Started from a previous equilibrium (`RelaxOptions::warm`): Newton may take long
+    /// steps at once.
+    pub warm: bool,
+    /// Verlet's previous positions when it was paused (its velocity), to resume it.
+    pub previous: Option<Vec<[f64; 3]>>,
 }
 
 impl<'a> Run<'a> {
@@ -204,7 +255,10 @@ impl<'a> Run<'a> {
         {
             positions = model.positions.clone();
         }
+        let warm = options.warm && positions != model.positions;
         let mut run = Run {
+            warm,
+            previous: None,
             kernel,
             forces: vec![[0.0; 3]; positions.len()],
             positions,
@@ -218,6 +272,7 @@ impl<'a> Run<'a> {
             steps: 0,
             force_evaluations: 0,
             hessian_products: 0,
+            factorizations: 0,
             converged: false,
             cancelled: false,
             failure: None,
@@ -225,32 +280,6 @@ impl<'a> Run<'a> {
         };
         run.evaluate();
         run
-    }
-
-    /// A copy sharing the kernel, with fresh counts, for a phase of a composite solver.
-    fn shallow(&self) -> Run<'a> {
-        Run {
-            steps: 0,
-            force_evaluations: 0,
-            hessian_products: 0,
-            converged: false,
-            cancelled: false,
-            failure: None,
-            error_estimate: None,
-            ..self.clone()
-        }
-    }
-
-    /// Takes over the state and counts of a finished phase.
-    fn adopt(&mut self, phase: Run<'a>) {
-        self.positions = phase.positions;
-        self.forces = phase.forces;
-        self.report = phase.report;
-        self.steps += phase.steps;
-        self.force_evaluations += phase.force_evaluations;
-        self.hessian_products += phase.hessian_products;
-        self.cancelled = phase.cancelled;
-        self.failure = phase.failure;
     }
 
     /// Tells the caller how far the run is; false (and the run marked cancelled) when the
@@ -414,6 +443,7 @@ impl<'a> Run<'a> {
                 steps: self.steps,
                 force_evaluations: self.force_evaluations,
                 hessian_products: self.hessian_products,
+                factorizations: self.factorizations,
                 residual: self.residual(),
                 converged,
                 cancelled: self.cancelled,

@@ -3,50 +3,154 @@
 //! gradients, matrix-free. It converges quadratically near an equilibrium, which is what
 //! bounds the displacement error instead of only the residual.
 
+use super::direct::{DirectSolver, MAX_DIRECT_MASSES};
 use super::{PARALLEL_THRESHOLD, Progress, Run, Solver};
 use rayon::prelude::*;
 
+/// How a Newton step's linear system is solved: sparse Cholesky while the model is small
+/// enough to factor, block-Jacobi CG above that.
+pub(crate) enum Linear {
+    Direct(Box<DirectSolver>),
+    Iterative,
+}
+
+impl Linear {
+    pub fn for_run(run: &Run) -> Linear {
+        if run.positions.len() <= MAX_DIRECT_MASSES {
+            if let Some(direct) = DirectSolver::new(run.kernel, &run.positions) {
+                return Linear::Direct(Box::new(direct));
+            }
+        }
+        Linear::Iterative
+    }
+}
+
 /// Most CG iterations for one Newton step.
 const MAX_CG: usize = 500;
-/// Largest distance (in wale pitches) any mass moves in one Newton step.
-const TRUST_RADIUS: f64 = 0.05;
 /// Newton iterations without an accepted step before giving up.
 const MAX_REJECTS: u32 = 30;
+/// Least Levenberg–Marquardt shift of the exact Hessian, in units of k_y.
+const EXACT_SHIFT: f64 = 1e-8;
+
+/// The step control shared by the whole-model and the local Newton: a trust radius (the
+/// largest distance, in wale pitches, any mass moves in one step) and a Levenberg–Marquardt
+/// shift. The radius starts short: along the soft valleys of a fabric without bending
+/// springs a long step can jump to another equilibrium, short steps follow the valley floor.
+/// It grows while the energy falls as the quadratic model predicts, and shrinks when not.
+pub(crate) struct TrustRegion {
+    pub radius: f64,
+    pub mu: f64,
+    mu_min: f64,
+    /// One unit of stiffness, k_y.
+    k_yarn: f64,
+    pub rejects: u32,
+}
+
+/// First trust radius, in wale pitches.
+const FIRST_RADIUS: f64 = 0.05;
+/// First trust radius from a warm start (already in the right valley).
+const WARM_RADIUS: f64 = 0.5;
+/// Largest trust radius, in wale pitches.
+const MAX_RADIUS: f64 = 1.0;
+
+impl TrustRegion {
+    pub fn new(run: &Run) -> TrustRegion {
+        let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+        TrustRegion {
+            radius: if run.warm { WARM_RADIUS } else { FIRST_RADIUS },
+            mu: 1e-3 * unit,
+            mu_min: 1e-12 * unit,
+            k_yarn: unit,
+            rejects: 0,
+        }
+    }
+
+    pub fn stuck(&self) -> bool {
+        self.rejects > MAX_REJECTS
+    }
+
+    /// Shortens `step` (a solution of (H + μI)·δ = F for forces `forces`) to the radius; returns
+    /// its largest move in pitches and the energy decrease the quadratic model predicts.
+    pub fn clamp(&self, step: &mut [[f64; 3]], forces: &[[f64; 3]], wale_pitch: f64) -> (f64, f64) {
+        let largest = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / wale_pitch;
+        let along: f64 = step
+            .iter()
+            .zip(forces)
+            .map(|(d, f)| d[0] * f[0] + d[1] * f[1] + d[2] * f[2])
+            .sum();
+        let scale = if largest > self.radius {
+            self.radius / largest
+        } else {
+            1.0
+        };
+        if scale < 1.0 {
+            step.iter_mut().flatten().for_each(|c| *c *= scale);
+        }
+        // m(sδ) = s·Fᵀδ − ½·s²·δᵀ(H + μI)δ, and δᵀ(H + μI)δ = Fᵀδ for the full step.
+        (largest * scale, (scale - 0.5 * scale * scale) * along)
+    }
+
+    /// After a step that lowered the energy by `actual` where `predicted` was expected.
+    pub fn accept(&mut self, actual: f64, predicted: f64, moved: f64) {
+        let ratio = if predicted > 0.0 {
+            actual / predicted
+        } else {
+            1.0
+        };
+        if ratio > 0.75 && moved >= 0.99 * self.radius {
+            self.radius = (2.0 * self.radius).min(MAX_RADIUS);
+        } else if ratio < 0.25 {
+            self.radius = (self.radius / 4.0).max(1e-6);
+        }
+        self.mu = (self.mu / 4.0).max(self.mu_min);
+        self.rejects = 0;
+    }
+
+    /// After a step that raised the energy (or a matrix that could not be factored).
+    pub fn reject(&mut self) {
+        self.mu *= 8.0;
+        self.radius = (self.radius / 4.0).max(1e-6);
+        self.rejects += 1;
+    }
+
+    /// The shift for the exact Hessian: a free fabric's exact Hessian is singular (rigid
+    /// rotations) and rounding can tip it negative.
+    pub fn exact_shift(&self) -> f64 {
+        self.mu.max(EXACT_SHIFT * self.k_yarn)
+    }
+}
 
 /// Newton–LM from the run's current state until ρ < ε and the last step moved no mass more
 /// than the displacement tolerance.
 pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
-    let unit = run.kernel.residual(1.0).recip(); // k_y·p
-    let mut mu = 1e-3 * unit / run.wale_pitch;
-    let mu_min = 1e-12 * unit / run.wale_pitch;
     let mut energy = run.kernel.energy(&run.positions);
-    let mut rejects = 0;
+    let mut trust = TrustRegion::new(run);
+    let mut linear = Linear::for_run(run);
+    // Reuse the last factor while Newton converges fast (a chord step: one solve instead of
+    // a factorization); a chord step that does not halve the residual is taken back.
+    let mut reuse = false;
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
             run.fail("a force became non-finite");
             return;
         }
-        if run.steps >= run.max_steps || rejects > MAX_REJECTS {
+        if run.steps >= run.max_steps || trust.stuck() {
             return;
         }
         if !run.tell_progress(Solver::Newton, progress) {
             return;
         }
         let forcing = (residual.sqrt()).clamp(1e-10, 0.1);
-        let mut step = solve(run, mu, forcing);
-        let mut largest = step
-            .iter()
-            .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
-            .fold(0.0, f64::max)
-            / run.wale_pitch;
-        // A trust radius: along the soft valleys of a fabric without bending springs a full
-        // Newton step can jump to another equilibrium; short steps follow the valley floor.
-        if largest > TRUST_RADIUS {
-            let scale = TRUST_RADIUS / largest;
-            step.iter_mut().flatten().for_each(|c| *c *= scale);
-            largest = TRUST_RADIUS;
-        }
+        let mut step = match (&mut linear, reuse) {
+            (Linear::Direct(direct), true) => {
+                let mut step = run.forces.clone();
+                direct.solve(&mut step);
+                step
+            }
+            _ => solve(run, &mut linear, &trust, forcing),
+        };
+        let (largest, predicted) = trust.clamp(&mut step, &run.forces, run.wale_pitch);
         let trial: Vec<[f64; 3]> = run
             .positions
             .iter()
@@ -56,19 +160,26 @@ pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
         let trial_energy = run.kernel.energy(&trial);
         run.steps += 1;
         if trial_energy.is_finite() && trial_energy <= energy + 1e-14 * energy.abs().max(1.0) {
-            run.positions = trial;
-            energy = trial_energy;
+            let kept = std::mem::replace(&mut run.positions, trial);
             run.evaluate();
-            mu = (mu / 4.0).max(mu_min);
-            rejects = 0;
+            if reuse && run.residual() > 0.5 * residual {
+                run.positions = kept;
+                run.evaluate();
+                reuse = false;
+                continue;
+            }
+            trust.accept(energy - trial_energy, predicted, largest);
+            energy = trial_energy;
+            reuse = matches!(linear, Linear::Direct(_)) && run.residual() < 0.25 * residual;
             if run.residual() < run.tolerance && largest < run.displacement_tolerance {
                 run.converged = true;
                 run.error_estimate = Some(largest);
                 return;
             }
+        } else if reuse {
+            reuse = false;
         } else {
-            mu *= 8.0;
-            rejects += 1;
+            trust.reject();
         }
     }
 }
@@ -77,15 +188,43 @@ pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
 /// the state is from the equilibrium it is in, in wale pitches.
 pub(crate) fn error_estimate(run: &mut Run) -> f64 {
     let unit = run.kernel.residual(1.0).recip();
-    let step = solve(run, 1e-9 * unit / run.wale_pitch, 1e-8);
+    let mut linear = Linear::for_run(run);
+    let trust = TrustRegion {
+        mu: 1e-9 * unit / run.wale_pitch,
+        ..TrustRegion::new(run)
+    };
+    let step = solve(run, &mut linear, &trust, 1e-8);
     step.iter()
         .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
         .fold(0.0, f64::max)
         / run.wale_pitch
 }
 
+/// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG.
+fn solve(run: &mut Run, linear: &mut Linear, trust: &TrustRegion, forcing: f64) -> Vec<[f64; 3]> {
+    if let Linear::Direct(direct) = linear {
+        let mut step = run.forces.clone();
+        if factor(run, direct, trust) {
+            direct.solve(&mut step);
+            return step;
+        }
+    }
+    solve_iteratively(run, trust.mu, forcing)
+}
+
+/// Factors the exact Hessian (out-of-plane buckling clamped) where it is positive definite —
+/// quadratic convergence — else the clamped one, which always is with a shift.
+pub(crate) fn factor(run: &mut Run, direct: &mut DirectSolver, trust: &TrustRegion) -> bool {
+    [(false, trust.exact_shift()), (true, trust.mu)]
+        .into_iter()
+        .any(|(clamped, shift)| {
+            run.factorizations += 1;
+            direct.factor(run.kernel, &run.positions, shift, clamped)
+        })
+}
+
 /// Solves (H + μI)·δ = F by preconditioned CG to a relative residual `forcing`.
-fn solve(run: &mut Run, mu: f64, forcing: f64) -> Vec<[f64; 3]> {
+fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64) -> Vec<[f64; 3]> {
     let n = run.positions.len();
     let blocks = run.kernel.block_jacobi(&run.positions, mu);
     let precondition = |r: &[[f64; 3]], z: &mut [[f64; 3]]| {
@@ -156,4 +295,8 @@ fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
         .map(part)
         .collect();
     partial.iter().sum()
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }

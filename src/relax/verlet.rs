@@ -16,10 +16,26 @@ const REPORT_EVERY: u64 = 128;
 const ENERGY_GROWTH: f64 = 1e3;
 
 /// Damped position Verlet (MODEL.md §4):
-/// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest.
+/// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest — or, when a phase
+/// of `auto` paused it, from where it stopped (`Run::previous`), so that the pauses do not
+/// change the trajectory.
 pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
     let n = run.positions.len();
-    let mut previous = run.positions.clone();
+    let mut previous = match run.previous.take() {
+        Some(previous) if previous.len() == n => previous,
+        _ => run.positions.clone(),
+    };
+    steps(run, dt, &mut previous, progress);
+    run.previous = Some(previous);
+}
+
+fn steps(
+    run: &mut Run,
+    dt: f64,
+    previous: &mut Vec<[f64; 3]>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
+    let n = run.positions.len();
     let mut next = vec![[0.0; 3]; n];
     let keep = 1.0 - run.damping * dt / run.mass;
     let push = dt * dt / run.mass;
@@ -28,7 +44,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
         let residual = run.residual();
         if !residual.is_finite() {
             run.fail("a force became non-finite");
-            run.positions.clone_from(&previous);
+            run.positions.clone_from(previous);
             run.evaluate();
             return;
         }
@@ -45,7 +61,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
                 run.fail(format!(
                     "the energy grew from {start_energy:.3e} to {energy:.3e}"
                 ));
-                run.positions.clone_from(&previous);
+                run.positions.clone_from(previous);
                 run.evaluate();
                 return;
             }
@@ -74,7 +90,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
                 .for_each(step);
         }
         // previous ← current ← next
-        std::mem::swap(&mut previous, &mut run.positions);
+        std::mem::swap(previous, &mut run.positions);
         std::mem::swap(&mut run.positions, &mut next);
         run.steps += 1;
         run.evaluate();

@@ -213,7 +213,7 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
     let out = knitc(&["relax", "examples/tiny_tuck.knit"], None);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let summary = text(&out.stdout);
-    assert!(summary.starts_with("verlet: converged after"), "{summary}");
+    assert!(summary.starts_with("auto: converged after"), "{summary}");
     assert!(
         summary.contains("estimated displacement error"),
         "{summary}"

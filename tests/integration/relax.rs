@@ -95,6 +95,7 @@ fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
     let reference = relax::relax(
         &model,
         &RelaxOptions {
+            solver: Solver::Verlet,
             tolerance: Some(1e-11),
             max_steps: Some(2_000_000),
             ..RelaxOptions::default()
@@ -103,6 +104,7 @@ fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
     let early = relax::relax(
         &model,
         &RelaxOptions {
+            solver: Solver::Verlet,
             tolerance: Some(1e-4),
             ..RelaxOptions::default()
         },
@@ -381,4 +383,103 @@ fn every_solver_keeps_its_output_finite_under_hostile_parameters() {
             );
         }
     }
+}
+
+/// A 32 × 32 single-bed tuck mesh written out row by row, with the unit at `edit`
+/// (row, needle, both from 0) replaced.
+fn mesh(edit: Option<(usize, usize, char)>) -> String {
+    let mut text = String::from("wales 32\nyarn a\n");
+    for row in 0..32 {
+        let mut chart: Vec<char> = (0..32)
+            .map(|i| {
+                if row % 4 == 1 && row < 29 && i % 4 == 2 {
+                    'T'
+                } else {
+                    'K'
+                }
+            })
+            .collect();
+        if let Some((r, n, symbol)) = edit
+            && r == row
+        {
+            chart[n] = symbol;
+        }
+        text += &format!(
+            "row a front \"{}\"\n",
+            chart.into_iter().collect::<String>()
+        );
+    }
+    text
+}
+
+#[test]
+fn a_warm_start_after_an_edit_reaches_the_cold_equilibrium_in_a_few_factorizations() {
+    let before = model_of(&mesh(None));
+    let first = relax::relax(&before, &RelaxOptions::default());
+    assert!(first.stats.converged);
+    let after = model_of(&mesh(Some((15, 16, 'T'))));
+    let equilibrium = knitc::tui::worker::Equilibrium::new(&before, &first.positions);
+    let (start, matched) = equilibrium.start(&after);
+    assert_eq!(matched, after.masses.len());
+    let warm = relax::relax_from(
+        &after,
+        &RelaxOptions {
+            warm: true,
+            ..RelaxOptions::default()
+        },
+        &start,
+        &mut |_| true,
+    );
+    assert!(warm.stats.converged, "{:?}", warm.stats);
+    // Newton straight from the previous equilibrium: no Verlet steps, a handful of
+    // factorizations (the chord steps reuse them).
+    assert!(warm.stats.steps < 20, "{:?}", warm.stats);
+    assert!(warm.stats.factorizations <= 6, "{:?}", warm.stats);
+    let cold = relax::relax(
+        &after,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: Some(1e-11),
+            max_steps: Some(1_000_000),
+            ..RelaxOptions::default()
+        },
+    );
+    let distance = rigid_distance(&warm.positions, &cold.positions, 1.0);
+    assert!(
+        distance < 1e-6,
+        "warm ends {distance} pitches from the cold equilibrium"
+    );
+}
+
+#[test]
+fn the_default_solver_ends_closer_to_the_converged_verlet_equilibrium_than_verlet() {
+    let model = model_of(&mesh(None));
+    let reference = relax::relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: Some(1e-11),
+            max_steps: Some(1_000_000),
+            ..RelaxOptions::default()
+        },
+    );
+    let verlet = relax::relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            ..RelaxOptions::default()
+        },
+    );
+    let auto = relax::relax(&model, &RelaxOptions::default());
+    assert_eq!(auto.stats.solver, Solver::Auto);
+    assert!(auto.stats.converged && auto.stats.factorizations > 0);
+    let verlet_error = rigid_distance(&verlet.positions, &reference.positions, 1.0);
+    let auto_error = rigid_distance(&auto.positions, &reference.positions, 1.0);
+    assert!(auto_error < 1e-6, "auto ends {auto_error} pitches away");
+    assert!(
+        auto_error < 0.1 * verlet_error,
+        "{auto_error} vs Verlet's {verlet_error}"
+    );
+    // The run's own estimate bounds its error.
+    assert!(auto.stats.error_estimate < 1e-6);
 }

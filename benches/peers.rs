@@ -1,0 +1,355 @@
+//! Peers: the same model relaxed by a plain numpy/scipy script (`benches/peers/relax_peer.py`,
+//! damped Verlet and L-BFGS-B), the tool a researcher would otherwise write, timed in the same
+//! run as knitc's solvers. Prints the table of docs/performance.md ("Peers: numpy/scipy").
+//!
+//! `cargo bench --bench peers` finds Python in `PEER_PYTHON`, else `target/peervenv` (created
+//! from `benches/peers/requirements.txt` when missing). Without `--bench` (`cargo test
+//! --benches`, clippy) it only checks, on examples/tiny_cable.knit, that the peer's Verlet is
+//! knitc's, and skips with a note when no Python with numpy and scipy is at hand; it never
+//! creates the venv then.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use knitc::model::Model;
+use knitc::relax::{RelaxOptions, Relaxed, Solver, relax, rigid_distance};
+use serde_json::Value;
+
+/// A single-bed tuck pattern of about `wales × rows × 7/8` masses (as in benches/relax.rs).
+fn tuck_pattern(wales: usize, rows: usize) -> String {
+    format!(
+        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
+        rows / 2,
+        wales / 4
+    )
+}
+
+fn build(name: &str, text: &[u8]) -> Model {
+    let diagram = knitc::compile(name, text)
+        .diagram
+        .expect("pattern is valid");
+    knitc::model::build(&diagram).model.expect("pattern builds")
+}
+
+fn example(root: &Path, name: &str) -> Model {
+    let text = std::fs::read(root.join(format!("examples/{name}.knit"))).expect("example exists");
+    build(name, &text)
+}
+
+/// True when `python` imports numpy and scipy.
+fn has_numpy(python: &Path) -> bool {
+    Command::new(python)
+        .args(["-c", "import numpy, scipy"])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// `PEER_PYTHON`, else the project's venv; with `create`, the venv is made (or brought to the
+/// pinned versions) first.
+fn find_python(root: &Path, create: bool) -> Option<PathBuf> {
+    if let Some(python) = std::env::var_os("PEER_PYTHON") {
+        let python = PathBuf::from(python);
+        return has_numpy(&python).then_some(python);
+    }
+    let venv = root.join("target/peervenv");
+    let python = venv.join("bin/python");
+    if create {
+        let run = |program: &Path, args: &[&str]| {
+            let status = Command::new(program).args(args).status();
+            assert!(
+                status.is_ok_and(|s| s.success()),
+                "`{} {}` failed",
+                program.display(),
+                args.join(" ")
+            );
+        };
+        if !python.exists() {
+            eprintln!("creating {}", venv.display());
+            run(
+                Path::new("python3"),
+                &["-m", "venv", venv.to_str().expect("UTF-8 path")],
+            );
+        }
+        // Quick when the pins are already installed; keeps an old venv at the pinned versions.
+        let requirements = root.join("benches/peers/requirements.txt");
+        run(
+            &python,
+            &[
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "-r",
+                requirements.to_str().expect("UTF-8 path"),
+            ],
+        );
+    }
+    has_numpy(&python).then_some(python)
+}
+
+/// One run of the peer: the method's JSON line and its final positions.
+struct PeerRun {
+    line: Value,
+    positions: Vec<[f64; 3]>,
+}
+
+/// Writes the model JSON (as `knitc build -o` does) and runs the script on it. BLAS is held to
+/// one thread, as knitc runs on one below 20 000 masses (on this 2-core machine OpenBLAS's
+/// default threads made L-BFGS-B up to 60× slower on small models).
+fn run_peer(
+    python: &Path,
+    root: &Path,
+    name: &str,
+    model: &Model,
+    extra: &[&str],
+) -> Vec<(String, PeerRun)> {
+    let dir = root.join("target/peers");
+    std::fs::create_dir_all(&dir).expect("target/peers");
+    let model_path = dir.join(format!("{name}.json"));
+    let positions_path = dir.join(format!("{name}.positions.json"));
+    let file = std::fs::File::create(&model_path).expect("model file");
+    let mut writer = std::io::BufWriter::new(file);
+    knitc::model::json::write_json(model, None, &mut writer).expect("model JSON");
+    drop(writer);
+    let output = Command::new(python)
+        .arg(root.join("benches/peers/relax_peer.py"))
+        .arg(&model_path)
+        .arg("--positions")
+        .arg(&positions_path)
+        .args(extra)
+        .env("OPENBLAS_NUM_THREADS", "1")
+        .env("OMP_NUM_THREADS", "1")
+        .env("MKL_NUM_THREADS", "1")
+        .output()
+        .expect("python runs");
+    assert!(
+        output.status.success(),
+        "relax_peer.py failed on {name}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let mut positions: serde_json::Map<String, Value> =
+        serde_json::from_slice(&std::fs::read(&positions_path).expect("positions written"))
+            .expect("positions JSON");
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .map(|l| {
+            let line: Value = serde_json::from_str(l).expect("one JSON object per line");
+            let method = line["method"].as_str().expect("method").to_string();
+            let positions = serde_json::from_value(positions.remove(&method).expect("positions"))
+                .expect("[x, y, z] per mass");
+            (method, PeerRun { line, positions })
+        })
+        .collect()
+}
+
+/// Largest coordinate difference, without removing rigid motion.
+fn max_difference(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The fastest of up to three runs (fewer when a run takes over 2 s), as the peer times itself.
+fn relax_best_of_3(model: &Model, options: &RelaxOptions) -> Relaxed {
+    let mut best = relax(model, options);
+    for _ in 1..3 {
+        if best.stats.seconds > 2.0 {
+            break;
+        }
+        let again = relax(model, options);
+        if again.stats.seconds < best.stats.seconds {
+            best = again;
+        }
+    }
+    best
+}
+
+/// The peer's Verlet must be knitc's: summed in knitc's order it takes the same steps (±1) and
+/// lands within 1e-9 of it. (Summed the plain numpy way it does so on single-bed fabrics, but on
+/// a double-bed one the rounding differences grow from the unstable start, see the table.)
+fn check_same_model(python: &Path, root: &Path) {
+    let model = example(root, "tiny_cable");
+    let ours = relax(&model, &RelaxOptions::default());
+    let peer = run_peer(
+        python,
+        root,
+        "tiny_cable_check",
+        &model,
+        &["--methods", "verlet", "--knitc-order"],
+    );
+    let (_, run) = &peer[0];
+    let steps = run.line["steps"].as_u64().expect("steps");
+    let difference = max_difference(&run.positions, &ours.positions);
+    println!(
+        "tiny_cable: knitc Verlet {} steps, numpy Verlet (knitc's summation order) {steps} steps, \
+         largest position difference {difference:.1e}",
+        ours.stats.steps
+    );
+    assert!(steps.abs_diff(ours.stats.steps) <= 1, "step counts differ");
+    assert!(difference <= 1e-9, "positions differ by {difference:e}");
+}
+
+/// One line of the table.
+struct Row {
+    implementation: &'static str,
+    method: String,
+    steps: u64,
+    evals: u64,
+    seconds: f64,
+    residual: f64,
+    converged: bool,
+    positions: Vec<[f64; 3]>,
+    /// knitc's time for the same method, if it has one.
+    same: Option<f64>,
+}
+
+fn knitc_row(method: &str, run: Relaxed) -> Row {
+    let s = &run.stats;
+    Row {
+        implementation: "knitc",
+        method: method.to_string(),
+        steps: s.steps,
+        evals: s.force_evaluations,
+        seconds: s.seconds,
+        residual: s.residual,
+        converged: s.converged,
+        positions: run.positions,
+        same: None,
+    }
+}
+
+fn peer_row(implementation: &'static str, method: &str, run: PeerRun, same: Option<f64>) -> Row {
+    let l = &run.line;
+    Row {
+        implementation,
+        method: method.to_string(),
+        steps: l["steps"].as_u64().expect("steps"),
+        evals: l["force_evaluations"].as_u64().expect("force evaluations"),
+        seconds: l["seconds"].as_f64().expect("seconds"),
+        residual: l["residual"].as_f64().expect("residual"),
+        converged: l["converged"].as_bool().expect("converged"),
+        positions: run.positions,
+        same,
+    }
+}
+
+fn main() {
+    let full = std::env::args().any(|a| a == "--bench");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let Some(python) = find_python(root, full) else {
+        assert!(
+            !full,
+            "no Python with numpy and scipy (PEER_PYTHON or target/peervenv)"
+        );
+        println!(
+            "peers: skipped, no Python with numpy and scipy (set PEER_PYTHON, or run `cargo bench --bench peers` once to create target/peervenv)"
+        );
+        return;
+    };
+    check_same_model(&python, root);
+    if !full {
+        return;
+    }
+    let patterns = [
+        ("tuck_mesh", example(root, "tuck_mesh")),
+        ("cable2x2", example(root, "cable2x2")),
+        (
+            "tucks_100x100",
+            build("tucks", tuck_pattern(100, 100).as_bytes()),
+        ),
+    ];
+    let default_solver = RelaxOptions::default().solver;
+    let mut versions = String::new();
+    let mut notes = Vec::new();
+    println!(
+        "| pattern (masses) | implementation | method | steps | force evals | time | residual | distance to knitc Verlet | time ÷ knitc same method | time ÷ knitc default ({}) |",
+        default_solver.name()
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (name, model) in &patterns {
+        let options = |solver| RelaxOptions {
+            solver,
+            ..RelaxOptions::default()
+        };
+        let mut rows: Vec<Row> = Solver::ALL
+            .into_iter()
+            .map(|solver| knitc_row(solver.name(), relax_best_of_3(model, &options(solver))))
+            .collect();
+        // The peer makes no error estimate (one Newton step); knitc's Verlet without it too.
+        let bare = RelaxOptions {
+            estimate_error: false,
+            ..options(Solver::Verlet)
+        };
+        rows.push(knitc_row(
+            "verlet, no error estimate",
+            relax_best_of_3(model, &bare),
+        ));
+        let knitc_run = |rows: &[Row], method: &str| {
+            rows.iter()
+                .find(|r| r.method == method)
+                .map(|r| (r.seconds, r.positions.clone(), r.steps))
+                .expect("knitc ran it")
+        };
+        let (verlet_seconds, verlet, verlet_steps) = knitc_run(&rows, Solver::Verlet.name());
+        let verlet_energy = knitc::relax::Kernel::new(model).energy(&verlet);
+        let (default_seconds, ..) = knitc_run(&rows, default_solver.name());
+        for (method, run) in run_peer(&python, root, name, model, &["--best-of", "3"]) {
+            versions = format!(
+                "numpy {}, scipy {}",
+                run.line["numpy"].as_str().unwrap_or("?"),
+                run.line["scipy"].as_str().unwrap_or("?")
+            );
+            if method == "verlet" {
+                notes.push(format!(
+                    "{name}: numpy Verlet {} steps against knitc's {verlet_steps}, largest coordinate difference {:.1e} pitches (no rigid motion removed), energy {:.6} against knitc Verlet's {verlet_energy:.6}",
+                    run.line["steps"],
+                    max_difference(&run.positions, &verlet) / model.params.wale_pitch,
+                    run.line["energy"].as_f64().unwrap_or(f64::NAN),
+                ));
+                rows.push(peer_row("numpy", &method, run, Some(verlet_seconds)));
+            } else {
+                notes.push(format!(
+                    "{name}: L-BFGS-B stopped with {}, energy {:.6}",
+                    run.line["message"],
+                    run.line["energy"].as_f64().unwrap_or(f64::NAN),
+                ));
+                rows.push(peer_row("scipy", "L-BFGS-B", run, None));
+            }
+        }
+        // The same Verlet, each mass's forces summed in knitc's order: the exactness check.
+        let check = format!("{name}_knitc_order");
+        let extra = ["--methods", "verlet", "--knitc-order"];
+        for (_, run) in run_peer(&python, root, &check, model, &extra) {
+            let method = "verlet, knitc's summation order";
+            rows.push(peer_row("numpy", method, run, Some(verlet_seconds)));
+        }
+        for (i, r) in rows.iter().enumerate() {
+            println!(
+                "| {} | {} | {} | {} | {} | {:.3} s | {:.2e}{} | {:.2e} | {} | {:.2} |",
+                if i == 0 {
+                    format!("{name} ({})", model.masses.len())
+                } else {
+                    String::new()
+                },
+                r.implementation,
+                r.method,
+                r.steps,
+                r.evals,
+                r.seconds,
+                r.residual,
+                if r.converged { "" } else { " (not converged)" },
+                rigid_distance(&r.positions, &verlet, model.params.wale_pitch),
+                r.same
+                    .map_or("—".to_string(), |s| format!("{:.2}", r.seconds / s)),
+                r.seconds / default_seconds,
+            );
+        }
+    }
+    println!();
+    println!("Peer: {versions}, Python at {}", python.display());
+    for note in notes {
+        println!("- {note}");
+    }
+}

@@ -1,0 +1,303 @@
+//! The spring Hessian assembled as a sparse matrix and factored by sparse Cholesky (faer,
+//! supernodal, sequential so the result is the same on any number of threads).
+//!
+//! Why not CG: without bending springs a fabric's Hessian has eigenvalues spread over many
+//! decades (stiff yarn, soft folds), so preconditioned CG needs hundreds of thousands of
+//! products on double-bed patterns; a direct factorization costs the same whatever the
+//! conditioning. The sparsity pattern is the model's adjacency, so the symbolic analysis
+//! (fill-reducing ordering, supernodes) is done once per run and every later factorization
+//! only refills numbers. A flat (single-bed) fabric stays in its plane — every force lies in
+//! it — so its z coordinates decouple and only the in-plane 2 × 2 blocks are factored, at
+//! (2/3)³ of the cost.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, MatMut, Par, Side};
+
+use super::Kernel;
+
+/// Largest model (masses) the direct solver factors; above it the fill of the factor would
+/// outgrow the memory budget (≤ 1 KiB per mass) and Newton falls back to CG.
+pub const MAX_DIRECT_MASSES: usize = 300_000;
+
+/// The lower triangle of the Hessian, column by column, with `dims` coordinates per mass
+/// (3, or 2 for a flat fabric): column d·i+a holds the rows d·i+a..d·i+d of its diagonal
+/// block, then d rows for every neighbour j > i, ascending.
+pub(crate) struct DirectSolver {
+    dims: usize,
+    pattern: SymbolicSparseColMat<usize>,
+    symbolic: SymbolicCholesky<usize>,
+    /// Where column d·i's entries start, for every mass (columns d·i+1.. follow).
+    column_start: Vec<usize>,
+    /// For every spring end (kernel order) from i to j > i: the rank of j among i's distinct
+    /// upper neighbours; `u32::MAX` for ends with j ≤ i.
+    end_rank: Vec<u32>,
+    /// Distinct upper neighbours of every mass.
+    upper: Vec<u32>,
+    values: Vec<f64>,
+    factor: Vec<f64>,
+    right_side: Vec<f64>,
+    buffer: MemBuffer,
+}
+
+impl DirectSolver {
+    /// The pattern and its symbolic factorization, for a fabric at `positions`; None when
+    /// faer refuses (out of memory).
+    pub fn new(kernel: &Kernel, positions: &[[f64; 3]]) -> Option<DirectSolver> {
+        let flat = positions.iter().all(|p| p[2] == positions[0][2]);
+        let dims = if flat { 2 } else { 3 };
+        let n = kernel.masses();
+        let mut end_rank = vec![u32::MAX; kernel.ends()];
+        let mut upper = Vec::with_capacity(n);
+        let mut neighbours: Vec<(u32, usize)> = Vec::new();
+        let mut distinct: Vec<u32> = Vec::new();
+        let mut column_pointers = Vec::with_capacity(dims * n + 1);
+        let mut column_start = Vec::with_capacity(n);
+        let mut rows = Vec::new();
+        column_pointers.push(0usize);
+        for i in 0..n {
+            neighbours.clear();
+            for e in kernel.end_range(i) {
+                let j = kernel.end_other(e);
+                if j as usize > i {
+                    neighbours.push((j, e));
+                }
+            }
+            neighbours.sort_unstable();
+            distinct.clear();
+            for &(j, e) in &neighbours {
+                if distinct.last() != Some(&j) {
+                    distinct.push(j);
+                }
+                end_rank[e] = (distinct.len() - 1) as u32;
+            }
+            upper.push(distinct.len() as u32);
+            column_start.push(rows.len());
+            for a in 0..dims {
+                rows.extend((a..dims).map(|b| dims * i + b));
+                for &j in &distinct {
+                    rows.extend((0..dims).map(|b| dims * j as usize + b));
+                }
+                column_pointers.push(rows.len());
+            }
+        }
+        let size = dims * n;
+        let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.as_ref(),
+            Side::Lower,
+            Default::default(),
+            Default::default(),
+        )
+        .ok()?;
+        let scratch = symbolic
+            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
+            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        let buffer = MemBuffer::try_new(scratch).ok()?;
+        let values = vec![0.0; pattern.row_idx().len()];
+        let mut factor = Vec::new();
+        factor.try_reserve_exact(symbolic.len_val()).ok()?;
+        factor.resize(symbolic.len_val(), 0.0);
+        Some(DirectSolver {
+            dims,
+            pattern,
+            symbolic,
+            column_start,
+            end_rank,
+            upper,
+            values,
+            factor,
+            right_side: vec![0.0; size],
+            buffer,
+        })
+    }
+
+    /// Assembles H(x) + shift·I and factors it; false if it is not positive definite (the
+    /// caller raises the shift, or clamps). `clamped` drops the negative transverse
+    /// stiffness of compressed springs (positive semi-definite, but then Newton converges
+    /// only linearly where springs are compressed; the exact Hessian converges
+    /// quadratically wherever it is positive definite, as it is near a stable equilibrium).
+    pub fn factor(
+        &mut self,
+        kernel: &Kernel,
+        positions: &[[f64; 3]],
+        shift: f64,
+        clamped: bool,
+    ) -> bool {
+        self.assemble(kernel, positions, shift, clamped);
+        let matrix = SparseColMatRef::new(self.pattern.as_ref(), &self.values);
+        let result = self.symbolic.factorize_numeric_llt::<f64>(
+            &mut self.factor,
+            matrix,
+            Side::Lower,
+            LltRegularization::default(),
+            Par::Seq,
+            MemStack::new(&mut self.buffer),
+            Default::default(),
+        );
+        result.is_ok() && self.factor.iter().all(|v| v.is_finite())
+    }
+
+    /// Solves (H + shift·I)·δ = rhs with the last successful factorization, in place (a flat
+    /// fabric's z components are left as they are: zero forces give zero steps there).
+    pub fn solve(&mut self, rhs: &mut [[f64; 3]]) {
+        let d = self.dims;
+        for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs.iter()) {
+            chunk.copy_from_slice(&r[..d]);
+        }
+        let rows = self.right_side.len();
+        let column = MatMut::from_column_major_slice_mut(&mut self.right_side, rows, 1);
+        LltRef::<'_, usize, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
+            Conj::No,
+            column,
+            Par::Seq,
+            MemStack::new(&mut self.buffer),
+        );
+        for (chunk, r) in self.right_side.chunks_exact(d).zip(rhs.iter_mut()) {
+            r[..d].copy_from_slice(chunk);
+        }
+    }
+
+    fn assemble(&mut self, kernel: &Kernel, positions: &[[f64; 3]], shift: f64, clamped: bool) {
+        let d = self.dims;
+        self.values.iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..kernel.masses() {
+            let upper = self.upper[i] as usize;
+            // Column d·i+a starts after the columns d·i..d·i+a, of lengths (d − c) + d·upper.
+            let mut columns = [0; 3];
+            let mut at = self.column_start[i];
+            for (a, column) in columns.iter_mut().enumerate().take(d) {
+                *column = at;
+                at += d - a + d * upper;
+            }
+            let mut diagonal = [[0.0; 3]; 3];
+            for e in kernel.end_range(i) {
+                let Some(block) = kernel.end_block(e, i, positions, clamped) else {
+                    continue;
+                };
+                for (sum, row) in diagonal.iter_mut().zip(&block) {
+                    for (s, b) in sum.iter_mut().zip(row) {
+                        *s += b;
+                    }
+                }
+                let rank = self.end_rank[e];
+                if rank != u32::MAX {
+                    for (a, &column) in columns.iter().enumerate().take(d) {
+                        let first = column + (d - a) + d * rank as usize;
+                        for (b, row) in block.iter().enumerate().take(d) {
+                            self.values[first + b] -= row[a];
+                        }
+                    }
+                }
+            }
+            for (a, &column) in columns.iter().enumerate().take(d) {
+                for (b, row) in diagonal.iter().enumerate().take(d).skip(a) {
+                    self.values[column + b - a] = row[a] + if a == b { shift } else { 0.0 };
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(text: &str) -> crate::model::Model {
+        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+        crate::model::build(&diagram).model.unwrap()
+    }
+
+    /// Perturbed positions, so that every spring has a direction and a tension of its own.
+    fn perturbed(model: &crate::model::Model) -> Vec<[f64; 3]> {
+        model
+            .positions
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let t = i as f64;
+                [
+                    p[0] + 0.1 * t.sin(),
+                    p[1] + 0.1 * (2.0 * t).cos(),
+                    p[2] + 0.05 * (3.0 * t).sin(),
+                ]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_factor_solves_the_matrix_free_hessian() {
+        // Double bed, tucks and floats: every kind of spring.
+        let model = model(include_str!("../../examples/birdseye_jacquard.knit"));
+        let kernel = Kernel::new(&model);
+        let positions = perturbed(&model);
+        let mut direct = DirectSolver::new(&kernel, &positions).unwrap();
+        assert_eq!(direct.dims, 3);
+        let shift = 0.01;
+        assert!(direct.factor(&kernel, &positions, shift, true));
+        let rhs: Vec<[f64; 3]> = (0..kernel.masses())
+            .map(|i| [1.0 + i as f64, -0.5, 0.25 * i as f64])
+            .collect();
+        let mut x = rhs.clone();
+        direct.solve(&mut x);
+        let mut hx = vec![[0.0; 3]; x.len()];
+        kernel.hessian_times(&positions, &x, &mut hx);
+        for i in 0..x.len() {
+            for c in 0..3 {
+                let back = hx[i][c] + shift * x[i][c];
+                assert!(
+                    (back - rhs[i][c]).abs() < 1e-9 * (1.0 + rhs[i][c].abs()),
+                    "{i} {c}: {back} vs {}",
+                    rhs[i][c]
+                );
+            }
+        }
+    }
+
+    /// In the plane the exact Hessian is the derivative of the forces: checked against
+    /// central differences of the kernel's forces.
+    #[test]
+    fn a_flat_fabric_factors_the_exact_in_plane_hessian() {
+        let model = model(include_str!("../../examples/tuck_mesh.knit"));
+        let kernel = Kernel::new(&model);
+        let positions: Vec<[f64; 3]> = perturbed(&model)
+            .iter()
+            .map(|p| [p[0], p[1], 0.0])
+            .collect();
+        let mut direct = DirectSolver::new(&kernel, &positions).unwrap();
+        assert_eq!(direct.dims, 2);
+        let shift = 5.0; // large enough that the exact Hessian of a perturbed state is definite
+        assert!(direct.factor(&kernel, &positions, shift, false));
+        let n = kernel.masses();
+        let rhs: Vec<[f64; 3]> = (0..n)
+            .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.0])
+            .collect();
+        let mut x = rhs.clone();
+        direct.solve(&mut x);
+        assert!(x.iter().all(|v| v[2] == 0.0));
+        let h = 1e-6;
+        let moved = |sign: f64| -> Vec<[f64; 3]> {
+            let p: Vec<[f64; 3]> = positions
+                .iter()
+                .zip(&x)
+                .map(|(p, v)| [p[0] + sign * h * v[0], p[1] + sign * h * v[1], 0.0])
+                .collect();
+            let mut f = vec![[0.0; 3]; n];
+            kernel.forces(&p, &mut f);
+            f
+        };
+        let (plus, minus) = (moved(1.0), moved(-1.0));
+        for i in 0..n {
+            for c in 0..2 {
+                let hx = -(plus[i][c] - minus[i][c]) / (2.0 * h) + shift * x[i][c];
+                assert!(
+                    (hx - rhs[i][c]).abs() < 1e-5,
+                    "{i} {c}: {hx} vs {}",
+                    rhs[i][c]
+                );
+            }
+        }
+    }
+}
