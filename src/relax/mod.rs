@@ -204,8 +204,11 @@ fn auto(
     // for thousands of steps; then Verlet finishes to the residual criterion instead.
     let max_steps = run.max_steps;
     run.max_steps = max_steps.min(run.steps + NEWTON_BUDGET);
+    run.converged = false;
     newton::run(run, progress);
     run.max_steps = max_steps;
+    // Newton moved the masses: Verlet, if it has to finish, starts from rest there.
+    run.previous = None;
     let residual_met = run.residual() < run.tolerance;
     if !run.converged && !residual_met && run.failure.is_none() && !run.cancelled {
         verlet::run(run, dt, progress);
