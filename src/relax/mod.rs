@@ -62,7 +62,8 @@ pub struct RelaxOptions {
     /// `auto` and `newton` also stop only when the estimated displacement error is below
     /// this many wale pitches.
     pub displacement_tolerance: f64,
-    /// Residual at which `auto` hands over from Verlet to Newton.
+    /// Residual at which `auto` first asks whether Verlet is close enough to hand over to
+    /// Newton (and again at every tenfold fall).
     pub switch_residual: f64,
     /// The start given to `relax_from` is a previous equilibrium (after an edit): `auto` goes
     /// straight to Newton, with long steps.
@@ -82,7 +83,7 @@ impl Default for RelaxOptions {
             max_steps: None,
             strict: false,
             displacement_tolerance: 1e-6,
-            switch_residual: 1e-4,
+            switch_residual: 1e-2,
             warm: false,
             estimate_error: true,
         }
@@ -165,14 +166,20 @@ pub fn relax_from(
 }
 
 /// Estimated displacement error (wale pitches) below which `auto` hands over from Verlet to
-/// Newton: close enough that Newton converges to the equilibrium Verlet is heading to.
+/// Newton: close enough that Newton converges to the equilibrium Verlet is heading to. A
+/// double-bed fabric has nearly flat valleys between folded equilibria, so it must be close;
+/// a flat (single-bed) fabric's equilibrium is unique up to rare in-plane folds, and Newton
+/// from within a pitch of it lands there (measured: 100 × 100 tucks handed over at ρ = 1e-3,
+/// 0.46 pitches away, end 2.5e-6 from the converged Verlet result).
 const HANDOVER_ERROR: f64 = 1e-2;
+const FLAT_HANDOVER_ERROR: f64 = 1.0;
 /// Most Newton iterations `auto` spends before leaving the rest to Verlet.
 const NEWTON_BUDGET: u64 = 100;
 
 /// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
 /// state, the paper's Verlet until a Newton step says the state is within `HANDOVER_ERROR`
-/// of its equilibrium (checked at ρ = `switch_residual` and every tenfold fall after it), then
+/// (`FLAT_HANDOVER_ERROR` for a flat fabric) of its equilibrium (checked at ρ =
+/// `switch_residual` and every tenfold fall after it), then
 /// Newton to a bounded displacement error. If Newton cannot finish within `NEWTON_BUDGET`
 /// iterations, Verlet does, to the residual criterion.
 fn auto(
@@ -186,6 +193,12 @@ fn auto(
     }
     if !run.warm {
         let tolerance = run.tolerance;
+        let flat = run.positions.iter().all(|p| p[2] == run.positions[0][2]);
+        let close_enough = if flat {
+            FLAT_HANDOVER_ERROR
+        } else {
+            HANDOVER_ERROR
+        };
         let mut handover = options.switch_residual.max(tolerance);
         loop {
             run.tolerance = handover;
@@ -194,7 +207,7 @@ fn auto(
             if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
                 return;
             }
-            if handover <= tolerance || newton::error_estimate(run) < HANDOVER_ERROR {
+            if handover <= tolerance || newton::error_estimate(run) < close_enough {
                 break;
             }
             handover = (handover / 10.0).max(tolerance);
