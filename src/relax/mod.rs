@@ -158,7 +158,7 @@ pub fn relax_from(
         match options.solver {
             Solver::Verlet => verlet::run(&mut run, dt, progress),
             Solver::Fire => verlet::fire(&mut run, dt, progress),
-            Solver::Newton => newton::run(&mut run, progress),
+            Solver::Newton => newton::run(&mut run, false, progress),
             Solver::Auto => auto(&mut run, dt, options, progress),
         }
     }
@@ -173,15 +173,16 @@ pub fn relax_from(
 /// 0.46 pitches away, end 2.5e-6 from the converged Verlet result).
 const HANDOVER_ERROR: f64 = 1e-2;
 const FLAT_HANDOVER_ERROR: f64 = 1.0;
-/// Most Newton iterations `auto` spends before leaving the rest to Verlet.
-const NEWTON_BUDGET: u64 = 100;
+/// Most Newton iterations `auto` spends on one handover.
+const NEWTON_BUDGET: u64 = 60;
 
 /// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
 /// state, the paper's Verlet until a Newton step says the state is within `HANDOVER_ERROR`
 /// (`FLAT_HANDOVER_ERROR` for a flat fabric) of its equilibrium (checked at ρ =
 /// `switch_residual` and every tenfold fall after it), then
-/// Newton to a bounded displacement error. If Newton cannot finish within `NEWTON_BUDGET`
-/// iterations, Verlet does, to the residual criterion.
+/// Newton to a bounded displacement error. A handover whose Newton does not converge within
+/// `NEWTON_BUDGET` iterations is taken back and Verlet goes on to the next check; at the
+/// tolerance itself Newton polishes Verlet's result within the same budget.
 fn auto(
     run: &mut Run,
     dt: f64,
@@ -191,39 +192,73 @@ fn auto(
     if run.residual() < run.tolerance {
         return;
     }
-    if !run.warm {
-        let tolerance = run.tolerance;
-        let flat = run.positions.iter().all(|p| p[2] == run.positions[0][2]);
-        let close_enough = if flat {
-            FLAT_HANDOVER_ERROR
-        } else {
-            HANDOVER_ERROR
-        };
-        let mut handover = options.switch_residual.max(tolerance);
-        loop {
-            run.tolerance = handover;
-            verlet::run(run, dt, progress);
-            run.tolerance = tolerance;
-            if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
+    if run.warm {
+        newton_then_verlet(run, dt, progress);
+        return;
+    }
+    let tolerance = run.tolerance;
+    let flat = run.positions.iter().all(|p| p[2] == run.positions[0][2]);
+    let close_enough = if flat {
+        FLAT_HANDOVER_ERROR
+    } else {
+        HANDOVER_ERROR
+    };
+    let mut handover = options.switch_residual.max(tolerance);
+    loop {
+        run.tolerance = handover;
+        verlet::run(run, dt, progress);
+        run.tolerance = tolerance;
+        if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
+            return;
+        }
+        if handover <= tolerance {
+            // Verlet met the criterion itself: Newton polishes within its budget.
+            newton_then_verlet(run, dt, progress);
+            return;
+        }
+        if newton::error_estimate(run) < close_enough {
+            // A speculative handover: if Newton does not converge within its budget, Verlet
+            // resumes exactly where it paused, so its path (and equilibrium) is unchanged.
+            let paused = run.clone();
+            if newton_within_budget(run, true, progress) {
                 return;
             }
-            if handover <= tolerance || newton::error_estimate(run) < close_enough {
-                break;
+            if run.failure.is_some() || run.cancelled {
+                return;
             }
-            handover = (handover / 10.0).max(tolerance);
+            run.positions = paused.positions;
+            run.forces = paused.forces;
+            run.report = paused.report;
+            run.previous = paused.previous;
+            run.error_estimate = None;
         }
+        handover = (handover / 10.0).max(tolerance);
     }
-    // Newton within a budget: in the nearly flat valleys of a double-bed fabric it can creep
-    // for thousands of steps; then Verlet finishes to the residual criterion instead.
+}
+
+/// Newton with at most `NEWTON_BUDGET` iterations (giving up where the exact Hessian is
+/// indefinite if `exact_only`); true if it converged.
+fn newton_within_budget(
+    run: &mut Run,
+    exact_only: bool,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> bool {
     let max_steps = run.max_steps;
     run.max_steps = max_steps.min(run.steps + NEWTON_BUDGET);
     run.converged = false;
-    newton::run(run, progress);
+    newton::run(run, exact_only, progress);
     run.max_steps = max_steps;
-    // Newton moved the masses: Verlet, if it has to finish, starts from rest there.
-    run.previous = None;
-    let residual_met = run.residual() < run.tolerance;
-    if !run.converged && !residual_met && run.failure.is_none() && !run.cancelled {
+    run.converged
+}
+
+/// Newton within its budget; if it cannot finish (the nearly flat valleys of a double-bed
+/// fabric, where it creeps), Verlet finishes to the residual criterion from rest.
+fn newton_then_verlet(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
+    if newton_within_budget(run, false, progress) || run.failure.is_some() || run.cancelled {
+        return;
+    }
+    if run.residual() >= run.tolerance {
+        run.previous = None;
         verlet::run(run, dt, progress);
     }
 }

@@ -121,8 +121,10 @@ impl TrustRegion {
 }
 
 /// Newton–LM from the run's current state until ρ < ε and the last step moved no mass more
-/// than the displacement tolerance.
-pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
+/// than the displacement tolerance. With `exact_only` it gives up at the first state where the
+/// exact Hessian is not positive definite: there it is not in the region of quadratic
+/// convergence (what a speculative handover of `auto` needs to know cheaply).
+pub(crate) fn run(run: &mut Run, exact_only: bool, progress: &mut dyn FnMut(&Progress) -> bool) {
     let mut energy = run.kernel.energy(&run.positions);
     let mut trust = TrustRegion::new(run);
     let mut linear = Linear::for_run(run);
@@ -148,7 +150,10 @@ pub(crate) fn run(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) {
                 direct.solve(&mut step);
                 step
             }
-            _ => solve(run, &mut linear, &trust, forcing),
+            _ => match solve(run, &mut linear, &trust, forcing, exact_only) {
+                Some(step) => step,
+                None => return,
+            },
         };
         let (largest, predicted) = trust.clamp(&mut step, &run.forces, run.wale_pitch);
         let trial: Vec<[f64; 3]> = run
@@ -193,34 +198,38 @@ pub(crate) fn error_estimate(run: &mut Run) -> f64 {
         mu: 1e-9 * unit / run.wale_pitch,
         ..TrustRegion::new(run)
     };
-    let step = solve(run, &mut linear, &trust, 1e-8);
+    let step = solve(run, &mut linear, &trust, 1e-8, false).unwrap_or_default();
     step.iter()
         .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
         .fold(0.0, f64::max)
         / run.wale_pitch
 }
 
-/// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG.
-fn solve(run: &mut Run, linear: &mut Linear, trust: &TrustRegion, forcing: f64) -> Vec<[f64; 3]> {
+/// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG. None
+/// when `exact_only` and the exact Hessian is not positive definite.
+fn solve(
+    run: &mut Run,
+    linear: &mut Linear,
+    trust: &TrustRegion,
+    forcing: f64,
+    exact_only: bool,
+) -> Option<Vec<[f64; 3]>> {
     if let Linear::Direct(direct) = linear {
         let mut step = run.forces.clone();
-        if factor(run, direct, trust) {
-            direct.solve(&mut step);
-            return step;
+        // The exact Hessian where it is positive definite (quadratic convergence), else the
+        // clamped one, which always is with a shift.
+        for (clamped, shift) in [(false, trust.exact_shift()), (true, trust.mu)] {
+            if clamped && exact_only {
+                return None;
+            }
+            run.factorizations += 1;
+            if direct.factor(run.kernel, &run.positions, shift, clamped) {
+                direct.solve(&mut step);
+                return Some(step);
+            }
         }
     }
-    solve_iteratively(run, trust.mu, forcing)
-}
-
-/// Factors the exact Hessian (out-of-plane buckling clamped) where it is positive definite —
-/// quadratic convergence — else the clamped one, which always is with a shift.
-pub(crate) fn factor(run: &mut Run, direct: &mut DirectSolver, trust: &TrustRegion) -> bool {
-    [(false, trust.exact_shift()), (true, trust.mu)]
-        .into_iter()
-        .any(|(clamped, shift)| {
-            run.factorizations += 1;
-            direct.factor(run.kernel, &run.positions, shift, clamped)
-        })
+    Some(solve_iteratively(run, trust.mu, forcing))
 }
 
 /// Solves (H + μI)·δ = F by preconditioned CG to a relative residual `forcing`.
