@@ -171,7 +171,13 @@ fn relax_best_of_3(model: &Model, options: &RelaxOptions) -> Relaxed {
 /// a double-bed one the rounding differences grow from the unstable start, see the table.)
 fn check_same_model(python: &Path, root: &Path) {
     let model = example(root, "tiny_cable");
-    let ours = relax(&model, &RelaxOptions::default());
+    let ours = relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            ..RelaxOptions::default()
+        },
+    );
     let peer = run_peer(
         python,
         root,
