@@ -4,13 +4,14 @@
 //! trust-region Levenberg–Marquardt Newton (`newton`: the exact spring Hessian where it is
 //! positive definite, else the clamped one, factored by sparse Cholesky up to
 //! `MAX_DIRECT_MASSES`, block-Jacobi CG above), and `auto`, the default: from the initial
-//! state, Verlet until a Newton step says it is within 0.01 pitches of the equilibrium it is
-//! heading to (a double-bed fabric without bending springs has several), then Newton to a
+//! state, Verlet until a Newton step says it is close to the equilibrium it is heading to
+//! (a double-bed fabric without bending springs has several), then Newton to a
 //! bounded displacement error; from a warm start (a previous equilibrium after an edit),
-//! Newton at once. Measured on the examples (docs/performance.md): it ends 10³–10⁶ times
-//! closer to the equilibrium than Verlet stopped at the same residual, in about Verlet's time
-//! from cold and in a tenth of it from a warm start. Every run reports an estimate of its
-//! remaining displacement error: one Newton step from the final state.
+//! Newton at once. Measured on the examples (docs/performance.md): it ends 10–10⁶ times
+//! closer to the equilibrium than Verlet stopped at the same residual, in at most Verlet's
+//! time from cold on single-bed fabrics, and in a fifteenth of a cold run from a warm start.
+//! Every run reports an estimate of its remaining displacement error: one Newton step from the
+//! final state.
 
 mod direct;
 mod kernel;
