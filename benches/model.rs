@@ -1,34 +1,13 @@
 //! Model build time and peak memory for 10^4, 10^5 and 10^6 masses (a two-colour tuck pattern
 //! on a double bed, so every spring kind is present). Results: docs/performance.md.
 
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 
-/// Counts live heap bytes and their peak, to report the memory a build needs.
-struct Counting;
-
-static LIVE: AtomicUsize = AtomicUsize::new(0);
-static PEAK: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
-        PEAK.fetch_max(live, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static ALLOCATOR: Counting = Counting;
+#[path = "common/counting.rs"]
+mod counting;
 
 /// A pattern of about `wales × rows × 1.5` masses: front jersey with a tuck every fourth
 /// needle every other row, and a rib-like back bed every other needle.
@@ -52,10 +31,7 @@ fn model_build(c: &mut Criterion) {
         let text = pattern(wales, rows);
         let compiled = knitc::compile("bench.knit", text.as_bytes());
         let diagram = compiled.diagram.expect("bench pattern is valid");
-        let before = LIVE.load(Ordering::Relaxed);
-        PEAK.store(before, Ordering::Relaxed);
-        let model = knitc::model::build(&diagram).model.unwrap();
-        let peak = PEAK.load(Ordering::Relaxed) - before;
+        let (model, peak) = counting::peak_during(|| knitc::model::build(&diagram).model.unwrap());
         let masses = model.masses.len();
         eprintln!(
             "model_build {masses} masses, {} springs: model {} bytes/mass, peak during build {} bytes/mass",

@@ -15,14 +15,9 @@ use knitc::model::Model;
 use knitc::relax::{RelaxOptions, Relaxed, Solver, relax, rigid_distance};
 use serde_json::Value;
 
-/// A single-bed tuck pattern of about `wales × rows × 7/8` masses (as in benches/relax.rs).
-fn tuck_pattern(wales: usize, rows: usize) -> String {
-    format!(
-        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
-        rows / 2,
-        wales / 4
-    )
-}
+#[path = "common/patterns.rs"]
+mod patterns;
+use patterns::tuck_pattern;
 
 fn build(name: &str, text: &[u8]) -> Model {
     let diagram = knitc::compile(name, text)
@@ -261,10 +256,7 @@ fn main() {
     let patterns = [
         ("tuck_mesh", example(root, "tuck_mesh")),
         ("cable2x2", example(root, "cable2x2")),
-        (
-            "tucks_100x100",
-            build("tucks", tuck_pattern(100, 100).as_bytes()),
-        ),
+        ("tucks_100x100", tuck_pattern(100, 100)),
     ];
     let default_solver = RelaxOptions::default().solver;
     let mut versions = String::new();

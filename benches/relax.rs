@@ -8,18 +8,9 @@ use std::time::Duration;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use knitc::relax::{Kernel, RelaxOptions, Solver, relax};
 
-/// A single-bed tuck pattern of about `wales × rows × 7/8` masses.
-fn tuck_pattern(wales: usize, rows: usize) -> knitc::model::Model {
-    let text = format!(
-        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
-        rows / 2,
-        wales / 4
-    );
-    let diagram = knitc::compile("bench.knit", text.as_bytes())
-        .diagram
-        .unwrap();
-    knitc::model::build(&diagram).model.unwrap()
-}
+#[path = "common/patterns.rs"]
+mod patterns;
+use patterns::tuck_pattern;
 
 fn kernel(c: &mut Criterion) {
     let mut group = c.benchmark_group("force_kernel");

@@ -8,34 +8,16 @@
 //! 10^5 masses. Without `--bench` (`cargo test --benches`, clippy) it relaxes the smallest
 //! pattern only and writes nothing.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use knitc::relax::{RelaxOptions, RelaxStats, Solver, relax_from};
 use plotters::prelude::*;
 
-/// Counts live heap bytes and their peak, to report the memory a relaxation needs.
-struct Counting;
-
-static LIVE: AtomicUsize = AtomicUsize::new(0);
-static PEAK: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
-        PEAK.fetch_max(live, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static ALLOCATOR: Counting = Counting;
+#[path = "common/counting.rs"]
+mod counting;
+#[path = "common/patterns.rs"]
+mod patterns;
+use patterns::tuck_pattern;
 
 /// Pattern sides (wales = rows, a multiple of 4 for the tuck repeat) and the size they stand for.
 const SIZES: [(usize, f64); 5] = [(12, 1e2), (36, 1e3), (108, 1e4), (340, 1e5), (1076, 1e6)];
@@ -45,19 +27,6 @@ const TOLERANCE: f64 = 1e-6;
 /// unlike a step count.
 const CAP: Duration = Duration::from_secs(180);
 const PLOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/perf/scaling.svg");
-
-/// A single-bed tuck pattern of about `wales × rows × 7/8` masses (as in benches/relax.rs).
-fn tuck_pattern(wales: usize, rows: usize) -> knitc::model::Model {
-    let text = format!(
-        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
-        rows / 2,
-        wales / 4
-    );
-    let diagram = knitc::compile("bench.knit", text.as_bytes())
-        .diagram
-        .unwrap();
-    knitc::model::build(&diagram).model.unwrap()
-}
 
 /// One relaxation: its statistics and memory, per mass.
 struct Row {
@@ -122,15 +91,15 @@ fn main() {
                 ..RelaxOptions::default()
             };
             let clock = Instant::now();
-            let before = LIVE.load(Ordering::Relaxed);
-            PEAK.store(before, Ordering::Relaxed);
-            let relaxed = relax_from(&model, &options, &model.positions, &mut |_| {
-                clock.elapsed() < CAP
+            let (relaxed, relax_peak) = counting::peak_during(|| {
+                relax_from(&model, &options, &model.positions, &mut |_| {
+                    clock.elapsed() < CAP
+                })
             });
             let row = Row {
                 masses,
                 solver,
-                relax_peak: PEAK.load(Ordering::Relaxed) - before,
+                relax_peak,
                 stats: relaxed.stats,
                 model_bytes: model.heap_bytes(),
             };

@@ -20,6 +20,10 @@ use knitc::relax::{RelaxOptions, RelaxStats, Solver, relax, relax_from, rigid_di
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+#[path = "common/patterns.rs"]
+mod patterns;
+use patterns::tuck_pattern;
+
 /// The reference's residual.
 const REFERENCE: f64 = 1e-12;
 /// Errors below this are drawn at it: the reference is not known more closely.
@@ -226,19 +230,6 @@ fn example(name: &str) -> Model {
         .diagram
         .expect("example is valid");
     knitc::model::build(&diagram).model.expect("example builds")
-}
-
-/// A single-bed tuck pattern of about `wales × rows × 7/8` masses (as in benches/relax.rs).
-fn tuck_pattern(wales: usize, rows: usize) -> Model {
-    let text = format!(
-        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
-        rows / 2,
-        wales / 4
-    );
-    let diagram = knitc::compile("bench.knit", text.as_bytes())
-        .diagram
-        .unwrap();
-    knitc::model::build(&diagram).model.unwrap()
 }
 
 /// Every solver with its defaults, then Verlet at a half and a quarter of the automatic Δt

@@ -22,6 +22,12 @@ use super::Kernel;
 /// outgrow the memory budget (≤ 1 KiB per mass) and Newton falls back to CG.
 pub const MAX_DIRECT_MASSES: usize = 300_000;
 
+/// A fabric lying in one plane z = const (a single-bed fabric): every spring force lies in
+/// that plane, so it stays flat.
+pub(crate) fn is_flat(positions: &[[f64; 3]]) -> bool {
+    positions.iter().all(|p| p[2] == positions[0][2])
+}
+
 /// The lower triangle of the Hessian, column by column, with `dims` coordinates per mass
 /// (3, or 2 for a flat fabric): column d·i+a holds the rows d·i+a..d·i+d of its diagonal
 /// block, then d rows for every neighbour j > i, ascending.
@@ -46,8 +52,7 @@ impl DirectSolver {
     /// The pattern and its symbolic factorization, for a fabric at `positions`; None when
     /// faer refuses (out of memory).
     pub fn new(kernel: &Kernel, positions: &[[f64; 3]]) -> Option<DirectSolver> {
-        let flat = positions.iter().all(|p| p[2] == positions[0][2]);
-        let dims = if flat { 2 } else { 3 };
+        let dims = if is_flat(positions) { 2 } else { 3 };
         let n = kernel.masses();
         let mut end_rank = vec![u32::MAX; kernel.ends()];
         let mut upper = Vec::with_capacity(n);

@@ -41,18 +41,7 @@ fn steps(
     let push = dt * dt / run.mass;
     let start_energy = run.kernel.energy(&run.positions);
     loop {
-        let residual = run.residual();
-        if !residual.is_finite() {
-            run.fail("a force became non-finite");
-            run.positions.clone_from(previous);
-            run.evaluate();
-            return;
-        }
-        if residual < run.tolerance {
-            run.converged = true;
-            return;
-        }
-        if run.steps >= run.max_steps {
+        if must_stop(run, previous) {
             return;
         }
         if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {
@@ -97,6 +86,23 @@ fn steps(
     }
 }
 
+/// The checks before every time step: a non-finite force stops the run as diverged and puts
+/// back `last_finite`; the residual criterion and the step budget stop it too.
+fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
+    let residual = run.residual();
+    if !residual.is_finite() {
+        run.fail("a force became non-finite");
+        run.positions.copy_from_slice(last_finite);
+        run.evaluate();
+        return true;
+    }
+    if residual < run.tolerance {
+        run.converged = true;
+        return true;
+    }
+    run.steps >= run.max_steps
+}
+
 /// FIRE (fast inertial relaxation engine, Bitzek et al. 2006, with the 2020 "FIRE 2.0"
 /// half-step correction): dynamics whose velocity is steered along the force and reset when it
 /// points uphill, with an adaptive time step.
@@ -109,18 +115,7 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
     let mut downhill = 0u32;
     let mut last_finite = run.positions.clone();
     loop {
-        let residual = run.residual();
-        if !residual.is_finite() {
-            run.fail("a force became non-finite");
-            run.positions.clone_from(&last_finite);
-            run.evaluate();
-            return;
-        }
-        if residual < run.tolerance {
-            run.converged = true;
-            return;
-        }
-        if run.steps >= run.max_steps {
+        if must_stop(run, &last_finite) {
             return;
         }
         if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {

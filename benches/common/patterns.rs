@@ -1,0 +1,20 @@
+//! Generated patterns shared by the benches, so that every figure in docs/performance.md about
+//! "the 100 × 100 tuck pattern" is about the same fabric.
+
+use knitc::model::Model;
+
+/// A single-bed tuck pattern of about `wales × rows × 7/8` masses: plain rows alternating with
+/// rows tucking every fourth needle, in two yarns.
+pub fn tuck_pattern(wales: usize, rows: usize) -> Model {
+    let text = format!(
+        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
+        rows / 2,
+        wales / 4
+    );
+    let diagram = knitc::compile("bench.knit", text.as_bytes())
+        .diagram
+        .expect("the bench pattern is valid");
+    knitc::model::build(&diagram)
+        .model
+        .expect("the bench pattern builds")
+}
