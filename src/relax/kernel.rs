@@ -221,6 +221,33 @@ impl Kernel {
         }
     }
 
+    /// The largest relative move of the two ends of any spring under the displacement `step`
+    /// (what can fold a fabric; a rigid translation moves no spring).
+    pub fn largest_relative_move(&self, step: &[[f64; 3]]) -> f64 {
+        let part = |range: std::ops::Range<usize>| -> f64 {
+            let mut largest = 0.0f64;
+            for i in range {
+                let a = step[i];
+                for e in self.end_range(i) {
+                    let b = step[self.ends[e].other as usize];
+                    let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+                    largest = largest.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                }
+            }
+            largest
+        };
+        let n = self.masses();
+        let squared = if n < PARALLEL_THRESHOLD {
+            part(0..n)
+        } else {
+            (0..n.div_ceil(CHUNK))
+                .into_par_iter()
+                .map(|c| part(c * CHUNK..((c + 1) * CHUNK).min(n)))
+                .reduce(|| 0.0, f64::max)
+        };
+        squared.sqrt()
+    }
+
     /// The spring ends of mass `i`, as indices for `end_other` and `end_block`.
     pub fn end_range(&self, i: usize) -> std::ops::Range<usize> {
         self.offsets[i] as usize..self.offsets[i + 1] as usize

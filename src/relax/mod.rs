@@ -84,7 +84,7 @@ impl Default for RelaxOptions {
             max_steps: None,
             strict: false,
             displacement_tolerance: 1e-6,
-            switch_residual: 1e-2,
+            switch_residual: 1e-1,
             warm: false,
             estimate_error: true,
         }
@@ -166,24 +166,30 @@ pub fn relax_from(
     run.finish(model, options, dt.unwrap_or(0.0), clock, diagnostics)
 }
 
-/// Estimated displacement error (wale pitches) below which `auto` hands over from Verlet to
-/// Newton: close enough that Newton converges to the equilibrium Verlet is heading to. A
-/// double-bed fabric has nearly flat valleys between folded equilibria, so it must be close;
-/// a flat (single-bed) fabric's equilibrium is unique up to rare in-plane folds, and Newton
-/// from within a pitch of it lands there (measured: 100 × 100 tucks handed over at ρ = 1e-3,
-/// 0.46 pitches away, end 2.5e-6 from the converged Verlet result).
+/// When `auto` hands over from Verlet to Newton: when one Newton step says the state is
+/// close enough to an equilibrium that Newton converges to the one Verlet is heading to.
+/// A double-bed fabric has nearly flat valleys between folded equilibria, so its state must be
+/// within `HANDOVER_ERROR` pitches of it. On a flat (single-bed) fabric what decides the
+/// equilibrium is local (an in-plane fold), so the step's largest relative move of a spring's
+/// two ends must be below `FLAT_HANDOVER_STRAIN` pitches, however far the masses still have to
+/// go together (a wide fabric's unfinished contraction, which Verlet is slowest at). Measured
+/// (docs/performance.md): Newton from a relative move of 0.29 sent a 32 × 32 tuck pattern to
+/// another equilibrium, from 0.21–0.28 three others were not; with this bound `auto` lands on
+/// Verlet's equilibrium on all 45 single-bed patterns of the integration test.
 const HANDOVER_ERROR: f64 = 1e-2;
-const FLAT_HANDOVER_ERROR: f64 = 1.0;
+const FLAT_HANDOVER_STRAIN: f64 = 0.15;
+/// How far below the tolerance `auto` lets Verlet go on past a saddle (see `auto`).
+const SADDLE_ESCAPE: f64 = 1e-4;
 /// Most Newton iterations `auto` spends on one handover.
 const NEWTON_BUDGET: u64 = 60;
 
 /// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
-/// state, the paper's Verlet until a Newton step says the state is within `HANDOVER_ERROR`
-/// (`FLAT_HANDOVER_ERROR` for a flat fabric) of its equilibrium (checked at ρ =
-/// `switch_residual` and every tenfold fall after it), then
-/// Newton to a bounded displacement error. A handover whose Newton does not converge within
-/// `NEWTON_BUDGET` iterations is taken back and Verlet goes on to the next check; at the
-/// tolerance itself Newton polishes Verlet's result within the same budget.
+/// state, the paper's Verlet until a Newton step says the state is close enough to its
+/// equilibrium (see `HANDOVER_ERROR`; checked at ρ = `switch_residual` and every tenfold fall
+/// after it), then Newton to a bounded displacement error. A handover whose Newton meets an
+/// indefinite exact Hessian or does not converge within `NEWTON_BUDGET` iterations is taken
+/// back and Verlet goes on to the next check; at the tolerance itself Newton polishes
+/// Verlet's result within the same budget.
 fn auto(
     run: &mut Run,
     dt: f64,
@@ -198,11 +204,13 @@ fn auto(
         return;
     }
     let tolerance = run.tolerance;
-    let flat = run.positions.iter().all(|p| p[2] == run.positions[0][2]);
-    let close_enough = if flat {
-        FLAT_HANDOVER_ERROR
-    } else {
-        HANDOVER_ERROR
+    let flat = direct::is_flat(&run.positions);
+    let close_enough = |estimate: newton::Estimate| {
+        if flat {
+            estimate.relative < FLAT_HANDOVER_STRAIN
+        } else {
+            estimate.largest < HANDOVER_ERROR
+        }
     };
     let mut handover = options.switch_residual.max(tolerance);
     loop {
@@ -213,11 +221,24 @@ fn auto(
             return;
         }
         if handover <= tolerance {
-            // Verlet met the criterion itself: Newton polishes within its budget.
+            // Verlet met the criterion itself: Newton polishes within its budget. A flat
+            // fabric's Verlet can pass close by a saddle, where the residual is small but the
+            // exact Hessian is indefinite and Verlet slides on to another equilibrium: then it
+            // goes on from where it paused, to a tenth of the residual, and polishes again.
+            let paused = flat.then(|| run.clone());
             newton_then_verlet(run, dt, progress);
-            return;
-        }
-        if newton::error_estimate(run) < close_enough {
+            match paused {
+                Some(paused)
+                    if handover > tolerance * SADDLE_ESCAPE
+                        && run.failure.is_none()
+                        && !run.cancelled
+                        && !newton::is_stable(run) =>
+                {
+                    run.resume(paused);
+                }
+                _ => return,
+            }
+        } else if close_enough(newton::error_estimate(run)) {
             // A speculative handover: if Newton does not converge within its budget, Verlet
             // resumes exactly where it paused, so its path (and equilibrium) is unchanged.
             let paused = run.clone();
@@ -227,13 +248,13 @@ fn auto(
             if run.failure.is_some() || run.cancelled {
                 return;
             }
-            run.positions = paused.positions;
-            run.forces = paused.forces;
-            run.report = paused.report;
-            run.previous = paused.previous;
-            run.error_estimate = None;
+            run.resume(paused);
         }
-        handover = (handover / 10.0).max(tolerance);
+        handover = if handover > tolerance {
+            (handover / 10.0).max(tolerance)
+        } else {
+            handover / 10.0
+        };
     }
 }
 
@@ -291,6 +312,8 @@ pub(crate) struct Run<'a> {
     pub warm: bool,
     /// Verlet's previous positions when it was paused (its velocity), to resume it.
     pub previous: Option<Vec<[f64; 3]>>,
+    /// Newton's linear solver, kept for the whole run.
+    pub linear: newton::LinearCache,
 }
 
 impl<'a> Run<'a> {
@@ -329,9 +352,20 @@ impl<'a> Run<'a> {
             cancelled: false,
             failure: None,
             error_estimate: None,
+            linear: Default::default(),
         };
         run.evaluate();
         run
+    }
+
+    /// Back to a paused Verlet state, keeping the counts of the work done since.
+    fn resume(&mut self, paused: Run<'a>) {
+        self.positions = paused.positions;
+        self.forces = paused.forces;
+        self.report = paused.report;
+        self.previous = paused.previous;
+        self.converged = false;
+        self.error_estimate = None;
     }
 
     /// Tells the caller how far the run is; false (and the run marked cancelled) when the
@@ -458,7 +492,7 @@ impl<'a> Run<'a> {
         {
             // Estimated only for converged runs: far from equilibrium one Newton step says
             // little, and on a huge model it costs as much as many time steps.
-            self.error_estimate = Some(newton::error_estimate(&mut self));
+            self.error_estimate = Some(newton::error_estimate(&mut self).largest);
         }
         let converged = self.residual() < self.tolerance && !self.cancelled;
         if !converged && !self.cancelled && !crate::diagnostics::has_errors(&diagnostics) {

@@ -4,7 +4,8 @@
 //! bounds the displacement error instead of only the residual.
 
 use super::direct::{DirectSolver, MAX_DIRECT_MASSES};
-use super::{PARALLEL_THRESHOLD, Progress, Run, Solver};
+use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver};
+
 use rayon::prelude::*;
 
 /// How a Newton step's linear system is solved: sparse Cholesky while the model is small
@@ -14,8 +15,38 @@ pub(crate) enum Linear {
     Iterative,
 }
 
+/// A run's linear solver, kept between its Newton runs and error estimates: the symbolic
+/// analysis depends only on the adjacency (measured: 20 ms at 10⁴ masses, 0.26 s at 10⁵), and
+/// the factor an estimate made is the first Newton step from the same state.
+#[derive(Default)]
+pub(crate) struct LinearCache {
+    linear: Option<Linear>,
+    /// The run's `force_evaluations` when the direct solver last factored the exact Hessian:
+    /// while it is unchanged the state is the same and the factor is still exact.
+    exact_at: Option<u64>,
+}
+
+/// A copy of a run (a paused Verlet) starts with an empty cache: it is rebuilt when needed.
+impl Clone for LinearCache {
+    fn clone(&self) -> LinearCache {
+        LinearCache::default()
+    }
+}
+
 impl Linear {
-    pub fn for_run(run: &Run) -> Linear {
+    /// The run's cached solver, or a new one.
+    fn take(run: &mut Run) -> Linear {
+        match run.linear.linear.take() {
+            Some(linear) => linear,
+            None => Linear::for_run(run),
+        }
+    }
+
+    fn put_back(self, run: &mut Run) {
+        run.linear.linear = Some(self);
+    }
+
+    fn for_run(run: &Run) -> Linear {
         if run.positions.len() <= MAX_DIRECT_MASSES {
             if let Some(direct) = DirectSolver::new(run.kernel, &run.positions) {
                 return Linear::Direct(Box::new(direct));
@@ -69,17 +100,26 @@ impl TrustRegion {
         self.rejects > MAX_REJECTS
     }
 
-    /// Shortens `step` (a solution of (H + μI)·δ = F for forces `forces`) to the radius; returns
-    /// its largest move in pitches and the energy decrease the quadratic model predicts.
-    pub fn clamp(&self, step: &mut [[f64; 3]], forces: &[[f64; 3]], wale_pitch: f64) -> (f64, f64) {
+    /// Shortens `step` (a solution of (H + μI)·δ = F for forces `forces`) so that no spring's
+    /// ends move more than the radius relative to each other; returns the largest move of any
+    /// mass and of any spring (both in pitches) and the energy decrease the quadratic model
+    /// predicts.
+    pub fn clamp(
+        &self,
+        kernel: &Kernel,
+        step: &mut [[f64; 3]],
+        forces: &[[f64; 3]],
+        wale_pitch: f64,
+    ) -> (f64, f64, f64) {
         let largest = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / wale_pitch;
+        let strain = kernel.largest_relative_move(step) / wale_pitch;
         let along: f64 = step
             .iter()
             .zip(forces)
             .map(|(d, f)| d[0] * f[0] + d[1] * f[1] + d[2] * f[2])
             .sum();
-        let scale = if largest > self.radius {
-            self.radius / largest
+        let scale = if strain > self.radius {
+            self.radius / strain
         } else {
             1.0
         };
@@ -87,7 +127,11 @@ impl TrustRegion {
             step.iter_mut().flatten().for_each(|c| *c *= scale);
         }
         // m(sδ) = s·Fᵀδ − ½·s²·δᵀ(H + μI)δ, and δᵀ(H + μI)δ = Fᵀδ for the full step.
-        (largest * scale, (scale - 0.5 * scale * scale) * along)
+        (
+            largest * scale,
+            strain * scale,
+            (scale - 0.5 * scale * scale) * along,
+        )
     }
 
     /// After a step that lowered the energy by `actual` where `predicted` was expected.
@@ -125,12 +169,24 @@ impl TrustRegion {
 /// exact Hessian is not positive definite: there it is not in the region of quadratic
 /// convergence (what a speculative handover of `auto` needs to know cheaply).
 pub(crate) fn run(run: &mut Run, exact_only: bool, progress: &mut dyn FnMut(&Progress) -> bool) {
+    let mut linear = Linear::take(run);
+    iterate(run, &mut linear, exact_only, progress);
+    linear.put_back(run);
+}
+
+fn iterate(
+    run: &mut Run,
+    linear: &mut Linear,
+    exact_only: bool,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
     let mut energy = run.kernel.energy(&run.positions);
     let mut trust = TrustRegion::new(run);
-    let mut linear = Linear::for_run(run);
     // Reuse the last factor while Newton converges fast (a chord step: one solve instead of
-    // a factorization); a chord step that does not halve the residual is taken back.
-    let mut reuse = false;
+    // a factorization); a chord step that does not halve the residual is taken back. The
+    // first step reuses the factor of an error estimate made at the same state.
+    let mut reuse =
+        matches!(linear, Linear::Direct(_)) && run.linear.exact_at == Some(run.force_evaluations);
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
@@ -144,18 +200,19 @@ pub(crate) fn run(run: &mut Run, exact_only: bool, progress: &mut dyn FnMut(&Pro
             return;
         }
         let forcing = (residual.sqrt()).clamp(1e-10, 0.1);
-        let mut step = match (&mut linear, reuse) {
+        let mut step = match (&mut *linear, reuse) {
             (Linear::Direct(direct), true) => {
                 let mut step = run.forces.clone();
                 direct.solve(&mut step);
                 step
             }
-            _ => match solve(run, &mut linear, &trust, forcing, exact_only) {
+            _ => match solve(run, linear, &trust, forcing, exact_only) {
                 Some(step) => step,
                 None => return,
             },
         };
-        let (largest, predicted) = trust.clamp(&mut step, &run.forces, run.wale_pitch);
+        let (largest, strain, predicted) =
+            trust.clamp(run.kernel, &mut step, &run.forces, run.wale_pitch);
         let trial: Vec<[f64; 3]> = run
             .positions
             .iter()
@@ -173,9 +230,9 @@ pub(crate) fn run(run: &mut Run, exact_only: bool, progress: &mut dyn FnMut(&Pro
                 reuse = false;
                 continue;
             }
-            trust.accept(energy - trial_energy, predicted, largest);
+            trust.accept(energy - trial_energy, predicted, strain);
             energy = trial_energy;
-            reuse = matches!(linear, Linear::Direct(_)) && run.residual() < 0.25 * residual;
+            reuse = matches!(*linear, Linear::Direct(_)) && run.residual() < 0.25 * residual;
             if run.residual() < run.tolerance && largest < run.displacement_tolerance {
                 run.converged = true;
                 run.error_estimate = Some(largest);
@@ -189,20 +246,50 @@ pub(crate) fn run(run: &mut Run, exact_only: bool, progress: &mut dyn FnMut(&Pro
     }
 }
 
+/// Whether the exact Hessian at the current state is positive definite (with the least shift):
+/// a stable equilibrium, not a saddle that Verlet would slide away from. Only the direct
+/// solver can tell; without it every state counts as stable.
+pub(crate) fn is_stable(run: &mut Run) -> bool {
+    let mut linear = Linear::take(run);
+    let stable = match &mut linear {
+        Linear::Direct(direct) => {
+            run.factorizations += 1;
+            let shift = TrustRegion::new(run).exact_shift();
+            let stable = direct.factor(run.kernel, &run.positions, shift, false);
+            run.linear.exact_at = stable.then_some(run.force_evaluations);
+            stable
+        }
+        Linear::Iterative => true,
+    };
+    linear.put_back(run);
+    stable
+}
+
+/// How far one Newton step from a state moves it, in wale pitches.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Estimate {
+    /// The largest move of any mass: the displacement error of the state.
+    pub largest: f64,
+    /// The largest move of any spring's ends relative to each other (a long-wavelength error
+    /// such as an unfinished contraction of a wide fabric moves masses far but springs little).
+    pub relative: f64,
+}
+
 /// One Newton step from the current state, with little damping: its length estimates how far
-/// the state is from the equilibrium it is in, in wale pitches.
-pub(crate) fn error_estimate(run: &mut Run) -> f64 {
+/// the state is from the equilibrium it is in.
+pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
     let unit = run.kernel.residual(1.0).recip();
-    let mut linear = Linear::for_run(run);
+    let mut linear = Linear::take(run);
     let trust = TrustRegion {
         mu: 1e-9 * unit / run.wale_pitch,
         ..TrustRegion::new(run)
     };
     let step = solve(run, &mut linear, &trust, 1e-8, false).unwrap_or_default();
-    step.iter()
-        .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
-        .fold(0.0, f64::max)
-        / run.wale_pitch
+    linear.put_back(run);
+    Estimate {
+        largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
+        relative: run.kernel.largest_relative_move(&step) / run.wale_pitch,
+    }
 }
 
 /// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG. None
@@ -224,9 +311,11 @@ fn solve(
             }
             run.factorizations += 1;
             if direct.factor(run.kernel, &run.positions, shift, clamped) {
+                run.linear.exact_at = (!clamped).then_some(run.force_evaluations);
                 direct.solve(&mut step);
                 return Some(step);
             }
+            run.linear.exact_at = None;
         }
     }
     Some(solve_iteratively(run, trust.mu, forcing))

@@ -483,3 +483,51 @@ fn the_default_solver_ends_closer_to_the_converged_verlet_equilibrium_than_verle
     // The run's own estimate bounds its error.
     assert!(auto.stats.error_estimate < 1e-6);
 }
+
+/// A single-bed pattern of `wales` needles (rounded down to whole repeats) and `rows` rows:
+/// plain rows alternating with rows of `tuck_row` repeated.
+fn tuck_rows(wales: usize, rows: usize, tuck_row: &str) -> Model {
+    let repeats = wales / tuck_row.len();
+    let wales = repeats * tuck_row.len();
+    model_of(&format!(
+        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"{tuck_row}\" * {repeats}\n}}\nrow a front \"K\" * {wales}\n",
+        rows / 2
+    ))
+}
+
+/// The handover rule of `auto` (a Newton step moving no spring's ends more than 0.15 pitches
+/// relative to each other) and its saddle check, on 45 single-bed patterns: all land on the
+/// equilibrium of Verlet converged to ρ < 1e-10. The 32 × 32 "KTTK" pattern is the one whose
+/// Verlet passes by a saddle at ρ ≈ 1e-6 (5.7e-2 pitches from where it ends); without the
+/// check `auto` stopped there.
+#[test]
+fn auto_reaches_verlet_on_generated_single_bed_patterns() {
+    let mut worst = (0.0f64, String::new());
+    for side in [8, 12, 16, 24, 32, 48, 64] {
+        for tuck_row in ["KKKT", "KT", "KKT", "KTTK", "KKKKKT", "TKKK"] {
+            let model = tuck_rows(side, side, tuck_row);
+            let reference = relax::relax(
+                &model,
+                &RelaxOptions {
+                    solver: Solver::Verlet,
+                    tolerance: Some(1e-10),
+                    max_steps: Some(3_000_000),
+                    ..RelaxOptions::default()
+                },
+            );
+            assert!(reference.stats.converged, "{side} {tuck_row}");
+            let auto = relax::relax(&model, &RelaxOptions::default());
+            assert!(auto.stats.converged, "{side} {tuck_row}: {:?}", auto.stats);
+            let distance = rigid_distance(&auto.positions, &reference.positions, 1.0);
+            if distance > worst.0 {
+                worst = (distance, format!("{side} × {side} {tuck_row}"));
+            }
+        }
+    }
+    assert!(
+        worst.0 < 1e-5,
+        "auto ends {} pitches from Verlet's equilibrium on {}",
+        worst.0,
+        worst.1
+    );
+}
