@@ -11,10 +11,19 @@ pub const PARALLEL_THRESHOLD: usize = 20_000;
 /// Masses per parallel task: large enough that scheduling is noise.
 const CHUNK: usize = 4096;
 
-/// One spring seen from one of its masses: the other mass, the stiffness, the rest length.
+/// One spring seen from one of its masses: the other mass, and the spring's stiffness and
+/// rest length as an index into the kernel's table of distinct pairs. A fabric has only a
+/// handful of spring kinds, so an end takes 8 bytes instead of 24 and the gather, which is
+/// memory-bound above 10⁴ masses, streams a third of the bytes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct End {
     other: u32,
+    kind: u32,
+}
+
+/// A spring's stiffness and rest length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Kind {
     k: f64,
     rest: f64,
 }
@@ -22,6 +31,7 @@ struct End {
 pub struct Kernel {
     offsets: Vec<u32>,
     ends: Vec<End>,
+    kinds: Vec<Kind>,
     /// Springs shorter than this exert no force (MODEL.md §4: 1e-12·p).
     tiny: f64,
     /// One unit of yarn tension, k_y·p, the residual's scale.
@@ -42,19 +52,27 @@ pub struct ForceReport {
 impl Kernel {
     pub fn new(model: &Model) -> Kernel {
         let adjacency = &model.adjacency;
+        let mut kinds = Vec::new();
+        let mut index = std::collections::HashMap::new();
         let ends = adjacency
             .other
             .iter()
             .zip(&adjacency.spring)
-            .map(|(&other, &s)| End {
-                other,
-                k: model.springs.k[s as usize],
-                rest: model.springs.rest[s as usize],
+            .map(|(&other, &s)| {
+                let (k, rest) = (model.springs.k[s as usize], model.springs.rest[s as usize]);
+                let kind = *index
+                    .entry((k.to_bits(), rest.to_bits()))
+                    .or_insert_with(|| {
+                        kinds.push(Kind { k, rest });
+                        kinds.len() as u32 - 1
+                    });
+                End { other, kind }
             })
             .collect();
         Kernel {
             offsets: adjacency.offsets.clone(),
             ends,
+            kinds,
             tiny: 1e-12 * model.params.wale_pitch,
             unit_force: model.params.k_yarn * model.params.wale_pitch,
         }
@@ -80,7 +98,7 @@ impl Kernel {
             .map(|i| {
                 self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize]
                     .iter()
-                    .map(|e| 2.0 * e.k)
+                    .map(|e| 2.0 * self.kind(e).k)
                     .sum::<f64>()
             })
             .fold(0.0, f64::max)
@@ -142,7 +160,8 @@ impl Kernel {
                 skipped += 1;
                 continue;
             }
-            let scale = end.k * (length - end.rest) / length;
+            let kind = self.kind(end);
+            let scale = kind.k * (length - kind.rest) / length;
             f[0] += scale * d[0];
             f[1] += scale * d[1];
             f[2] += scale * d[2];
@@ -162,7 +181,8 @@ impl Kernel {
                     let length =
                         ((y[0] - x[0]).powi(2) + (y[1] - x[1]).powi(2) + (y[2] - x[2]).powi(2))
                             .sqrt();
-                    0.5 * e.k * (length - e.rest).powi(2)
+                    let kind = self.kind(e);
+                    0.5 * kind.k * (length - kind.rest).powi(2)
                 })
                 .sum::<f64>()
         };
@@ -198,9 +218,10 @@ impl Kernel {
                 let u = [d[0] / length, d[1] / length, d[2] / length];
                 let w = [vi[0] - v[j][0], vi[1] - v[j][1], vi[2] - v[j][2]];
                 let along = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-                let transverse = (1.0 - end.rest / length).max(0.0);
+                let kind = self.kind(end);
+                let transverse = (1.0 - kind.rest / length).max(0.0);
                 for c in 0..3 {
-                    r[c] += end.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
+                    r[c] += kind.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
                 }
             }
             r
@@ -248,6 +269,11 @@ impl Kernel {
         squared.sqrt()
     }
 
+    #[inline]
+    fn kind(&self, end: &End) -> Kind {
+        self.kinds[end.kind as usize]
+    }
+
     /// The spring ends of mass `i`, as indices for `end_other` and `end_block`.
     pub fn end_range(&self, i: usize) -> std::ops::Range<usize> {
         self.offsets[i] as usize..self.offsets[i + 1] as usize
@@ -278,12 +304,13 @@ impl Kernel {
             return None;
         }
         let u = [d[0] / length, d[1] / length, d[2] / length];
-        let exact = 1.0 - end.rest / length;
+        let kind = self.kinds[end.kind as usize];
+        let exact = 1.0 - kind.rest / length;
         let transverse = if clamped { exact.max(0.0) } else { exact };
         Some(std::array::from_fn(|r| {
             std::array::from_fn(|c| {
                 let identity = if r == c { 1.0 } else { 0.0 };
-                end.k * (transverse * (identity - u[r] * u[c]) + u[r] * u[c])
+                kind.k * (transverse * (identity - u[r] * u[c]) + u[r] * u[c])
             })
         }))
     }
