@@ -159,7 +159,7 @@ pub fn relax_from(
         match options.solver {
             Solver::Verlet => verlet::run(&mut run, dt, progress),
             Solver::Fire => verlet::fire(&mut run, dt, progress),
-            Solver::Newton => newton::run(&mut run, false, progress),
+            Solver::Newton => newton::run(&mut run, None, progress),
             Solver::Auto => auto(&mut run, dt, options, progress),
         }
     }
@@ -180,6 +180,11 @@ const HANDOVER_ERROR: f64 = 1e-2;
 const FLAT_HANDOVER_STRAIN: f64 = 0.15;
 /// How far below the tolerance `auto` lets Verlet go on past a saddle (see `auto`).
 const SADDLE_ESCAPE: f64 = 1e-4;
+/// Steps in a row on the clamped Hessian that `auto`'s polish of a double-bed fabric may take.
+/// Measured on the double-bed examples (docs/performance.md): 5 keeps cable2x2's polish at
+/// ρ < 1e-6 (0.036 pitches from the reference, 0.39 with 0 or 2), and makes a polish at
+/// ρ < 1e-3 that cannot finish cost 16 factorizations instead of 108.
+const POLISH_PATIENCE: u32 = 5;
 /// Most Newton iterations `auto` spends on one handover.
 const NEWTON_BUDGET: u64 = 60;
 
@@ -221,28 +226,32 @@ fn auto(
             return;
         }
         if handover <= tolerance {
-            // Verlet met the criterion itself: Newton polishes within its budget. A flat
-            // fabric's Verlet can pass close by a saddle, where the residual is small but the
-            // exact Hessian is indefinite and Verlet slides on to another equilibrium: then it
-            // goes on from where it paused, to a tenth of the residual, and polishes again.
-            let paused = flat.then(|| run.clone());
-            newton_then_verlet(run, dt, progress);
-            match paused {
-                Some(paused)
-                    if handover > tolerance * SADDLE_ESCAPE
-                        && run.failure.is_none()
-                        && !run.cancelled
-                        && !newton::is_stable(run) =>
-                {
-                    run.resume(paused);
-                }
-                _ => return,
+            // Verlet met the criterion itself: Newton polishes within its budget, and if it
+            // cannot finish, Verlet's own result stands. In the nearly flat valleys of a
+            // double-bed fabric Newton creeps on the clamped Hessian, so there it gets only
+            // `POLISH_PATIENCE` such steps in a row. A flat fabric's Verlet can pass close by
+            // a saddle, where the residual is small but the exact Hessian is indefinite and
+            // Verlet slides on to another equilibrium: then it goes on from where it paused,
+            // to a tenth of the residual, and is polished again.
+            let paused = run.clone();
+            let patience = if flat { None } else { Some(POLISH_PATIENCE) };
+            let polished = newton_within_budget(run, patience, progress);
+            if run.failure.is_some() || run.cancelled {
+                return;
+            }
+            if !polished {
+                run.resume(paused.clone());
+            }
+            if flat && handover > tolerance * SADDLE_ESCAPE && !newton::is_stable(run) {
+                run.resume(paused);
+            } else {
+                return;
             }
         } else if close_enough(newton::error_estimate(run)) {
             // A speculative handover: if Newton does not converge within its budget, Verlet
             // resumes exactly where it paused, so its path (and equilibrium) is unchanged.
             let paused = run.clone();
-            if newton_within_budget(run, true, progress) {
+            if newton_within_budget(run, Some(0), progress) {
                 return;
             }
             if run.failure.is_some() || run.cancelled {
@@ -258,17 +267,17 @@ fn auto(
     }
 }
 
-/// Newton with at most `NEWTON_BUDGET` iterations (giving up where the exact Hessian is
-/// indefinite if `exact_only`); true if it converged.
+/// Newton with at most `NEWTON_BUDGET` iterations (and `patience`, see `newton::run`); true if
+/// it converged.
 fn newton_within_budget(
     run: &mut Run,
-    exact_only: bool,
+    patience: Option<u32>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> bool {
     let max_steps = run.max_steps;
     run.max_steps = max_steps.min(run.steps + NEWTON_BUDGET);
     run.converged = false;
-    newton::run(run, exact_only, progress);
+    newton::run(run, patience, progress);
     run.max_steps = max_steps;
     run.converged
 }
@@ -276,7 +285,7 @@ fn newton_within_budget(
 /// Newton within its budget; if it cannot finish (the nearly flat valleys of a double-bed
 /// fabric, where it creeps), Verlet finishes to the residual criterion from rest.
 fn newton_then_verlet(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
-    if newton_within_budget(run, false, progress) || run.failure.is_some() || run.cancelled {
+    if newton_within_budget(run, None, progress) || run.failure.is_some() || run.cancelled {
         return;
     }
     if run.residual() >= run.tolerance {

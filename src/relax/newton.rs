@@ -165,21 +165,28 @@ impl TrustRegion {
 }
 
 /// Newton–LM from the run's current state until ρ < ε and the last step moved no mass more
-/// than the displacement tolerance. With `exact_only` it gives up at the first state where the
-/// exact Hessian is not positive definite: there it is not in the region of quadratic
-/// convergence (what a speculative handover of `auto` needs to know cheaply).
-pub(crate) fn run(run: &mut Run, exact_only: bool, progress: &mut dyn FnMut(&Progress) -> bool) {
+/// than the displacement tolerance. With `patience = Some(n)` it gives up after n steps in a
+/// row on the clamped Hessian (where the exact one is not positive definite, outside the
+/// region of quadratic convergence): `Some(0)` is what a speculative handover of `auto` needs
+/// to know cheaply, a few steps what a polish in a nearly flat valley is worth.
+pub(crate) fn run(
+    run: &mut Run,
+    patience: Option<u32>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
     let mut linear = Linear::take(run);
-    iterate(run, &mut linear, exact_only, progress);
+    iterate(run, &mut linear, patience, progress);
     linear.put_back(run);
 }
 
 fn iterate(
     run: &mut Run,
     linear: &mut Linear,
-    exact_only: bool,
+    patience: Option<u32>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
+    let exact_only = patience == Some(0);
+    let mut clamped_steps = 0u32;
     let mut energy = run.kernel.energy(&run.positions);
     let mut trust = TrustRegion::new(run);
     // Reuse the last factor while Newton converges fast (a chord step: one solve instead of
@@ -207,7 +214,17 @@ fn iterate(
                 step
             }
             _ => match solve(run, linear, &trust, forcing, exact_only) {
-                Some(step) => step,
+                Some(step) => {
+                    clamped_steps = if run.linear.exact_at.is_some() {
+                        0
+                    } else {
+                        clamped_steps + 1
+                    };
+                    if patience.is_some_and(|n| clamped_steps > n) {
+                        return;
+                    }
+                    step
+                }
                 None => return,
             },
         };

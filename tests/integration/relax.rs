@@ -531,3 +531,31 @@ fn auto_reaches_verlet_on_generated_single_bed_patterns() {
         worst.1
     );
 }
+
+/// At a loose tolerance a double-bed fabric is still far from any equilibrium and Newton
+/// creeps in its nearly flat valleys on the clamped Hessian: `auto`'s polish gives up after a
+/// few such steps and Verlet's own result stands (it took 108 factorizations before).
+#[test]
+fn a_loose_tolerance_on_a_double_bed_fabric_costs_auto_few_factorizations() {
+    let model = example("cable2x2.knit");
+    let options = RelaxOptions {
+        tolerance: Some(1e-3),
+        ..RelaxOptions::default()
+    };
+    let auto = relax::relax(&model, &options);
+    let verlet = relax::relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            ..options.clone()
+        },
+    );
+    assert!(auto.stats.converged && verlet.stats.converged);
+    assert!(
+        auto.stats.factorizations <= 20,
+        "{} factorizations",
+        auto.stats.factorizations
+    );
+    let distance = rigid_distance(&auto.positions, &verlet.positions, 1.0);
+    assert!(distance < 1e-12, "{distance} pitches from Verlet's result");
+}
