@@ -18,8 +18,9 @@ use faer::{Conj, MatMut, Par, Side};
 
 use super::Kernel;
 
-/// Largest model (masses) the direct solver factors; above it the fill of the factor would
-/// outgrow the memory budget (≤ 1 KiB per mass) and Newton falls back to CG.
+/// Largest model (masses) the direct solver factors; above it the factor would take gigabytes
+/// (about 1 KiB per mass at 10⁵ masses, growing as log n), Newton falls back to CG and `auto`
+/// is Verlet.
 pub const MAX_DIRECT_MASSES: usize = 300_000;
 
 /// A fabric lying in one plane z = const (a single-bed fabric): every spring force lies in

@@ -4,14 +4,15 @@
 //! trust-region Levenberg–Marquardt Newton (`newton`: the exact spring Hessian where it is
 //! positive definite, else the clamped one, factored by sparse Cholesky up to
 //! `MAX_DIRECT_MASSES`, block-Jacobi CG above), and `auto`, the default: from the initial
-//! state, Verlet until a Newton step says it is close to the equilibrium it is heading to
-//! (a double-bed fabric without bending springs has several), then Newton to a
-//! bounded displacement error; from a warm start (a previous equilibrium after an edit),
-//! Newton at once. Measured on the examples (docs/performance.md): it ends 10–10⁶ times
-//! closer to the equilibrium than Verlet stopped at the same residual, in at most Verlet's
-//! time from cold on single-bed fabrics, and in a fifteenth of a cold run from a warm start.
-//! Every run reports an estimate of its remaining displacement error: one Newton step from the
-//! final state.
+//! state, Verlet until a Newton step says it is close enough to the equilibrium it is heading
+//! to (a double-bed fabric without bending springs has several; on a flat fabric what matters
+//! is how far springs still have to move relative to each other), then Newton to a bounded
+//! displacement error; from a warm start (a previous equilibrium after an edit), Newton at
+//! once; above `MAX_DIRECT_MASSES`, Verlet. Measured on the examples (docs/performance.md): it
+//! ends 10–10⁶ times closer to the equilibrium than Verlet stopped at the same residual, in a
+//! fraction of Verlet's time from cold on single-bed fabrics, and in a fourteenth of a cold run
+//! from a warm start. Every run reports an estimate of its remaining displacement error: one
+//! Newton step from the final state.
 
 mod direct;
 mod kernel;
@@ -206,6 +207,13 @@ fn auto(
     }
     if run.warm {
         newton_then_verlet(run, dt, progress);
+        return;
+    }
+    if run.positions.len() > direct::MAX_DIRECT_MASSES {
+        // Too large to factor: Newton would solve by CG, which needs hundreds of products per
+        // step on these ill-conditioned Hessians (at 10⁶ masses its checks cost `auto` a
+        // third of Verlet's steps in the same 3 minutes), so here `auto` is Verlet.
+        verlet::run(run, dt, progress);
         return;
     }
     let tolerance = run.tolerance;

@@ -320,6 +320,20 @@ fn a_million_mass_model_takes_steps_without_trouble() {
     assert!(all_finite(&relaxed.positions));
     assert_eq!(relaxed.stats.steps, 5);
     assert!(!relaxed.stats.converged);
+    // Too large to factor: `auto` is Verlet there, with no CG-solved checks on the way (past
+    // ρ = 0.1, where the first check would be).
+    let relaxed = relax::relax(
+        &model,
+        &RelaxOptions {
+            tolerance: Some(0.05),
+            max_steps: Some(1_000),
+            estimate_error: false,
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
+    assert_eq!(relaxed.stats.hessian_products, 0);
+    assert_eq!(relaxed.stats.factorizations, 0);
 }
 
 #[test]
