@@ -383,6 +383,7 @@ impl<'a> Run<'a> {
         self.previous = paused.previous;
         self.converged = false;
         self.error_estimate = None;
+        self.linear.forget_factor();
     }
 
     /// Tells the caller how far the run is; false (and the run marked cancelled) when the
