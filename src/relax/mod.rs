@@ -174,9 +174,11 @@ pub fn relax_from(
 /// equilibrium is local (an in-plane fold), so the step's largest relative move of a spring's
 /// two ends must be below `FLAT_HANDOVER_STRAIN` pitches, however far the masses still have to
 /// go together (a wide fabric's unfinished contraction, which Verlet is slowest at). Measured
-/// (docs/performance.md): Newton from a relative move of 0.29 sent a 32 × 32 tuck pattern to
-/// another equilibrium, from 0.21–0.28 three others were not; with this bound `auto` lands on
-/// Verlet's equilibrium on all 45 single-bed patterns of the integration test.
+/// (docs/performance.md): plain Newton from a relative move of 0.29 sent a 32 × 32 tuck pattern
+/// to another equilibrium, from 0.21–0.28 three others were not. What keeps `auto` on Verlet's
+/// equilibrium is the take-back at the first indefinite exact Hessian (all 45 single-bed
+/// patterns of the integration test pass even without this bound); the bound spares handovers
+/// that would be taken back, and long Newton runs from far away.
 const HANDOVER_ERROR: f64 = 1e-2;
 const FLAT_HANDOVER_STRAIN: f64 = 0.15;
 /// How far below the tolerance `auto` lets Verlet go on past a saddle (see `auto`).
