@@ -304,7 +304,7 @@ impl Kernel {
             return None;
         }
         let u = [d[0] / length, d[1] / length, d[2] / length];
-        let kind = self.kinds[end.kind as usize];
+        let kind = self.kind(&end);
         let exact = 1.0 - kind.rest / length;
         let transverse = if clamped { exact.max(0.0) } else { exact };
         Some(std::array::from_fn(|r| {

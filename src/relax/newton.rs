@@ -5,7 +5,6 @@
 
 use super::direct::{DirectSolver, MAX_DIRECT_MASSES};
 use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver};
-
 use rayon::prelude::*;
 
 /// How a Newton step's linear system is solved: sparse Cholesky while the model is small
@@ -242,14 +241,16 @@ fn iterate(
                 None => return,
             },
         };
-        let full_step = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch;
+        // The unclamped step's largest move, needed only once the residual criterion holds.
+        let full_step = (residual < run.tolerance)
+            .then(|| step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch);
         let (largest, strain, predicted) =
             trust.clamp(run.kernel, &mut step, &run.forces, run.wale_pitch);
-        if residual < run.tolerance
-            && predicted <= ROUNDING * energy.abs()
-            && full_step >= run.displacement_tolerance
-            && full_step < DISPLACEMENT_FLOOR
-        {
+        if let Some(full_step) = full_step.filter(|&full| {
+            predicted <= ROUNDING * energy.abs()
+                && full >= run.displacement_tolerance
+                && full < DISPLACEMENT_FLOOR
+        }) {
             // Below the residual criterion, within `DISPLACEMENT_FLOOR` of the equilibrium, and
             // no step can lower the energy by more than its rounding: a displacement tolerance
             // below that is more than floating point resolves (measured: 10⁵ masses stop at
