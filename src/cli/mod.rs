@@ -82,7 +82,7 @@ pub enum Command {
     },
     /// Relax the model to equilibrium and print a summary (or write the relaxed JSON).
     #[command(
-        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error), verlet (the paper's damped Verlet), newton, fire.\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far."
+        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error; on a wide single-bed fabric the local–global descent in between), verlet (the paper's damped Verlet), newton, fire, anderson (local–global descent with Anderson acceleration, from the initial state).\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far."
     )]
     Relax {
         /// The file; `-` reads standard input.
@@ -90,7 +90,7 @@ pub enum Command {
         /// Write the model with `relaxed` positions and `stats` as JSON; `-` is standard output.
         #[arg(short, long, value_name = "RELAXED.json")]
         output: Option<String>,
-        /// verlet, auto, newton or fire.
+        /// auto, verlet, newton, fire or anderson.
         #[arg(long, default_value = "auto", value_parser = relax::parse_solver)]
         solver: crate::relax::Solver,
         /// Stop when the relative residual is below this.

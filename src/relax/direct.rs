@@ -15,6 +15,7 @@ use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
+use rayon::prelude::*;
 
 use super::Kernel;
 
@@ -47,13 +48,41 @@ pub(crate) struct DirectSolver {
     factor: Vec<f64>,
     right_side: Vec<f64>,
     buffer: MemBuffer,
+    /// A Laplacian's scratch for solving each coordinate on a thread of its own.
+    coordinate_buffers: Vec<MemBuffer>,
 }
 
 impl DirectSolver {
-    /// The pattern and its symbolic factorization, for a fabric at `positions`; None when
-    /// faer refuses (out of memory).
+    /// The pattern and its symbolic factorization of the Hessian, for a fabric at
+    /// `positions`; None when faer refuses (out of memory).
     pub fn new(kernel: &Kernel, positions: &[[f64; 3]]) -> Option<DirectSolver> {
-        let dims = if is_flat(positions) { 2 } else { 3 };
+        DirectSolver::with_dims(kernel, if is_flat(positions) { 2 } else { 3 })
+    }
+
+    /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,
+    /// factored: it does not depend on the positions, so one factorization serves a whole
+    /// local–global descent (`anderson`). None when faer refuses (out of memory) or the
+    /// matrix is not positive definite.
+    pub fn laplacian(kernel: &Kernel, shift: f64) -> Option<DirectSolver> {
+        let mut solver = DirectSolver::with_dims(kernel, 1)?;
+        solver.values.iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..kernel.masses() {
+            let column = solver.column_start[i];
+            let mut diagonal = shift;
+            for e in kernel.end_range(i) {
+                let k = kernel.end_stiffness(e);
+                diagonal += k;
+                let rank = solver.end_rank[e];
+                if rank != u32::MAX {
+                    solver.values[column + 1 + rank as usize] -= k;
+                }
+            }
+            solver.values[column] = diagonal;
+        }
+        solver.factor_values().then_some(solver)
+    }
+
+    fn with_dims(kernel: &Kernel, dims: usize) -> Option<DirectSolver> {
         let n = kernel.masses();
         let mut end_rank = vec![u32::MAX; kernel.ends()];
         let mut upper = Vec::with_capacity(n);
@@ -98,10 +127,18 @@ impl DirectSolver {
             Default::default(),
         )
         .ok()?;
+        let one_column = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
         let scratch = symbolic
             .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-            .or(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+            .or(one_column);
         let buffer = MemBuffer::try_new(scratch).ok()?;
+        let coordinate_buffers = if dims == 1 {
+            (0..3)
+                .map(|_| MemBuffer::try_new(one_column).ok())
+                .collect::<Option<Vec<_>>>()?
+        } else {
+            Vec::new()
+        };
         let values = vec![0.0; pattern.row_idx().len()];
         let mut factor = Vec::new();
         factor.try_reserve_exact(symbolic.len_val()).ok()?;
@@ -115,8 +152,9 @@ impl DirectSolver {
             upper,
             values,
             factor,
-            right_side: vec![0.0; size],
+            right_side: vec![0.0; size * (3 / dims)],
             buffer,
+            coordinate_buffers,
         })
     }
 
@@ -133,6 +171,11 @@ impl DirectSolver {
         clamped: bool,
     ) -> bool {
         self.assemble(kernel, positions, shift, clamped);
+        self.factor_values()
+    }
+
+    /// Factors the assembled `values`; false if they are not positive definite.
+    fn factor_values(&mut self) -> bool {
         let matrix = SparseColMatRef::new(self.pattern.as_ref(), &self.values);
         let result = self.symbolic.factorize_numeric_llt::<f64>(
             &mut self.factor,
@@ -150,6 +193,7 @@ impl DirectSolver {
     /// fabric's z components are left as they are: zero forces give zero steps there).
     pub fn solve(&mut self, rhs: &mut [[f64; 3]]) {
         let d = self.dims;
+        debug_assert!(d > 1, "a Laplacian solves by solve_coordinates");
         for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs.iter()) {
             chunk.copy_from_slice(&r[..d]);
         }
@@ -163,6 +207,47 @@ impl DirectSolver {
         );
         for (chunk, r) in self.right_side.chunks_exact(d).zip(rhs.iter_mut()) {
             r[..d].copy_from_slice(chunk);
+        }
+    }
+
+    /// Solves (L + shift·I)·x = rhs for the first `coordinates` coordinates of every mass,
+    /// in place, with the factor of `laplacian`: each coordinate is one sequential solve, on a
+    /// thread of its own, so the result does not depend on the number of threads.
+    pub fn solve_coordinates(&mut self, rhs: &mut [[f64; 3]], coordinates: usize) {
+        debug_assert_eq!(self.dims, 1);
+        let n = rhs.len();
+        for (c, column) in self
+            .right_side
+            .chunks_exact_mut(n)
+            .take(coordinates)
+            .enumerate()
+        {
+            for (value, r) in column.iter_mut().zip(rhs.iter()) {
+                *value = r[c];
+            }
+        }
+        let factor = LltRef::<'_, usize, f64>::new(&self.symbolic, &self.factor);
+        self.right_side
+            .par_chunks_exact_mut(n)
+            .zip(self.coordinate_buffers.par_iter_mut())
+            .take(coordinates)
+            .for_each(|(column, buffer)| {
+                factor.solve_in_place_with_conj(
+                    Conj::No,
+                    MatMut::from_column_major_slice_mut(column, n, 1),
+                    Par::Seq,
+                    MemStack::new(buffer),
+                );
+            });
+        for (c, column) in self
+            .right_side
+            .chunks_exact(n)
+            .take(coordinates)
+            .enumerate()
+        {
+            for (value, r) in column.iter().zip(rhs.iter_mut()) {
+                r[c] = *value;
+            }
         }
     }
 
@@ -260,6 +345,39 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_laplacian_factor_solves_the_spring_laplacian() {
+        let model = model(include_str!("../../examples/birdseye_jacquard.knit"));
+        let kernel = Kernel::new(&model);
+        let shift = 1e-3;
+        let mut laplacian = DirectSolver::laplacian(&kernel, shift).unwrap();
+        let n = kernel.masses();
+        let rhs: Vec<[f64; 3]> = (0..n)
+            .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
+            .collect();
+        let mut x = rhs.clone();
+        laplacian.solve_coordinates(&mut x, 3);
+        for i in 0..n {
+            // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
+            let mut back = x[i].map(|v| shift * v);
+            for e in kernel.end_range(i) {
+                let j = kernel.end_other(e) as usize;
+                let k = kernel.end_stiffness(e);
+                for c in 0..3 {
+                    back[c] += k * (x[i][c] - x[j][c]);
+                }
+            }
+            for c in 0..3 {
+                assert!((back[c] - rhs[i][c]).abs() < 1e-9, "{i} {c}: {back:?}");
+            }
+        }
+        // Two coordinates leave the third as it was.
+        let mut y = rhs.clone();
+        laplacian.solve_coordinates(&mut y, 2);
+        assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
+        assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
     }
 
     /// In the plane the exact Hessian is the derivative of the forces: checked against

@@ -279,6 +279,11 @@ impl Kernel {
         self.offsets[i] as usize..self.offsets[i + 1] as usize
     }
 
+    /// The stiffness of the spring of end `e`.
+    pub fn end_stiffness(&self, e: usize) -> f64 {
+        self.kind(&self.ends[e]).k
+    }
+
     /// The mass at the other end of spring end `e`.
     pub fn end_other(&self, e: usize) -> u32 {
         self.ends[e].other

@@ -3,17 +3,21 @@
 //! Solvers: the paper's damped position Verlet (`verlet`, the reference), FIRE (`fire`),
 //! trust-region Levenberg–Marquardt Newton (`newton`: the exact spring Hessian where it is
 //! positive definite, else the clamped one, factored by sparse Cholesky up to
-//! `MAX_DIRECT_MASSES`, block-Jacobi CG above), and `auto`, the default: from the initial
-//! state, Verlet until a Newton step says it is close enough to the equilibrium it is heading
-//! to (a double-bed fabric without bending springs has several; on a flat fabric what matters
-//! is how far springs still have to move relative to each other), then Newton to a bounded
-//! displacement error; from a warm start (a previous equilibrium after an edit), Newton at
-//! once; above `MAX_DIRECT_MASSES`, Verlet. Measured on the examples (docs/performance.md): it
-//! ends 10–10⁶ times closer to the equilibrium than Verlet stopped at the same residual, in a
-//! fraction of Verlet's time from cold on single-bed fabrics, and in a fourteenth of a cold run
-//! from a warm start. Every run reports an estimate of its remaining displacement error: one
-//! Newton step from the final state.
+//! `MAX_DIRECT_MASSES`, block-Jacobi CG above), the local–global descent with Anderson
+//! acceleration (`anderson`: one factorization of the spring Laplacian for the whole run), and
+//! `auto`, the default: from the initial state, Verlet until a Newton step says it is close
+//! enough to the equilibrium it is heading to (a double-bed fabric without bending springs has
+//! several; on a flat fabric what matters is how far springs still have to move relative to
+//! each other), then Newton to a bounded displacement error. On a wide flat fabric whose first
+//! check finds masses still pitches away (the contraction Verlet is slowest at), the descent
+//! takes over from Verlet there, then Newton. From a warm start (a previous equilibrium after
+//! an edit), Newton at once; above `MAX_DIRECT_MASSES`, Verlet. Measured on the examples
+//! (docs/performance.md): it ends 10–10⁶ times closer to the equilibrium than Verlet stopped at
+//! the same residual, in a fraction of Verlet's time from cold on single-bed fabrics, and in a
+//! fourteenth of a cold run from a warm start. Every run reports an estimate of its remaining
+//! displacement error: one Newton step from the final state.
 
+mod anderson;
 mod direct;
 mod kernel;
 mod newton;
@@ -32,10 +36,17 @@ pub enum Solver {
     Verlet,
     Fire,
     Newton,
+    Anderson,
 }
 
 impl Solver {
-    pub const ALL: [Solver; 4] = [Solver::Auto, Solver::Verlet, Solver::Fire, Solver::Newton];
+    pub const ALL: [Solver; 5] = [
+        Solver::Auto,
+        Solver::Verlet,
+        Solver::Fire,
+        Solver::Newton,
+        Solver::Anderson,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -43,6 +54,7 @@ impl Solver {
             Solver::Verlet => "verlet",
             Solver::Fire => "fire",
             Solver::Newton => "newton",
+            Solver::Anderson => "anderson",
         }
     }
 
@@ -70,6 +82,11 @@ pub struct RelaxOptions {
     /// The start given to `relax_from` is a previous equilibrium (after an edit): `auto` goes
     /// straight to Newton, with long steps.
     pub warm: bool,
+    /// `auto` on a flat fabric: when its first check finds that masses still have more than
+    /// this many wale pitches to go (a wide fabric's unfinished contraction), the local–global
+    /// descent takes over from Verlet (measured crossover, docs/performance.md: about 5
+    /// pitches, a 150 × 150 tuck pattern).
+    pub descent_distance: f64,
     /// Estimate the remaining displacement error at the end (one Newton step: about as much
     /// work as a few hundred time steps). A live preview turns it off.
     pub estimate_error: bool,
@@ -86,6 +103,7 @@ impl Default for RelaxOptions {
             strict: false,
             displacement_tolerance: 1e-6,
             switch_residual: 1e-1,
+            descent_distance: 5.0,
             warm: false,
             estimate_error: true,
         }
@@ -161,6 +179,18 @@ pub fn relax_from(
             Solver::Verlet => verlet::run(&mut run, dt, progress),
             Solver::Fire => verlet::fire(&mut run, dt, progress),
             Solver::Newton => newton::run(&mut run, None, progress),
+            Solver::Anderson => {
+                let outcome = anderson::run(&mut run, Some(DESCENT_STALL), progress);
+                if outcome != anderson::Outcome::Converged
+                    && run.failure.is_none()
+                    && !run.cancelled
+                    && run.steps < run.max_steps
+                {
+                    // Stalled (a fabric that buckles slowly, every double-bed example), or
+                    // outside what the descent assumes: Verlet finishes from rest.
+                    verlet::run(&mut run, dt, progress);
+                }
+            }
             Solver::Auto => auto(&mut run, dt, options, progress),
         }
     }
@@ -190,6 +220,12 @@ const SADDLE_ESCAPE: f64 = 1e-4;
 const POLISH_PATIENCE: u32 = 5;
 /// Most Newton iterations `auto` spends on one handover.
 const NEWTON_BUDGET: u64 = 60;
+/// Most steps `auto` gives the local–global descent.
+const DESCENT_BUDGET: u64 = 1000;
+/// Steps without halving the residual after which `auto`'s descent gives up. Measured: the
+/// 100 × 100 and 340 × 340 tuck patterns pass through a plateau of 60–65 steps while the fabric
+/// buckles; the 64 × 64 "KT" pattern creeps for over 800 steps at ρ ≈ 1.2e-3–2e-3.
+const DESCENT_STALL: u64 = 100;
 
 /// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
 /// state, the paper's Verlet until a Newton step says the state is close enough to its
@@ -228,6 +264,7 @@ fn auto(
         }
     };
     let mut handover = options.switch_residual.max(tolerance);
+    let mut descended = false;
     loop {
         run.tolerance = handover;
         verlet::run(run, dt, progress);
@@ -257,17 +294,33 @@ fn auto(
             } else {
                 return;
             }
-        } else if close_enough(newton::error_estimate(run)) {
-            // A speculative handover: if Newton does not converge within its budget, Verlet
-            // resumes exactly where it paused, so its path (and equilibrium) is unchanged.
-            let paused = run.clone();
-            if newton_within_budget(run, Some(0), progress) {
-                return;
+        } else {
+            let estimate = newton::error_estimate(run);
+            if flat && !descended && estimate.largest > options.descent_distance {
+                // Verlet has gone far enough to pick its equilibrium, but the fabric still has
+                // far to contract, which is what Verlet is slowest at: the local–global
+                // descent finishes it, then Newton polishes. If the descent cannot finish, or
+                // ends where the exact Hessian is not positive definite (a saddle Verlet would
+                // slide away from), Verlet resumes where it paused.
+                descended = true;
+                let paused = run.clone();
+                if descend_and_polish(run, progress) || run.failure.is_some() || run.cancelled {
+                    return;
+                }
+                run.resume(paused);
+            } else if close_enough(estimate) {
+                // A speculative handover: if Newton does not converge within its budget,
+                // Verlet resumes exactly where it paused, so its path (and equilibrium) is
+                // unchanged.
+                let paused = run.clone();
+                if newton_within_budget(run, Some(0), progress) {
+                    return;
+                }
+                if run.failure.is_some() || run.cancelled {
+                    return;
+                }
+                run.resume(paused);
             }
-            if run.failure.is_some() || run.cancelled {
-                return;
-            }
-            run.resume(paused);
         }
         handover = if handover > tolerance {
             (handover / 10.0).max(tolerance)
@@ -275,6 +328,20 @@ fn auto(
             handover / 10.0
         };
     }
+}
+
+/// The local–global descent to the residual criterion within `DESCENT_BUDGET` steps, then
+/// Newton; true if both converged to a stable equilibrium (the exact Hessian positive definite
+/// there: Newton's last factorization was the exact Hessian, or a check says so).
+fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) -> bool {
+    let max_steps = run.max_steps;
+    run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
+    let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
+    run.converged = false;
+    run.max_steps = max_steps;
+    outcome == anderson::Outcome::Converged
+        && newton_within_budget(run, None, progress)
+        && (run.linear.last_factor_exact() || newton::is_stable(run))
 }
 
 /// Newton with at most `NEWTON_BUDGET` iterations (and `patience`, see `newton::run`); true if

@@ -31,6 +31,11 @@ impl LinearCache {
     pub fn forget_factor(&mut self) {
         self.exact_at = None;
     }
+
+    /// The last factorization was of the exact Hessian (positive definite where it was made).
+    pub fn last_factor_exact(&self) -> bool {
+        self.exact_at.is_some()
+    }
 }
 
 /// A copy of a run (a paused Verlet) starts with an empty cache: it is rebuilt when needed.
@@ -422,7 +427,7 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64) -> Vec<[f64; 3]> {
 }
 
 /// A dot product summed in fixed chunks, so it is the same on any number of threads.
-fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
+pub(crate) fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
     const CHUNK: usize = 4096;
     let part = |(x, y): (&[[f64; 3]], &[[f64; 3]])| -> f64 {
         x.iter()

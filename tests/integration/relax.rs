@@ -123,24 +123,45 @@ fn forces_do_not_depend_on_the_thread_count() {
     let text = "wales 200\nyarn a\nrepeat 75 { row a front \"K\" * 200\n row a front \"KKKT\" * 50 }\nrow a front \"K\" * 200\n";
     let model = model_of(text);
     assert!(model.masses.len() > relax::PARALLEL_THRESHOLD);
-    let options = RelaxOptions {
-        max_steps: Some(40),
-        ..RelaxOptions::default()
-    };
-    let run = |threads: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| relax::relax(&model, &options))
-    };
-    let (one, two) = (run(1), run(2));
-    assert_eq!(
-        one.positions, two.positions,
-        "bitwise identical on 1 and 2 threads"
-    );
-    assert_eq!(one.stats.residual, two.stats.residual);
-    assert_eq!(one.stats.energy, two.stats.energy);
+    // Verlet; the local–global descent (its Laplacian solves run one coordinate per thread);
+    // `auto` through its first check into the descent.
+    for options in [
+        RelaxOptions {
+            max_steps: Some(40),
+            ..RelaxOptions::default()
+        },
+        RelaxOptions {
+            solver: Solver::Anderson,
+            max_steps: Some(20),
+            ..RelaxOptions::default()
+        },
+        RelaxOptions {
+            descent_distance: 0.0,
+            max_steps: Some(140),
+            ..RelaxOptions::default()
+        },
+    ] {
+        let run = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| relax::relax(&model, &options))
+        };
+        let (one, two) = (run(1), run(2));
+        assert_eq!(
+            one.positions,
+            two.positions,
+            "{}: bitwise identical on 1 and 2 threads",
+            options.solver.name()
+        );
+        assert_eq!(one.stats.residual, two.stats.residual);
+        assert_eq!(one.stats.energy, two.stats.energy);
+        if options.descent_distance == 0.0 {
+            // The first check's estimate and the Laplacian were factored: it got to descend.
+            assert_eq!(one.stats.factorizations, 2, "{:?}", one.stats);
+        }
+    }
 }
 
 #[test]
@@ -516,6 +537,12 @@ fn tuck_rows(wales: usize, rows: usize, tuck_row: &str) -> Model {
 /// check `auto` stopped there.
 #[test]
 fn auto_reaches_verlet_on_generated_single_bed_patterns() {
+    // Also with the local–global descent forced at the first check (by default it starts only
+    // where masses still have pitches to go, on wider fabrics than these).
+    let descending = RelaxOptions {
+        descent_distance: 0.0,
+        ..RelaxOptions::default()
+    };
     let mut worst = (0.0f64, String::new());
     for side in [8, 12, 16, 24, 32, 48, 64] {
         for tuck_row in ["KKKT", "KT", "KKT", "KTTK", "KKKKKT", "TKKK"] {
@@ -530,11 +557,20 @@ fn auto_reaches_verlet_on_generated_single_bed_patterns() {
                 },
             );
             assert!(reference.stats.converged, "{side} {tuck_row}");
-            let auto = relax::relax(&model, &RelaxOptions::default());
-            assert!(auto.stats.converged, "{side} {tuck_row}: {:?}", auto.stats);
-            let distance = rigid_distance(&auto.positions, &reference.positions, 1.0);
-            if distance > worst.0 {
-                worst = (distance, format!("{side} × {side} {tuck_row}"));
+            for (options, how) in [
+                (RelaxOptions::default(), ""),
+                (descending.clone(), ", descending"),
+            ] {
+                let auto = relax::relax(&model, &options);
+                assert!(
+                    auto.stats.converged,
+                    "{side} {tuck_row}{how}: {:?}",
+                    auto.stats
+                );
+                let distance = rigid_distance(&auto.positions, &reference.positions, 1.0);
+                if distance > worst.0 {
+                    worst = (distance, format!("{side} × {side} {tuck_row}{how}"));
+                }
             }
         }
     }
@@ -572,4 +608,31 @@ fn a_loose_tolerance_on_a_double_bed_fabric_costs_auto_few_factorizations() {
     );
     let distance = rigid_distance(&auto.positions, &verlet.positions, 1.0);
     assert!(distance < 1e-12, "{distance} pitches from Verlet's result");
+}
+
+/// On a wide fabric `auto`'s first check finds masses still pitches from the equilibrium (the
+/// unfinished contraction Verlet is slowest at), and the local–global descent finishes it: the
+/// same equilibrium as `auto` without the descent (Verlet to a later handover, then Newton), in
+/// a fraction of the steps.
+#[test]
+fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
+    let model = tuck_rows(152, 152, "KKKT");
+    let descending = relax::relax(&model, &RelaxOptions::default());
+    let verlet_longer = relax::relax(
+        &model,
+        &RelaxOptions {
+            descent_distance: f64::INFINITY,
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(descending.stats.converged && verlet_longer.stats.converged);
+    let distance = rigid_distance(&descending.positions, &verlet_longer.positions, 1.0);
+    assert!(distance < 1e-6, "{distance} pitches apart");
+    assert!(
+        2 * descending.stats.steps < verlet_longer.stats.steps,
+        "{} steps against {}",
+        descending.stats.steps,
+        verlet_longer.stats.steps
+    );
+    assert!(descending.stats.error_estimate < 1e-6);
 }
