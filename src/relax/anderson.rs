@@ -53,11 +53,24 @@ pub(crate) fn run(
     stall: Option<u64>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
-    let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
-    run.factorizations += 1;
-    let Some(mut laplacian) = DirectSolver::laplacian(run.kernel, LAPLACIAN_SHIFT * unit) else {
+    let Some(mut laplacian) = run.linear.laplacian.take().or_else(|| {
+        let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+        run.factorizations += 1;
+        DirectSolver::laplacian(run.kernel, LAPLACIAN_SHIFT * unit).map(Box::new)
+    }) else {
         return Outcome::Failed;
     };
+    let outcome = descend(run, &mut laplacian, stall, progress);
+    run.linear.laplacian = Some(laplacian);
+    outcome
+}
+
+fn descend(
+    run: &mut Run,
+    laplacian: &mut DirectSolver,
+    stall: Option<u64>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Outcome {
     // A flat fabric's forces lie in its plane: its z coordinates never move.
     let coordinates = if is_flat(&run.positions) { 2 } else { 3 };
     let mut energy = run.kernel.energy(&run.positions);

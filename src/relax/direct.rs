@@ -334,7 +334,7 @@ mod tests {
         let mut x = rhs.clone();
         direct.solve(&mut x);
         let mut hx = vec![[0.0; 3]; x.len()];
-        kernel.hessian_times(&positions, &x, &mut hx);
+        kernel.hessian_times(&positions, &x, &mut hx, true);
         for i in 0..x.len() {
             for c in 0..3 {
                 let back = hx[i][c] + shift * x[i][c];

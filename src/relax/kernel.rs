@@ -199,9 +199,16 @@ impl Kernel {
         }
     }
 
-    /// The clamped (positive semi-definite) Hessian times a vector: Σ over springs of
-    /// k·[(1 − L/l)₊ (I − uuᵀ) + uuᵀ]·(v_i − v_j), gathered per mass.
-    pub fn hessian_times(&self, positions: &[[f64; 3]], v: &[[f64; 3]], out: &mut [[f64; 3]]) {
+    /// The Hessian times a vector: Σ over springs of k·[(1 − L/l) (I − uuᵀ) + uuᵀ]·(v_i − v_j),
+    /// gathered per mass; `clamped` drops the negative transverse term of compressed springs
+    /// (then it is positive semi-definite), as in `end_block`.
+    pub fn hessian_times(
+        &self,
+        positions: &[[f64; 3]],
+        v: &[[f64; 3]],
+        out: &mut [[f64; 3]],
+        clamped: bool,
+    ) {
         let n = self.masses();
         let row = |i: usize| {
             let x = positions[i];
@@ -219,7 +226,8 @@ impl Kernel {
                 let w = [vi[0] - v[j][0], vi[1] - v[j][1], vi[2] - v[j][2]];
                 let along = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
                 let kind = self.kind(end);
-                let transverse = (1.0 - kind.rest / length).max(0.0);
+                let exact = 1.0 - kind.rest / length;
+                let transverse = if clamped { exact.max(0.0) } else { exact };
                 for c in 0..3 {
                     r[c] += kind.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
                 }

@@ -247,15 +247,12 @@ fn auto(
         newton_then_verlet(run, dt, progress);
         return;
     }
-    if run.positions.len() > direct::MAX_DIRECT_MASSES {
-        // Too large to factor: Newton would solve by CG, which needs hundreds of products per
-        // step on these ill-conditioned Hessians (at 10⁶ masses its checks cost `auto` a
-        // third of Verlet's steps in the same 3 minutes), so here `auto` is Verlet.
-        verlet::run(run, dt, progress);
-        return;
-    }
     let tolerance = run.tolerance;
     let flat = direct::is_flat(&run.positions);
+    if run.positions.len() > direct::MAX_DIRECT_MASSES {
+        large(run, dt, options, progress);
+        return;
+    }
     let close_enough = |estimate: newton::Estimate| {
         if flat {
             estimate.relative < FLAT_HANDOVER_STRAIN
@@ -328,6 +325,52 @@ fn auto(
             handover / 10.0
         };
     }
+}
+
+/// `auto` on a model too large to factor its Hessian. Newton would solve by CG, which needs
+/// hundreds of block-Jacobi products per step on these ill-conditioned Hessians (at 10⁶
+/// masses its checks cost a third of Verlet's steps in the same 3 minutes), and checks cannot
+/// be made cheaply. A double-bed fabric is Verlet. A flat one is Verlet to ρ =
+/// `switch_residual` (its equilibrium picked, its contraction barely begun), then the
+/// local–global descent, then Newton by CG preconditioned with the descent's Laplacian; if the
+/// descent stalls, Verlet resumes where it paused.
+fn large(
+    run: &mut Run,
+    dt: f64,
+    options: &RelaxOptions,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
+    let tolerance = run.tolerance;
+    if direct::is_flat(&run.positions) && options.switch_residual > tolerance {
+        run.tolerance = options.switch_residual;
+        verlet::run(run, dt, progress);
+        run.tolerance = tolerance;
+        if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
+            return;
+        }
+        let paused = run.clone();
+        let max_steps = run.max_steps;
+        run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
+        let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
+        run.max_steps = max_steps;
+        if run.failure.is_some() || run.cancelled {
+            return;
+        }
+        if outcome == anderson::Outcome::Converged {
+            // Without a bounded displacement error the descent's own result stands.
+            let descended = run.clone();
+            if run.displacement_tolerance.is_finite()
+                && !newton::polish_iteratively(run, progress)
+                && !run.cancelled
+            {
+                run.resume(descended);
+                run.converged = true;
+            }
+            return;
+        }
+        run.resume(paused);
+    }
+    verlet::run(run, dt, progress);
 }
 
 /// The local–global descent to the residual criterion within `DESCENT_BUDGET` steps, then

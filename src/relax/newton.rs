@@ -23,6 +23,9 @@ pub(crate) struct LinearCache {
     /// The run's `force_evaluations` when the direct solver last factored the exact Hessian:
     /// while it is unchanged the state is the same and the factor is still exact.
     exact_at: Option<u64>,
+    /// The factored spring Laplacian of a local–global descent: it does not depend on the
+    /// state, and it preconditions CG where the Hessian is too large to factor.
+    pub laplacian: Option<Box<DirectSolver>>,
 }
 
 impl LinearCache {
@@ -297,6 +300,53 @@ fn iterate(
     }
 }
 
+/// Newton steps solved by CG on the exact Hessian, preconditioned by the run's factored
+/// Laplacian (left by a local–global descent), from a state below the residual criterion:
+/// the polish of a model too large to factor. It stops converged once a step moves no mass
+/// more than the displacement tolerance (that step is the error estimate), and gives up after
+/// `POLISH_STEPS` steps or at a step that raises the energy. Measured on the 100 × 100 and
+/// 340 × 340 tuck patterns after the descent: 23–24 CG iterations to a relative residual of
+/// 1e-2, and the step's length then within 1 % of the direct solve's.
+pub(crate) fn polish_iteratively(
+    run: &mut Run,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> bool {
+    let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+    let mut energy = run.kernel.energy(&run.positions);
+    for _ in 0..POLISH_STEPS {
+        if run.steps >= run.max_steps || !run.tell_progress(Solver::Newton, progress) {
+            return false;
+        }
+        let step = solve_iteratively(run, EXACT_SHIFT * unit, POLISH_FORCING, false);
+        let largest = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch;
+        if largest < run.displacement_tolerance && run.residual() < run.tolerance {
+            run.converged = true;
+            run.error_estimate = Some(largest);
+            return true;
+        }
+        let trial: Vec<[f64; 3]> = run
+            .positions
+            .iter()
+            .zip(&step)
+            .map(|(x, d)| [x[0] + d[0], x[1] + d[1], x[2] + d[2]])
+            .collect();
+        let trial_energy = run.kernel.energy(&trial);
+        if trial_energy.is_nan() || trial_energy > energy + 1e-14 * energy.abs().max(1.0) {
+            return false;
+        }
+        run.positions = trial;
+        energy = trial_energy;
+        run.steps += 1;
+        run.evaluate();
+    }
+    false
+}
+
+/// Most Newton steps of `polish_iteratively`.
+const POLISH_STEPS: u32 = 4;
+/// CG's relative residual in `polish_iteratively`.
+const POLISH_FORCING: f64 = 1e-3;
+
 /// Whether the exact Hessian at the current state is positive definite (with the least shift):
 /// a stable equilibrium, not a saddle that Verlet would slide away from. Only the direct
 /// solver can tell; without it every state counts as stable.
@@ -335,7 +385,17 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
         mu: 1e-9 * unit / run.wale_pitch,
         ..TrustRegion::new(run)
     };
-    let step = solve(run, &mut linear, &trust, 1e-8, false).unwrap_or_default();
+    // With the Laplacian as preconditioner CG resolves the step's length to 1 % at a relative
+    // residual of 1e-2 (see `polish_iteratively`); block Jacobi needs it tight.
+    let forcing = if run.linear.laplacian.is_some() {
+        1e-2
+    } else {
+        1e-8
+    };
+    let step = match linear {
+        Linear::Direct(_) => solve(run, &mut linear, &trust, forcing, false).unwrap_or_default(),
+        Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false),
+    };
     linear.put_back(run);
     Estimate {
         largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
@@ -369,17 +429,38 @@ fn solve(
             run.linear.exact_at = None;
         }
     }
-    Some(solve_iteratively(run, trust.mu, forcing))
+    Some(solve_iteratively(run, trust.mu, forcing, true))
 }
 
-/// Solves (H + μI)·δ = F by preconditioned CG to a relative residual `forcing`.
-fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64) -> Vec<[f64; 3]> {
+/// Solves (H + μI)·δ = F by preconditioned CG to a relative residual `forcing`, on the clamped
+/// Hessian (a Newton step far from equilibrium) or the exact one (an error estimate: near a
+/// stable equilibrium it is positive definite, and the clamped one, stiffer across compressed
+/// springs, would underestimate the distance: measured 1.7e-6 instead of 1.7e-5 pitches on the
+/// 100 × 100 tuck pattern). CG stops at the first direction of non-positive curvature.
+/// The preconditioner is the run's factored Laplacian when a descent left one (the yarn's
+/// stiffness, the part of the Hessian that spans decades, is all in it), else block Jacobi.
+fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec<[f64; 3]> {
     let n = run.positions.len();
-    let blocks = run.kernel.block_jacobi(&run.positions, mu);
-    let precondition = |r: &[[f64; 3]], z: &mut [[f64; 3]]| {
-        for ((z, r), b) in z.iter_mut().zip(r).zip(&blocks) {
-            for c in 0..3 {
-                z[c] = b[c][0] * r[0] + b[c][1] * r[1] + b[c][2] * r[2];
+    let mut laplacian = run.linear.laplacian.take();
+    let coordinates = if super::direct::is_flat(&run.positions) {
+        2
+    } else {
+        3
+    };
+    let blocks = match laplacian {
+        Some(_) => Vec::new(),
+        None => run.kernel.block_jacobi(&run.positions, mu),
+    };
+    let mut precondition = |r: &[[f64; 3]], z: &mut [[f64; 3]]| match laplacian.as_mut() {
+        Some(laplacian) => {
+            z.copy_from_slice(r);
+            laplacian.solve_coordinates(z, coordinates);
+        }
+        None => {
+            for ((z, r), b) in z.iter_mut().zip(r).zip(&blocks) {
+                for c in 0..3 {
+                    z[c] = b[c][0] * r[0] + b[c][1] * r[1] + b[c][2] * r[2];
+                }
             }
         }
     };
@@ -392,7 +473,8 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64) -> Vec<[f64; 3]> {
     let mut rz = dot(&r, &z);
     let target = forcing * dot(&r, &r).sqrt();
     for _ in 0..MAX_CG.min(3 * n + 10) {
-        run.kernel.hessian_times(&run.positions, &p, &mut ap);
+        run.kernel
+            .hessian_times(&run.positions, &p, &mut ap, clamped);
         run.hessian_products += 1;
         for (a, q) in ap.iter_mut().zip(&p) {
             for c in 0..3 {
@@ -423,6 +505,7 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64) -> Vec<[f64; 3]> {
             }
         }
     }
+    run.linear.laplacian = laplacian;
     x
 }
 

@@ -341,20 +341,23 @@ fn a_million_mass_model_takes_steps_without_trouble() {
     assert!(all_finite(&relaxed.positions));
     assert_eq!(relaxed.stats.steps, 5);
     assert!(!relaxed.stats.converged);
-    // Too large to factor: `auto` is Verlet there, with no CG-solved checks on the way (past
-    // ρ = 0.1, where the first check would be).
+    // Too large to factor its Hessian: `auto` is Verlet to ρ = 0.1, with no CG-solved checks
+    // on the way, then the local–global descent on one factorization of the Laplacian (no
+    // displacement bound asked, so no CG-solved polish).
     let relaxed = relax::relax(
         &model,
         &RelaxOptions {
             tolerance: Some(0.05),
             max_steps: Some(1_000),
             estimate_error: false,
+            displacement_tolerance: f64::INFINITY,
             ..RelaxOptions::default()
         },
     );
     assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
     assert_eq!(relaxed.stats.hessian_products, 0);
-    assert_eq!(relaxed.stats.factorizations, 0);
+    // The Laplacian, factored for the descent only.
+    assert_eq!(relaxed.stats.factorizations, 1);
 }
 
 #[test]
