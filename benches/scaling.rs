@@ -2,7 +2,7 @@
 //! about 10^2 … 10^6 masses, for the default solver and the paper's Verlet. The paper found time
 //! linear in loops; the aim is the default solver relaxing 10^6 masses in under a minute in at
 //! most 1 KiB per mass. Prints a table and the log-log slope of time against masses, and writes
-//! docs/perf/scaling.svg.
+//! docs/perf/scaling.svg (target/scaling.svg when limited to smaller sizes).
 //!
 //! `cargo bench --bench scaling` runs every size; `cargo bench --bench scaling -- 1e5` stops at
 //! 10^5 masses. Without `--bench` (`cargo test --benches`, clippy) it relaxes the smallest
@@ -27,6 +27,7 @@ const TOLERANCE: f64 = 1e-6;
 /// unlike a step count.
 const CAP: Duration = Duration::from_secs(180);
 const PLOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/perf/scaling.svg");
+const PARTIAL_PLOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/target/scaling.svg");
 
 /// One relaxation: its statistics and memory, per mass.
 struct Row {
@@ -142,10 +143,19 @@ fn main() {
 
     let svg = plot(&rows, &solvers).expect("plot renders");
     if full {
-        std::fs::create_dir_all(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/perf"))
-            .expect("docs/perf can be created");
-        std::fs::write(PLOT, svg).expect("plot can be written");
-        println!("wrote {PLOT}");
+        // A run limited to smaller sizes writes its plot to target/, so that it never replaces
+        // the committed one of the full run.
+        let path = if largest.is_finite() {
+            PARTIAL_PLOT
+        } else {
+            PLOT
+        };
+        let folder = std::path::Path::new(path)
+            .parent()
+            .expect("the plot has a folder");
+        std::fs::create_dir_all(folder).expect("the plot folder can be created");
+        std::fs::write(path, svg).expect("plot can be written");
+        println!("wrote {path}");
     }
 }
 

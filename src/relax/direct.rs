@@ -174,8 +174,27 @@ impl DirectSolver {
         self.factor_values()
     }
 
-    /// Factors the assembled `values`; false if they are not positive definite.
+    /// Frees the numbers (matrix and factor), keeping the symbolic analysis: the next
+    /// factorization allocates them again. `auto` does this while the local–global descent
+    /// holds the Laplacian's factor, so that the two factors are never alive together.
+    pub fn release_numbers(&mut self) {
+        self.values = Vec::new();
+        self.factor = Vec::new();
+    }
+
+    /// Factors the assembled `values`; false if they are not positive definite (or there is no
+    /// memory for the factor).
     fn factor_values(&mut self) -> bool {
+        if self.factor.len() != self.symbolic.len_val() {
+            if self
+                .factor
+                .try_reserve_exact(self.symbolic.len_val())
+                .is_err()
+            {
+                return false;
+            }
+            self.factor.resize(self.symbolic.len_val(), 0.0);
+        }
         let matrix = SparseColMatRef::new(self.pattern.as_ref(), &self.values);
         let result = self.symbolic.factorize_numeric_llt::<f64>(
             &mut self.factor,
@@ -253,7 +272,8 @@ impl DirectSolver {
 
     fn assemble(&mut self, kernel: &Kernel, positions: &[[f64; 3]], shift: f64, clamped: bool) {
         let d = self.dims;
-        self.values.iter_mut().for_each(|v| *v = 0.0);
+        self.values.clear();
+        self.values.resize(self.pattern.row_idx().len(), 0.0);
         for i in 0..kernel.masses() {
             let upper = self.upper[i] as usize;
             // Column d·i+a starts after the columns d·i..d·i+a, of lengths (d − c) + d·upper.

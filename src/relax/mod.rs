@@ -379,7 +379,11 @@ fn large(
 fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) -> bool {
     let max_steps = run.max_steps;
     run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
+    // One factor at a time: the Hessian's goes while the Laplacian's serves the descent, and
+    // the Laplacian's goes before Newton factors the Hessian again.
+    run.linear.release_hessian_factor();
     let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
+    run.linear.laplacian = None;
     run.converged = false;
     run.max_steps = max_steps;
     outcome == anderson::Outcome::Converged

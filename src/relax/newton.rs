@@ -39,6 +39,16 @@ impl LinearCache {
     pub fn last_factor_exact(&self) -> bool {
         self.exact_at.is_some()
     }
+
+    /// Frees the Hessian's factor (keeping its symbolic analysis) while a local–global descent
+    /// holds the Laplacian's: measured at 10⁵ masses, both alive took the peak from 2.8 to 3.9
+    /// KiB per mass.
+    pub fn release_hessian_factor(&mut self) {
+        self.exact_at = None;
+        if let Some(Linear::Direct(direct)) = self.linear.as_mut() {
+            direct.release_numbers();
+        }
+    }
 }
 
 /// A copy of a run (a paused Verlet) starts with an empty cache: it is rebuilt when needed.
