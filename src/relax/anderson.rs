@@ -16,7 +16,7 @@ use std::collections::VecDeque;
 
 use super::direct::{DirectSolver, is_flat};
 use super::newton::dot;
-use super::{Progress, Run, Solver};
+use super::{Progress, Run, Solver, moved, no_higher};
 
 /// Steps the Anderson mixing remembers. Measured on the generated 100 × 100 tuck pattern
 /// (docs/performance.md): 6 takes it from ρ = 0.1 to 1e-6 in about a third of the steps that
@@ -103,22 +103,16 @@ fn descend(
         // The plain step f = L⁻¹·F, to g = x + f.
         let mut step = run.forces.clone();
         laplacian.solve_coordinates(&mut step, coordinates);
-        let plain: Vec<[f64; 3]> = run
-            .positions
-            .iter()
-            .zip(&step)
-            .map(|(x, d)| [x[0] + d[0], x[1] + d[1], x[2] + d[2]])
-            .collect();
+        let plain = moved(&run.positions, &step);
         if let Some((last_plain, last_step)) = last.take() {
             mixer.push(
                 difference(&plain, &last_plain),
                 difference(&step, &last_step),
             );
         }
-        let slack = 1e-14 * energy.abs().max(1.0);
         let mixed = mixer.mix(&plain, &step).and_then(|mixed| {
             let mixed_energy = run.kernel.energy(&mixed);
-            if mixed_energy <= energy + slack {
+            if no_higher(mixed_energy, energy) {
                 Some((mixed, mixed_energy))
             } else {
                 mixer.clear();
@@ -129,7 +123,7 @@ fn descend(
             Some(mixed) => mixed,
             None => {
                 let plain_energy = run.kernel.energy(&plain);
-                if plain_energy.is_nan() || plain_energy > energy + slack {
+                if !(plain_energy.is_finite() && no_higher(plain_energy, energy)) {
                     return Outcome::Failed;
                 }
                 (plain.clone(), plain_energy)

@@ -684,6 +684,20 @@ impl<'a> Run<'a> {
     }
 }
 
+/// The positions moved by `step`: a trial state of Newton or the descent.
+pub(crate) fn moved(positions: &[[f64; 3]], step: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    positions
+        .iter()
+        .zip(step)
+        .map(|(x, d)| [x[0] + d[0], x[1] + d[1], x[2] + d[2]])
+        .collect()
+}
+
+/// Whether `energy` is no higher than `before`, within the rounding of an energy sum.
+pub(crate) fn no_higher(energy: f64, before: f64) -> bool {
+    energy <= before + 1e-14 * before.abs().max(1.0)
+}
+
 /// Largest distance between two states after removing the rigid motion between them
 /// (Kabsch: best rotation and translation), in wale pitches.
 pub fn rigid_distance(a: &[[f64; 3]], b: &[[f64; 3]], wale_pitch: f64) -> f64 {

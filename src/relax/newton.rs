@@ -4,7 +4,7 @@
 //! bounds the displacement error instead of only the residual.
 
 use super::direct::{DirectSolver, MAX_DIRECT_MASSES};
-use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver};
+use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver, moved, no_higher};
 use rayon::prelude::*;
 
 /// How a Newton step's linear system is solved: sparse Cholesky while the model is small
@@ -277,15 +277,10 @@ fn iterate(
             run.error_estimate = Some(full_step);
             return;
         }
-        let trial: Vec<[f64; 3]> = run
-            .positions
-            .iter()
-            .zip(&step)
-            .map(|(x, d)| [x[0] + d[0], x[1] + d[1], x[2] + d[2]])
-            .collect();
+        let trial = moved(&run.positions, &step);
         let trial_energy = run.kernel.energy(&trial);
         run.steps += 1;
-        if trial_energy.is_finite() && trial_energy <= energy + 1e-14 * energy.abs().max(1.0) {
+        if trial_energy.is_finite() && no_higher(trial_energy, energy) {
             let kept = std::mem::replace(&mut run.positions, trial);
             run.evaluate();
             if reuse && run.residual() > 0.5 * residual {
@@ -334,14 +329,9 @@ pub(crate) fn polish_iteratively(
             run.error_estimate = Some(largest);
             return true;
         }
-        let trial: Vec<[f64; 3]> = run
-            .positions
-            .iter()
-            .zip(&step)
-            .map(|(x, d)| [x[0] + d[0], x[1] + d[1], x[2] + d[2]])
-            .collect();
+        let trial = moved(&run.positions, &step);
         let trial_energy = run.kernel.energy(&trial);
-        if trial_energy.is_nan() || trial_energy > energy + 1e-14 * energy.abs().max(1.0) {
+        if !(trial_energy.is_finite() && no_higher(trial_energy, energy)) {
             return false;
         }
         run.positions = trial;
