@@ -11,7 +11,8 @@
 //! each other), then Newton to a bounded displacement error. On a wide flat fabric whose first
 //! check finds masses still pitches away (the contraction Verlet is slowest at), the descent
 //! takes over from Verlet there, then Newton. From a warm start (a previous equilibrium after
-//! an edit), Newton at once; above `MAX_DIRECT_MASSES`, Verlet. Measured on the examples
+//! an edit), Newton at once; above `MAX_DIRECT_MASSES`, Verlet on a double-bed fabric, and on a
+//! flat one Verlet to ρ = 0.1, the descent, then CG-solved Newton. Measured on the examples
 //! (docs/performance.md): it ends 10–10⁶ times closer to the equilibrium than Verlet stopped at
 //! the same residual, in a fraction of Verlet's time from cold on single-bed fabrics, and in a
 //! fourteenth of a cold run from a warm start. Every run reports an estimate of its remaining
@@ -250,7 +251,7 @@ fn auto(
     let tolerance = run.tolerance;
     let flat = direct::is_flat(&run.positions);
     if run.positions.len() > direct::MAX_DIRECT_MASSES {
-        large(run, dt, options, progress);
+        large(run, dt, flat, options, progress);
         return;
     }
     let close_enough = |estimate: newton::Estimate| {
@@ -337,11 +338,12 @@ fn auto(
 fn large(
     run: &mut Run,
     dt: f64,
+    flat: bool,
     options: &RelaxOptions,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let tolerance = run.tolerance;
-    if direct::is_flat(&run.positions) && options.switch_residual > tolerance {
+    if flat && options.switch_residual > tolerance {
         run.tolerance = options.switch_residual;
         verlet::run(run, dt, progress);
         run.tolerance = tolerance;
@@ -349,10 +351,7 @@ fn large(
             return;
         }
         let paused = run.clone();
-        let max_steps = run.max_steps;
-        run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
-        let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
-        run.max_steps = max_steps;
+        let outcome = descend_within_budget(run, progress);
         if run.failure.is_some() || run.cancelled {
             return;
         }
@@ -377,18 +376,27 @@ fn large(
 /// Newton; true if both converged to a stable equilibrium (the exact Hessian positive definite
 /// there: Newton's last factorization was the exact Hessian, or a check says so).
 fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) -> bool {
-    let max_steps = run.max_steps;
-    run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
     // One factor at a time: the Hessian's goes while the Laplacian's serves the descent, and
     // the Laplacian's goes before Newton factors the Hessian again.
     run.linear.release_hessian_factor();
-    let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
+    let outcome = descend_within_budget(run, progress);
     run.linear.laplacian = None;
     run.converged = false;
-    run.max_steps = max_steps;
     outcome == anderson::Outcome::Converged
         && newton_within_budget(run, None, progress)
         && (run.linear.last_factor_exact() || newton::is_stable(run))
+}
+
+/// The local–global descent with at most `DESCENT_BUDGET` steps and `auto`'s stall rule.
+fn descend_within_budget(
+    run: &mut Run,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> anderson::Outcome {
+    let max_steps = run.max_steps;
+    run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
+    let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
+    run.max_steps = max_steps;
+    outcome
 }
 
 /// Newton with at most `NEWTON_BUDGET` iterations (and `patience`, see `newton::run`); true if

@@ -3,7 +3,7 @@
 //! gradients, matrix-free. It converges quadratically near an equilibrium, which is what
 //! bounds the displacement error instead of only the residual.
 
-use super::direct::{DirectSolver, MAX_DIRECT_MASSES};
+use super::direct::{DirectSolver, MAX_DIRECT_MASSES, is_flat};
 use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver, moved, no_higher};
 use rayon::prelude::*;
 
@@ -442,11 +442,7 @@ fn solve(
 fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec<[f64; 3]> {
     let n = run.positions.len();
     let mut laplacian = run.linear.laplacian.take();
-    let coordinates = if super::direct::is_flat(&run.positions) {
-        2
-    } else {
-        3
-    };
+    let coordinates = if is_flat(&run.positions) { 2 } else { 3 };
     let blocks = match laplacian {
         Some(_) => Vec::new(),
         None => run.kernel.block_jacobi(&run.positions, mu),
