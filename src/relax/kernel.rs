@@ -6,10 +6,19 @@ use rayon::prelude::*;
 
 use crate::model::Model;
 
-/// Above this many masses the force loop runs on rayon's threads.
+/// Above this many masses the sums over masses (energy, dot products) run on rayon's threads,
+/// in fixed chunks of `CHUNK`. The threshold and the chunks decide how a sum is rounded, so
+/// they stay as they are.
 pub const PARALLEL_THRESHOLD: usize = 20_000;
 /// Masses per parallel task: large enough that scheduling is noise.
 const CHUNK: usize = 4096;
+/// Above this many masses the per-mass loops (forces, Hessian products, time steps) run on
+/// rayon's threads, in tasks of `MAP_CHUNK` masses. Each mass's result is computed the same
+/// way wherever it runs, so these may be chosen for speed alone. Measured on the 100 × 100
+/// tuck pattern (8 850 masses, docs/performance.md): 2 threads take a force evaluation from
+/// 714 to 481 µs.
+pub const MAP_PARALLEL_THRESHOLD: usize = 4_000;
+const MAP_CHUNK: usize = 1024;
 
 /// One spring seen from one of its masses: the other mass, and the spring's stiffness and
 /// rest length as an index into the kernel's table of distinct pairs. A fabric has only a
@@ -136,13 +145,13 @@ impl Kernel {
             },
             zero_length: a.zero_length + b.zero_length,
         };
-        if n < PARALLEL_THRESHOLD {
+        if n < MAP_PARALLEL_THRESHOLD {
             chunk_report(0, &mut forces[..n])
         } else {
             forces[..n]
-                .par_chunks_mut(CHUNK)
+                .par_chunks_mut(MAP_CHUNK)
                 .enumerate()
-                .map(|(c, out)| chunk_report(c * CHUNK, out))
+                .map(|(c, out)| chunk_report(c * MAP_CHUNK, out))
                 .reduce(ForceReport::default, merge)
         }
     }
@@ -234,17 +243,17 @@ impl Kernel {
             }
             r
         };
-        if n < PARALLEL_THRESHOLD {
+        if n < MAP_PARALLEL_THRESHOLD {
             for (i, o) in out[..n].iter_mut().enumerate() {
                 *o = row(i);
             }
         } else {
             out[..n]
-                .par_chunks_mut(CHUNK)
+                .par_chunks_mut(MAP_CHUNK)
                 .enumerate()
                 .for_each(|(c, chunk)| {
                     for (k, o) in chunk.iter_mut().enumerate() {
-                        *o = row(c * CHUNK + k);
+                        *o = row(c * MAP_CHUNK + k);
                     }
                 });
         }
@@ -266,12 +275,13 @@ impl Kernel {
             largest
         };
         let n = self.masses();
-        let squared = if n < PARALLEL_THRESHOLD {
+        let squared = if n < MAP_PARALLEL_THRESHOLD {
             part(0..n)
         } else {
-            (0..n.div_ceil(CHUNK))
+            // A maximum is exact: any chunking gives the same.
+            (0..n.div_ceil(MAP_CHUNK))
                 .into_par_iter()
-                .map(|c| part(c * CHUNK..((c + 1) * CHUNK).min(n)))
+                .map(|c| part(c * MAP_CHUNK..((c + 1) * MAP_CHUNK).min(n)))
                 .reduce(|| 0.0, f64::max)
         };
         squared.sqrt()

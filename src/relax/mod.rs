@@ -28,7 +28,7 @@ use std::time::Instant;
 
 use crate::diagnostics::{Diagnostic, Span};
 use crate::model::Model;
-pub use kernel::{ForceReport, Kernel, PARALLEL_THRESHOLD};
+pub use kernel::{ForceReport, Kernel, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
 
 /// The solvers, by the names `--solver` takes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -344,8 +344,11 @@ pub(crate) fn polish_iteratively(
 
 /// Most Newton steps of `polish_iteratively`.
 const POLISH_STEPS: u32 = 4;
-/// CG's relative residual in `polish_iteratively`.
-const POLISH_FORCING: f64 = 1e-3;
+/// CG's relative residual in `polish_iteratively`: enough for the step's length to within 1 %
+/// (the error estimate) and, from the descent's ρ < 1e-6, for the first step to land within
+/// the displacement tolerance. Measured at 10⁶ masses: 51 Hessian products instead of 77 at
+/// 1e-3, estimated error 4.4e-8 instead of 6.7e-9 pitches.
+const POLISH_FORCING: f64 = 1e-2;
 
 /// Whether the exact Hessian at the current state is positive definite (with the least shift):
 /// a stable equilibrium, not a saddle that Verlet would slide away from. Only the direct

@@ -2,7 +2,7 @@
 
 use rayon::prelude::*;
 
-use super::{PARALLEL_THRESHOLD, Progress, Run, Solver};
+use super::{MAP_PARALLEL_THRESHOLD, Progress, Run, Solver};
 
 /// One mass's current and previous position, force, and next position.
 type StepItem<'a> = (
@@ -63,7 +63,7 @@ fn steps(
                 out[c] = x[c] + keep * (x[c] - p[c]) + push * f[c];
             }
         };
-        if n < PARALLEL_THRESHOLD {
+        if n < MAP_PARALLEL_THRESHOLD {
             run.positions
                 .iter()
                 .zip(previous.iter().zip(run.forces.iter().zip(next.iter_mut())))

@@ -165,6 +165,33 @@ fn forces_do_not_depend_on_the_thread_count() {
 }
 
 #[test]
+fn a_model_whose_sums_stay_sequential_relaxes_the_same_on_any_thread_count() {
+    // Between the two thresholds: forces, Hessian products and time steps run on rayon's
+    // threads, energies and dot products in one sequential sum.
+    let text =
+        "wales 80\nyarn a\nrepeat 40 { row a front \"K\" * 80\n row a front \"KKKT\" * 20 }\n";
+    let model = model_of(text);
+    let masses = model.masses.len();
+    assert!(masses > relax::MAP_PARALLEL_THRESHOLD && masses < relax::PARALLEL_THRESHOLD);
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| relax::relax(&model, &RelaxOptions::default()))
+    };
+    let (one, two) = (run(1), run(2));
+    assert!(
+        one.stats.converged && one.stats.factorizations > 0,
+        "{:?}",
+        one.stats
+    );
+    assert_eq!(one.positions, two.positions);
+    assert_eq!(one.stats.steps, two.stats.steps);
+    assert_eq!(one.stats.error_estimate, two.stats.error_estimate);
+}
+
+#[test]
 fn time_steps_from_a_tenth_to_a_hundred_times_the_bound() {
     let model = example("tiny_cable.knit");
     let bound = relax::relax(&model, &RelaxOptions::default()).stats.dt;
