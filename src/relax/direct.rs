@@ -12,12 +12,16 @@
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
-use faer::sparse::linalg::cholesky::{LltRef, SymbolicCholesky, factorize_symbolic_cholesky};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
+    factorize_symbolic_cholesky,
+};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
-use rayon::prelude::*;
 
 use super::Kernel;
+use super::triangular::{self, Factor, Split};
 
 /// Largest model (masses) the direct solver factors; above it the factor would take gigabytes
 /// (about 1 KiB per mass at 10⁵ masses, growing as log n), Newton falls back to CG and `auto`
@@ -47,9 +51,13 @@ pub(crate) struct DirectSolver {
     values: Vec<f64>,
     factor: Vec<f64>,
     right_side: Vec<f64>,
+    /// A Laplacian's right-hand sides in the factor's order, all coordinates of a mass
+    /// together.
+    permuted: Vec<[f64; 3]>,
+    /// A Laplacian's two subtrees solved on two threads, and their scratch.
+    split: Option<Split>,
+    deltas: Vec<Vec<[f64; 3]>>,
     buffer: MemBuffer,
-    /// A Laplacian's scratch for solving each coordinate on a thread of its own.
-    coordinate_buffers: Vec<MemBuffer>,
 }
 
 impl DirectSolver {
@@ -79,7 +87,11 @@ impl DirectSolver {
             }
             solver.values[column] = diagonal;
         }
-        solver.factor_values().then_some(solver)
+        let SymbolicCholeskyRaw::Supernodal(symbolic) = solver.symbolic.raw() else {
+            return None;
+        };
+        solver.split = Split::new(Factor::new(symbolic, &solver.factor));
+        (solver.symbolic.perm().is_some() && solver.factor_values()).then_some(solver)
     }
 
     fn with_dims(kernel: &Kernel, dims: usize) -> Option<DirectSolver> {
@@ -120,25 +132,23 @@ impl DirectSolver {
         }
         let size = dims * n;
         let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
-        let symbolic = factorize_symbolic_cholesky(
-            pattern.as_ref(),
-            Side::Lower,
-            Default::default(),
-            Default::default(),
-        )
-        .ok()?;
+        // A Laplacian is solved by `solve_rows`, which reads the supernodal layout.
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: if dims == 1 {
+                SupernodalThreshold::FORCE_SUPERNODAL
+            } else {
+                SupernodalThreshold::AUTO
+            },
+            ..Default::default()
+        };
+        let symbolic =
+            factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, Default::default(), params)
+                .ok()?;
         let one_column = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
         let scratch = symbolic
             .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
             .or(one_column);
         let buffer = MemBuffer::try_new(scratch).ok()?;
-        let coordinate_buffers = if dims == 1 {
-            (0..3)
-                .map(|_| MemBuffer::try_new(one_column).ok())
-                .collect::<Option<Vec<_>>>()?
-        } else {
-            Vec::new()
-        };
         let values = vec![0.0; pattern.row_idx().len()];
         let mut factor = Vec::new();
         factor.try_reserve_exact(symbolic.len_val()).ok()?;
@@ -152,9 +162,11 @@ impl DirectSolver {
             upper,
             values,
             factor,
-            right_side: vec![0.0; size * (3 / dims)],
+            right_side: vec![0.0; if dims == 1 { 0 } else { size }],
+            permuted: Vec::new(),
+            split: None,
+            deltas: Vec::new(),
             buffer,
-            coordinate_buffers,
         })
     }
 
@@ -230,43 +242,38 @@ impl DirectSolver {
     }
 
     /// Solves (L + shift·I)·x = rhs for the first `coordinates` coordinates of every mass,
-    /// in place, with the factor of `laplacian`: each coordinate is one sequential solve, on a
-    /// thread of its own, so the result does not depend on the number of threads.
+    /// in place, with the factor of `laplacian`.
     pub fn solve_coordinates(&mut self, rhs: &mut [[f64; 3]], coordinates: usize) {
         debug_assert_eq!(self.dims, 1);
-        let n = rhs.len();
-        for (c, column) in self
-            .right_side
-            .chunks_exact_mut(n)
-            .take(coordinates)
-            .enumerate()
-        {
-            for (value, r) in column.iter_mut().zip(rhs.iter()) {
-                *value = r[c];
-            }
+        if coordinates == 2 {
+            self.solve_rows::<2>(rhs);
+        } else {
+            self.solve_rows::<3>(rhs);
         }
-        let factor = LltRef::<'_, usize, f64>::new(&self.symbolic, &self.factor);
-        self.right_side
-            .par_chunks_exact_mut(n)
-            .zip(self.coordinate_buffers.par_iter_mut())
-            .take(coordinates)
-            .for_each(|(column, buffer)| {
-                factor.solve_in_place_with_conj(
-                    Conj::No,
-                    MatMut::from_column_major_slice_mut(column, n, 1),
-                    Par::Seq,
-                    MemStack::new(buffer),
-                );
-            });
-        for (c, column) in self
-            .right_side
-            .chunks_exact(n)
-            .take(coordinates)
-            .enumerate()
-        {
-            for (value, r) in column.iter().zip(rhs.iter_mut()) {
-                r[c] = *value;
-            }
+    }
+
+    /// Solves (L + shift·I)·x = rhs for the first `C` coordinates of every mass at once: the
+    /// supernodal factor is read once per sweep for all of them. The solve is bound by
+    /// reading the factor (at 10⁶ masses 66 numbers per mass), so this is faster than one
+    /// coordinate per thread, each reading all of it (measured in docs/performance.md).
+    fn solve_rows<const C: usize>(&mut self, rhs: &mut [[f64; 3]]) {
+        // `laplacian` made sure the factor is supernodal and permuted.
+        let (SymbolicCholeskyRaw::Supernodal(symbolic), Some(perm)) =
+            (self.symbolic.raw(), self.symbolic.perm())
+        else {
+            return;
+        };
+        let (forward, inverse) = perm.arrays();
+        self.permuted.clear();
+        self.permuted.extend(forward.iter().map(|&old| rhs[old]));
+        triangular::solve::<C>(
+            Factor::new(symbolic, &self.factor),
+            self.split.as_ref(),
+            &mut self.permuted,
+            &mut self.deltas,
+        );
+        for (r, &position) in rhs.iter_mut().zip(inverse) {
+            r[..C].copy_from_slice(&self.permuted[position][..C]);
         }
     }
 
@@ -369,35 +376,54 @@ mod tests {
 
     #[test]
     fn the_laplacian_factor_solves_the_spring_laplacian() {
-        let model = model(include_str!("../../examples/birdseye_jacquard.knit"));
-        let kernel = Kernel::new(&model);
-        let shift = 1e-3;
-        let mut laplacian = DirectSolver::laplacian(&kernel, shift).unwrap();
-        let n = kernel.masses();
-        let rhs: Vec<[f64; 3]> = (0..n)
-            .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
-            .collect();
-        let mut x = rhs.clone();
-        laplacian.solve_coordinates(&mut x, 3);
-        for i in 0..n {
-            // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
-            let mut back = x[i].map(|v| shift * v);
-            for e in kernel.end_range(i) {
-                let j = kernel.end_other(e) as usize;
-                let k = kernel.end_stiffness(e);
+        // A small double-bed example, and a sheet wide enough that its elimination tree is
+        // cut into subtrees solved in parallel.
+        let sheet = "wales 60\nyarn a\nrepeat 30 {\n  row a front \"K\" * 60\n  row a front \"KKKT\" * 15\n}\n";
+        for (text, parallel) in [
+            (include_str!("../../examples/birdseye_jacquard.knit"), false),
+            (sheet, true),
+        ] {
+            let model = model(text);
+            let kernel = Kernel::new(&model);
+            let shift = 1e-3;
+            let mut laplacian = DirectSolver::laplacian(&kernel, shift).unwrap();
+            if parallel {
+                assert!(laplacian.split.is_some());
+            }
+            let n = kernel.masses();
+            let rhs: Vec<[f64; 3]> = (0..n)
+                .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
+                .collect();
+            let mut x = rhs.clone();
+            laplacian.solve_coordinates(&mut x, 3);
+            for i in 0..n {
+                // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
+                let mut back = x[i].map(|v| shift * v);
+                for e in kernel.end_range(i) {
+                    let j = kernel.end_other(e) as usize;
+                    let k = kernel.end_stiffness(e);
+                    for c in 0..3 {
+                        back[c] += k * (x[i][c] - x[j][c]);
+                    }
+                }
                 for c in 0..3 {
-                    back[c] += k * (x[i][c] - x[j][c]);
+                    assert!((back[c] - rhs[i][c]).abs() < 1e-9, "{i} {c}: {back:?}");
                 }
             }
-            for c in 0..3 {
-                assert!((back[c] - rhs[i][c]).abs() < 1e-9, "{i} {c}: {back:?}");
-            }
+            // Two coordinates leave the third as it was.
+            let mut y = rhs.clone();
+            laplacian.solve_coordinates(&mut y, 2);
+            assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
+            assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
+            // The same numbers on one thread.
+            let mut z = rhs.clone();
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .build()
+                .unwrap()
+                .install(|| laplacian.solve_coordinates(&mut z, 3));
+            assert_eq!(z, x);
         }
-        // Two coordinates leave the third as it was.
-        let mut y = rhs.clone();
-        laplacian.solve_coordinates(&mut y, 2);
-        assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
-        assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
     }
 
     /// In the plane the exact Hessian is the derivative of the forces: checked against

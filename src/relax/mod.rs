@@ -22,6 +22,7 @@ mod anderson;
 mod direct;
 mod kernel;
 mod newton;
+mod triangular;
 mod verlet;
 
 use std::time::Instant;
