@@ -8,7 +8,8 @@
 //! (fill-reducing ordering, supernodes) is done once per run and every later factorization
 //! only refills numbers. A flat (single-bed) fabric stays in its plane — every force lies in
 //! it — so its z coordinates decouple and only the in-plane 2 × 2 blocks are factored, at
-//! (2/3)³ of the cost.
+//! (2/3)³ of the cost. The spring Laplacian of the local–global descent is factored here too,
+//! and solved by `triangular` (every coordinate in one pass over its factor).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
