@@ -53,16 +53,24 @@ pub(crate) fn run(
     stall: Option<u64>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
-    let Some(mut laplacian) = run.linear.laplacian.take().or_else(|| {
-        let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
-        run.factorizations += 1;
-        DirectSolver::laplacian(run.kernel, LAPLACIAN_SHIFT * unit).map(Box::new)
-    }) else {
+    if !factor_laplacian(run) {
         return Outcome::Failed;
-    };
+    }
+    let mut laplacian = run.linear.laplacian.take().expect("factored just now");
     let outcome = descend(run, &mut laplacian, stall, progress);
     run.linear.laplacian = Some(laplacian);
     outcome
+}
+
+/// Factors the run's spring Laplacian unless it has it; false if it cannot be factored.
+pub(crate) fn factor_laplacian(run: &mut Run) -> bool {
+    if run.linear.laplacian.is_none() {
+        let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+        run.factorizations += 1;
+        run.linear.laplacian =
+            DirectSolver::laplacian(run.kernel, LAPLACIAN_SHIFT * unit).map(Box::new);
+    }
+    run.linear.laplacian.is_some()
 }
 
 fn descend(

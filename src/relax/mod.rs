@@ -224,6 +224,12 @@ const POLISH_PATIENCE: u32 = 5;
 const NEWTON_BUDGET: u64 = 60;
 /// Most steps `auto` gives the local–global descent.
 const DESCENT_BUDGET: u64 = 1000;
+/// From this many masses `auto`'s first check on a flat fabric solves its Newton step by CG
+/// preconditioned with the spring Laplacian (8–9 iterations) instead of factoring the
+/// Hessian: the descent that follows on a wide fabric needs that factor anyway. Measured
+/// (docs/performance.md): 3–15 % faster on the 152² to 340² tuck patterns, same steps and
+/// result; no gain at 128² and below, where the descent does not follow.
+const LAPLACIAN_ESTIMATE_MASSES: usize = 20_000;
 /// Steps without halving the residual after which `auto`'s descent gives up. Measured: the
 /// 100 × 100 and 340 × 340 tuck patterns pass through a plateau of 60–65 steps while the fabric
 /// buckles; the 64 × 64 "KT" pattern creeps for over 800 steps at ρ ≈ 1.2e-3–2e-3.
@@ -264,6 +270,7 @@ fn auto(
     };
     let mut handover = options.switch_residual.max(tolerance);
     let mut descended = false;
+    let mut checked = false;
     loop {
         run.tolerance = handover;
         verlet::run(run, dt, progress);
@@ -294,7 +301,21 @@ fn auto(
                 return;
             }
         } else {
-            let estimate = newton::error_estimate(run);
+            let by_laplacian = flat
+                && !descended
+                && !checked
+                && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES
+                && anderson::factor_laplacian(run);
+            let estimate = if by_laplacian {
+                newton::estimate_by_laplacian(run)
+            } else {
+                newton::error_estimate(run)
+            };
+            if by_laplacian && estimate.largest <= options.descent_distance {
+                // No descent: its factor goes.
+                run.linear.laplacian = None;
+            }
+            checked = true;
             if flat && !descended && estimate.largest > options.descent_distance {
                 // Verlet has gone far enough to pick its equilibrium, but the fabric still has
                 // far to contract, which is what Verlet is slowest at: the local–global

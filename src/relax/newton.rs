@@ -406,6 +406,20 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
     }
 }
 
+/// `error_estimate` by CG preconditioned with the run's factored Laplacian, without factoring
+/// the Hessian: `auto`'s first check on a wide flat fabric, where the descent that usually
+/// follows needs the Laplacian anyway and the Hessian's factorization costs several times as
+/// much (measured in docs/performance.md).
+pub(crate) fn estimate_by_laplacian(run: &mut Run) -> Estimate {
+    let unit = run.kernel.residual(1.0).recip();
+    let mu = 1e-9 * unit / run.wale_pitch;
+    let step = solve_iteratively(run, mu, 1e-2, false);
+    Estimate {
+        largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
+        relative: run.kernel.largest_relative_move(&step) / run.wale_pitch,
+    }
+}
+
 /// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG. None
 /// when `exact_only` and the exact Hessian is not positive definite.
 fn solve(

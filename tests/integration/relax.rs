@@ -158,8 +158,10 @@ fn forces_do_not_depend_on_the_thread_count() {
         assert_eq!(one.stats.residual, two.stats.residual);
         assert_eq!(one.stats.energy, two.stats.energy);
         if options.descent_distance == 0.0 {
-            // The first check's estimate and the Laplacian were factored: it got to descend.
-            assert_eq!(one.stats.factorizations, 2, "{:?}", one.stats);
+            // The Laplacian was factored for the first check's estimate (by CG, above 20 000
+            // masses) and the descent used it.
+            assert_eq!(one.stats.factorizations, 1, "{:?}", one.stats);
+            assert!(one.stats.hessian_products > 0, "{:?}", one.stats);
         }
     }
 }
@@ -665,4 +667,18 @@ fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
         verlet_longer.stats.steps
     );
     assert!(descending.stats.error_estimate < 1e-6);
+}
+
+#[test]
+fn a_wide_fabric_decides_on_the_descent_without_factoring_its_hessian() {
+    // From 20 000 masses the first check solves its Newton step by CG preconditioned with the
+    // Laplacian the descent then uses: two factorizations in all (the Laplacian, and the
+    // Hessian for the polish), where the check used to factor the Hessian too.
+    let model = tuck_rows(160, 160, "KKKT");
+    assert!(model.masses.len() >= 20_000);
+    let relaxed = relax::relax(&model, &RelaxOptions::default());
+    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
+    assert_eq!(relaxed.stats.factorizations, 2, "{:?}", relaxed.stats);
+    assert!(relaxed.stats.hessian_products > 0);
+    assert!(relaxed.stats.error_estimate < 1e-6);
 }
