@@ -55,7 +55,8 @@ pub(crate) struct DirectSolver {
     /// A Laplacian's right-hand sides in the factor's order, all coordinates of a mass
     /// together.
     permuted: Vec<[f64; 3]>,
-    /// A Laplacian's two subtrees solved on two threads, and their scratch.
+    /// A Laplacian's elimination tree cut into subtrees solved in parallel, and their
+    /// scratch.
     split: Option<Split>,
     deltas: Vec<Vec<[f64; 3]>>,
     buffer: MemBuffer,

@@ -14,9 +14,9 @@ pub const PARALLEL_THRESHOLD: usize = 20_000;
 const CHUNK: usize = 4096;
 /// Above this many masses the per-mass loops (forces, Hessian products, time steps) run on
 /// rayon's threads, in tasks of `MAP_CHUNK` masses. Each mass's result is computed the same
-/// way wherever it runs, so these may be chosen for speed alone. Measured on the 100 × 100
-/// tuck pattern (8 850 masses, docs/performance.md): 2 threads take a force evaluation from
-/// 714 to 481 µs.
+/// way wherever it runs, so these may be chosen for speed alone. Measured on the 108 × 108
+/// tuck pattern (10 314 masses, docs/performance.md): 2 threads take a force evaluation from
+/// 776 to 448 µs.
 pub const MAP_PARALLEL_THRESHOLD: usize = 4_000;
 const MAP_CHUNK: usize = 1024;
 

@@ -379,31 +379,47 @@ pub(crate) struct Estimate {
     pub relative: f64,
 }
 
-/// One Newton step from the current state, with little damping: its length estimates how far
-/// the state is from the equilibrium it is in.
-pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
-    let unit = run.kernel.residual(1.0).recip();
-    let mut linear = Linear::take(run);
-    let trust = TrustRegion {
-        mu: 1e-9 * unit / run.wale_pitch,
-        ..TrustRegion::new(run)
-    };
-    // With the Laplacian as preconditioner CG resolves the step's length to 1 % at a relative
-    // residual of 1e-2 (see `polish_iteratively`); block Jacobi needs it tight.
-    let forcing = if run.linear.laplacian.is_some() {
+impl Estimate {
+    /// The estimate a Newton step `step` gives.
+    fn of(run: &Run, step: &[[f64; 3]]) -> Estimate {
+        Estimate {
+            largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
+            relative: run.kernel.largest_relative_move(step) / run.wale_pitch,
+        }
+    }
+}
+
+/// The little damping of an estimate's Newton step, 1e-9·k_y.
+fn estimate_shift(run: &Run) -> f64 {
+    1e-9 * run.kernel.residual(1.0).recip() / run.wale_pitch
+}
+
+/// An estimate's CG tolerance: with the Laplacian as preconditioner CG resolves the step's
+/// length to 1 % at a relative residual of 1e-2 (see `polish_iteratively`); block Jacobi needs
+/// it tight.
+fn estimate_forcing(run: &Run) -> f64 {
+    if run.linear.laplacian.is_some() {
         1e-2
     } else {
         1e-8
+    }
+}
+
+/// One Newton step from the current state, with little damping: its length estimates how far
+/// the state is from the equilibrium it is in.
+pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
+    let mut linear = Linear::take(run);
+    let trust = TrustRegion {
+        mu: estimate_shift(run),
+        ..TrustRegion::new(run)
     };
+    let forcing = estimate_forcing(run);
     let step = match linear {
         Linear::Direct(_) => solve(run, &mut linear, &trust, forcing, false).unwrap_or_default(),
         Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false),
     };
     linear.put_back(run);
-    Estimate {
-        largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
-        relative: run.kernel.largest_relative_move(&step) / run.wale_pitch,
-    }
+    Estimate::of(run, &step)
 }
 
 /// `error_estimate` by CG preconditioned with the run's factored Laplacian, without factoring
@@ -411,13 +427,8 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
 /// follows needs the Laplacian anyway and the Hessian's factorization costs several times as
 /// much (measured in docs/performance.md).
 pub(crate) fn estimate_by_laplacian(run: &mut Run) -> Estimate {
-    let unit = run.kernel.residual(1.0).recip();
-    let mu = 1e-9 * unit / run.wale_pitch;
-    let step = solve_iteratively(run, mu, 1e-2, false);
-    Estimate {
-        largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
-        relative: run.kernel.largest_relative_move(&step) / run.wale_pitch,
-    }
+    let step = solve_iteratively(run, estimate_shift(run), estimate_forcing(run), false);
+    Estimate::of(run, &step)
 }
 
 /// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG. None

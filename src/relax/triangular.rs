@@ -102,8 +102,8 @@ impl Split {
             }
             children[parent].push(s);
         }
-        let total: usize = (0..count).map(|s| factor.work(s)).sum();
         let mut roots = std::mem::take(&mut children[count]);
+        let total: usize = roots.iter().map(|&r| work[r]).sum();
         let mut top = Vec::new();
         while roots.len() < MOST_SUBTREES {
             let Some((at, &heaviest)) = roots
