@@ -14,9 +14,12 @@
 
 use std::collections::VecDeque;
 
-use super::direct::{DirectSolver, is_flat};
-use super::newton::dot;
-use super::{Progress, Run, Solver, moved, no_higher};
+use rayon::prelude::*;
+
+use super::direct::{Laplacian, NARROW_LAPLACIAN_MASSES, is_flat};
+use super::kernel::{MAP_CHUNK, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
+use super::newton::DOT_CHUNK;
+use super::{Progress, Run, Solver, no_higher};
 
 /// Steps the Anderson mixing remembers. Measured on the generated 100 × 100 tuck pattern
 /// (docs/performance.md): 6 takes it from ρ = 0.1 to 1e-6 in about a third of the steps that
@@ -29,8 +32,8 @@ const LAPLACIAN_SHIFT: f64 = 1e-8;
 const REPORT_EVERY: u64 = 16;
 
 /// Plain positions g = x + f and the step f of one iteration, or their differences between
-/// two iterations.
-type Pair = (Vec<[f64; 3]>, Vec<[f64; 3]>);
+/// two iterations, in the first `D` coordinates.
+type Pair<const D: usize> = (Vec<[f64; D]>, Vec<[f64; D]>);
 
 /// How a descent ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,23 +70,44 @@ pub(crate) fn factor_laplacian(run: &mut Run) -> bool {
     if run.linear.laplacian.is_none() {
         let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
         run.factorizations += 1;
+        let narrow = run.kernel.masses() > NARROW_LAPLACIAN_MASSES;
         run.linear.laplacian =
-            DirectSolver::laplacian(run.kernel, LAPLACIAN_SHIFT * unit).map(Box::new);
+            Laplacian::new(run.kernel, LAPLACIAN_SHIFT * unit, narrow).map(Box::new);
     }
     run.linear.laplacian.is_some()
 }
 
 fn descend(
     run: &mut Run,
-    laplacian: &mut DirectSolver,
+    laplacian: &mut Laplacian,
     stall: Option<u64>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
     // A flat fabric's forces lie in its plane: its z coordinates never move.
-    let coordinates = if is_flat(&run.positions) { 2 } else { 3 };
+    if is_flat(&run.positions) {
+        descend_in::<2>(run, laplacian, stall, progress)
+    } else {
+        descend_in::<3>(run, laplacian, stall, progress)
+    }
+}
+
+/// The descent on the first `D` coordinates. Outside the Laplacian's solve a step is passes
+/// over memory (forces, energy, the mixing's dot products and combinations: at 10⁶ masses
+/// 0.24 s of a 0.53 s step before they were fused), so the mixing's are fused into one pass
+/// each and its vectors are reused from step to step.
+fn descend_in<const D: usize>(
+    run: &mut Run,
+    laplacian: &mut Laplacian,
+    stall: Option<u64>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Outcome {
+    let n = run.positions.len();
     let mut energy = run.kernel.energy(&run.positions);
-    let mut mixer = Mixer::new();
-    let mut last: Option<Pair> = None;
+    let mut mixer = Mixer::<D>::new();
+    // The plain step f = L⁻¹·F and positions g = x + f of this iteration and the last.
+    let (mut step, mut plain) = (vec![[0.0; D]; n], vec![[0.0; D]; n]);
+    let mut last: Option<Pair<D>> = None;
+    let mut trial = run.positions.clone();
     let (mut least, mut least_at) = (run.residual(), run.steps);
     loop {
         let residual = run.residual();
@@ -108,57 +132,66 @@ fn descend(
         {
             return Outcome::Stopped;
         }
-        // The plain step f = L⁻¹·F, to g = x + f.
-        let mut step = run.forces.clone();
-        laplacian.solve_coordinates(&mut step, coordinates);
-        let plain = moved(&run.positions, &step);
-        if let Some((last_plain, last_step)) = last.take() {
-            mixer.push(
-                difference(&plain, &last_plain),
-                difference(&step, &last_step),
-            );
+        laplacian.solve_into::<D>(&run.forces, &mut step);
+        for ((g, x), f) in plain.iter_mut().zip(&run.positions).zip(&step) {
+            for c in 0..D {
+                g[c] = x[c] + f[c];
+            }
         }
-        let mixed = mixer.mix(&plain, &step).and_then(|mixed| {
-            let mixed_energy = run.kernel.energy(&mixed);
+        let spare = last
+            .take()
+            .and_then(|(last_plain, last_step)| mixer.push(&plain, &step, last_plain, last_step));
+        let mixed = mixer.mix(&plain, &run.positions, &mut trial) && {
+            let mixed_energy = run.kernel.energy(&trial);
             if no_higher(mixed_energy, energy) {
-                Some((mixed, mixed_energy))
+                energy = mixed_energy;
+                true
             } else {
                 mixer.clear();
-                None
-            }
-        });
-        let (next, next_energy) = match mixed {
-            Some(mixed) => mixed,
-            None => {
-                let plain_energy = run.kernel.energy(&plain);
-                if !(plain_energy.is_finite() && no_higher(plain_energy, energy)) {
-                    return Outcome::Failed;
-                }
-                (plain.clone(), plain_energy)
+                false
             }
         };
+        if !mixed {
+            place(&plain, &run.positions, &mut trial);
+            let plain_energy = run.kernel.energy(&trial);
+            if !(plain_energy.is_finite() && no_higher(plain_energy, energy)) {
+                return Outcome::Failed;
+            }
+            energy = plain_energy;
+        }
+        std::mem::swap(&mut run.positions, &mut trial);
         last = Some((plain, step));
-        run.positions = next;
-        energy = next_energy;
+        (plain, step) = spare.unwrap_or_else(|| (vec![[0.0; D]; n], vec![[0.0; D]; n]));
         run.steps += 1;
         run.evaluate();
     }
 }
 
-/// The last few differences of plain positions g and steps f between iterations, and the
-/// Gram matrix of the step differences, kept up to date one row per iteration.
-struct Mixer {
-    /// (Δg, Δf), oldest first.
-    history: VecDeque<Pair>,
-    /// ΔfₐᵀΔf_b, in the order of `history`.
-    gram: VecDeque<VecDeque<f64>>,
+/// Positions with their first `D` coordinates from `first`, the rest from `positions`.
+fn place<const D: usize>(first: &[[f64; D]], positions: &[[f64; 3]], out: &mut [[f64; 3]]) {
+    for ((o, g), x) in out.iter_mut().zip(first).zip(positions) {
+        *o = *x;
+        o[..D].copy_from_slice(g);
+    }
 }
 
-impl Mixer {
-    fn new() -> Mixer {
+/// The last few differences of plain positions g and steps f between iterations, and the
+/// Gram matrix of the step differences, kept up to date one row per iteration.
+struct Mixer<const D: usize> {
+    /// (Δg, Δf), oldest first.
+    history: VecDeque<Pair<D>>,
+    /// ΔfₐᵀΔf_b, in the order of `history`.
+    gram: VecDeque<VecDeque<f64>>,
+    /// Δfₐᵀf for the step f of this iteration, in the order of `history`.
+    right: Vec<f64>,
+}
+
+impl<const D: usize> Mixer<D> {
+    fn new() -> Mixer<D> {
         Mixer {
             history: VecDeque::new(),
             gram: VecDeque::new(),
+            right: Vec::new(),
         }
     }
 
@@ -167,60 +200,142 @@ impl Mixer {
         self.gram.clear();
     }
 
-    fn push(&mut self, plain_difference: Vec<[f64; 3]>, step_difference: Vec<[f64; 3]>) {
+    /// Adds the differences of this iteration's `plain` and `step` from the last one's, which
+    /// it overwrites to hold them; also takes every Δfₐᵀf. Returns the pair it forgot, if
+    /// any, for reuse.
+    fn push(
+        &mut self,
+        plain: &[[f64; D]],
+        step: &[[f64; D]],
+        mut last_plain: Vec<[f64; D]>,
+        mut last_step: Vec<[f64; D]>,
+    ) -> Option<Pair<D>> {
+        let mut forgotten = None;
         if self.history.len() >= HISTORY {
-            self.history.pop_front();
+            forgotten = self.history.pop_front();
             self.gram.pop_front();
             for row in &mut self.gram {
                 row.pop_front();
             }
         }
-        let row: VecDeque<f64> = self
-            .history
-            .iter()
-            .map(|(_, f)| dot(f, &step_difference))
-            .collect();
-        for (existing, &value) in self.gram.iter_mut().zip(&row) {
+        for (d, g) in last_plain.iter_mut().zip(plain) {
+            for c in 0..D {
+                d[c] = g[c] - d[c];
+            }
+        }
+        for (d, f) in last_step.iter_mut().zip(step) {
+            for c in 0..D {
+                d[c] = f[c] - d[c];
+            }
+        }
+        self.history.push_back((last_plain, last_step));
+        // One pass: every Δf against the new Δf (the Gram matrix's new row) and against f.
+        let m = self.history.len();
+        let mut pairs: Vec<DotPair<D>> = Vec::with_capacity(2 * m);
+        let newest = &self.history[m - 1].1;
+        for (_, f) in &self.history {
+            pairs.push((f, newest));
+        }
+        for (_, f) in &self.history {
+            pairs.push((f, step));
+        }
+        let dots = dots(&pairs);
+        let (row, right) = dots.split_at(m);
+        for (existing, &value) in self.gram.iter_mut().zip(row) {
             existing.push_back(value);
         }
-        let mut row = row;
-        row.push_back(dot(&step_difference, &step_difference));
-        self.gram.push_back(row);
-        self.history.push_back((plain_difference, step_difference));
+        self.gram.push_back(row.iter().copied().collect());
+        self.right.clear();
+        self.right.extend_from_slice(right);
+        forgotten
     }
 
-    /// The Anderson mix of the plain step g = x + f: g − ΔG·γ with γ minimizing |f − ΔF·γ|;
-    /// None without history or when the small least-squares system is singular.
-    fn mix(&self, plain: &[[f64; 3]], step: &[[f64; 3]]) -> Option<Vec<[f64; 3]>> {
+    /// The Anderson mix of the plain step g = x + f into `out` (the other coordinates from
+    /// `positions`): g − ΔG·γ with γ minimizing |f − ΔF·γ| (from the dots `push` took);
+    /// false without history or when the
+    /// small least-squares system is singular.
+    fn mix(&mut self, plain: &[[f64; D]], positions: &[[f64; 3]], out: &mut [[f64; 3]]) -> bool {
         let m = self.history.len();
         if m == 0 {
-            return None;
+            return false;
         }
+        // `push` took this step's dots with every Δf.
+        debug_assert_eq!(self.right.len(), m);
         let largest = (0..m).map(|a| self.gram[a][a]).fold(0.0, f64::max);
         let gram = nalgebra::DMatrix::from_fn(m, m, |a, b| {
             self.gram[a][b] + if a == b { 1e-12 * largest } else { 0.0 }
         });
-        let right = nalgebra::DVector::from_fn(m, |a, _| dot(&self.history[a].1, step));
-        let gamma = gram.cholesky()?.solve(&right);
+        let right = nalgebra::DVector::from_fn(m, |a, _| self.right[a]);
+        self.right.clear();
+        let Some(cholesky) = gram.cholesky() else {
+            return false;
+        };
+        let gamma = cholesky.solve(&right);
         if gamma.iter().any(|g| !g.is_finite()) {
-            return None;
+            return false;
         }
-        let mut mixed = plain.to_vec();
-        for ((plain_difference, _), g) in self.history.iter().zip(gamma.iter()) {
-            for (x, d) in mixed.iter_mut().zip(plain_difference) {
-                for c in 0..3 {
-                    x[c] -= g * d[c];
+        let map = |start: usize, out: &mut [[f64; 3]]| {
+            for (offset, o) in out.iter_mut().enumerate() {
+                let i = start + offset;
+                let mut x = plain[i];
+                for ((plain_difference, _), g) in self.history.iter().zip(gamma.iter()) {
+                    for c in 0..D {
+                        x[c] -= g * plain_difference[i][c];
+                    }
                 }
+                *o = positions[i];
+                o[..D].copy_from_slice(&x);
             }
+        };
+        if out.len() < MAP_PARALLEL_THRESHOLD {
+            map(0, out);
+        } else {
+            out.par_chunks_mut(MAP_CHUNK)
+                .enumerate()
+                .for_each(|(c, out)| map(c * MAP_CHUNK, out));
         }
-        Some(mixed)
+        true
     }
 }
 
-fn difference(a: &[[f64; 3]], b: &[[f64; 3]]) -> Vec<[f64; 3]> {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| [p[0] - q[0], p[1] - q[1], p[2] - q[2]])
+/// Two vectors whose dot product is asked.
+type DotPair<'a, const D: usize> = (&'a [[f64; D]], &'a [[f64; D]]);
+
+/// Several dot products aᵀb in one pass over memory, each summed exactly as `newton::dot`
+/// sums it (per mass, then in fixed chunks of masses, in order): the same numbers on any
+/// number of threads.
+fn dots<const D: usize>(pairs: &[DotPair<D>]) -> Vec<f64> {
+    let Some(&(first, _)) = pairs.first() else {
+        return Vec::new();
+    };
+    let n = first.len();
+    let part = |chunk: usize| -> Vec<f64> {
+        let range = chunk * DOT_CHUNK..((chunk + 1) * DOT_CHUNK).min(n);
+        pairs
+            .iter()
+            .map(|(a, b)| {
+                a[range.clone()]
+                    .iter()
+                    .zip(&b[range.clone()])
+                    .map(|(u, v)| {
+                        let mut sum = u[0] * v[0];
+                        for c in 1..D {
+                            sum += u[c] * v[c];
+                        }
+                        sum
+                    })
+                    .sum()
+            })
+            .collect()
+    };
+    let chunks = n.div_ceil(DOT_CHUNK);
+    let partial: Vec<Vec<f64>> = if n < PARALLEL_THRESHOLD {
+        (0..chunks).map(part).collect()
+    } else {
+        (0..chunks).into_par_iter().map(part).collect()
+    };
+    (0..pairs.len())
+        .map(|k| partial.iter().map(|p| p[k]).sum())
         .collect()
 }
 

@@ -22,7 +22,7 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
 use super::Kernel;
-use super::triangular::{self, Factor, Split};
+use super::triangular::{self, Factor, Layout, Split};
 
 /// Largest model (masses) the direct solver factors; above it the factor would take gigabytes
 /// (about 1 KiB per mass at 10⁵ masses, growing as log n), Newton falls back to CG and `auto`
@@ -52,13 +52,6 @@ pub(crate) struct DirectSolver {
     values: Vec<f64>,
     factor: Vec<f64>,
     right_side: Vec<f64>,
-    /// A Laplacian's right-hand sides in the factor's order, all coordinates of a mass
-    /// together.
-    permuted: Vec<[f64; 3]>,
-    /// A Laplacian's elimination tree cut into subtrees solved in parallel, and their
-    /// scratch.
-    split: Option<Split>,
-    deltas: Vec<Vec<[f64; 3]>>,
     buffer: MemBuffer,
 }
 
@@ -67,33 +60,6 @@ impl DirectSolver {
     /// `positions`; None when faer refuses (out of memory).
     pub fn new(kernel: &Kernel, positions: &[[f64; 3]]) -> Option<DirectSolver> {
         DirectSolver::with_dims(kernel, if is_flat(positions) { 2 } else { 3 })
-    }
-
-    /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,
-    /// factored: it does not depend on the positions, so one factorization serves a whole
-    /// local–global descent (`anderson`). None when faer refuses (out of memory) or the
-    /// matrix is not positive definite.
-    pub fn laplacian(kernel: &Kernel, shift: f64) -> Option<DirectSolver> {
-        let mut solver = DirectSolver::with_dims(kernel, 1)?;
-        solver.values.iter_mut().for_each(|v| *v = 0.0);
-        for i in 0..kernel.masses() {
-            let column = solver.column_start[i];
-            let mut diagonal = shift;
-            for e in kernel.end_range(i) {
-                let k = kernel.end_stiffness(e);
-                diagonal += k;
-                let rank = solver.end_rank[e];
-                if rank != u32::MAX {
-                    solver.values[column + 1 + rank as usize] -= k;
-                }
-            }
-            solver.values[column] = diagonal;
-        }
-        let SymbolicCholeskyRaw::Supernodal(symbolic) = solver.symbolic.raw() else {
-            return None;
-        };
-        solver.split = Split::new(Factor::new(symbolic, &solver.factor));
-        (solver.symbolic.perm().is_some() && solver.factor_values()).then_some(solver)
     }
 
     fn with_dims(kernel: &Kernel, dims: usize) -> Option<DirectSolver> {
@@ -134,7 +100,7 @@ impl DirectSolver {
         }
         let size = dims * n;
         let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
-        // A Laplacian is solved by `solve_rows`, which reads the supernodal layout.
+        // A Laplacian is solved by `triangular`, which reads the supernodal layout.
         let params = CholeskySymbolicParams {
             supernodal_flop_ratio_threshold: if dims == 1 {
                 SupernodalThreshold::FORCE_SUPERNODAL
@@ -165,9 +131,6 @@ impl DirectSolver {
             values,
             factor,
             right_side: vec![0.0; if dims == 1 { 0 } else { size }],
-            permuted: Vec::new(),
-            split: None,
-            deltas: Vec::new(),
             buffer,
         })
     }
@@ -226,7 +189,6 @@ impl DirectSolver {
     /// fabric's z components are left as they are: zero forces give zero steps there).
     pub fn solve(&mut self, rhs: &mut [[f64; 3]]) {
         let d = self.dims;
-        debug_assert!(d > 1, "a Laplacian solves by solve_coordinates");
         for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs.iter()) {
             chunk.copy_from_slice(&r[..d]);
         }
@@ -240,42 +202,6 @@ impl DirectSolver {
         );
         for (chunk, r) in self.right_side.chunks_exact(d).zip(rhs.iter_mut()) {
             r[..d].copy_from_slice(chunk);
-        }
-    }
-
-    /// Solves (L + shift·I)·x = rhs for the first `coordinates` coordinates of every mass,
-    /// in place, with the factor of `laplacian`.
-    pub fn solve_coordinates(&mut self, rhs: &mut [[f64; 3]], coordinates: usize) {
-        debug_assert_eq!(self.dims, 1);
-        if coordinates == 2 {
-            self.solve_rows::<2>(rhs);
-        } else {
-            self.solve_rows::<3>(rhs);
-        }
-    }
-
-    /// Solves (L + shift·I)·x = rhs for the first `C` coordinates of every mass at once: the
-    /// supernodal factor is read once per sweep for all of them. The solve is bound by
-    /// reading the factor (at 10⁶ masses 66 numbers per mass), so this is faster than one
-    /// coordinate per thread, each reading all of it (measured in docs/performance.md).
-    fn solve_rows<const C: usize>(&mut self, rhs: &mut [[f64; 3]]) {
-        // `laplacian` made sure the factor is supernodal and permuted.
-        let (SymbolicCholeskyRaw::Supernodal(symbolic), Some(perm)) =
-            (self.symbolic.raw(), self.symbolic.perm())
-        else {
-            return;
-        };
-        let (forward, inverse) = perm.arrays();
-        self.permuted.clear();
-        self.permuted.extend(forward.iter().map(|&old| rhs[old]));
-        triangular::solve::<C>(
-            Factor::new(symbolic, &self.factor),
-            self.split.as_ref(),
-            &mut self.permuted,
-            &mut self.deltas,
-        );
-        for (r, &position) in rhs.iter_mut().zip(inverse) {
-            r[..C].copy_from_slice(&self.permuted[position][..C]);
         }
     }
 
@@ -316,6 +242,154 @@ impl DirectSolver {
                 for (b, row) in diagonal.iter().enumerate().take(d).skip(a) {
                     self.values[column + b - a] = row[a] + if a == b { shift } else { 0.0 };
                 }
+            }
+        }
+    }
+}
+
+/// Above this many masses a Laplacian's factor is kept in f32. There the Hessian is too large
+/// to factor, so the Laplacian's factor is the run's largest allocation (530 bytes per mass at
+/// 10⁶ masses in f64) and its solves, bound by reading it, most of the run's time. It serves
+/// as the descent's step and CG's preconditioner, whose fixed points do not depend on it.
+/// Measured at 10⁶ masses (docs/performance.md): the run 86 s in f64, 72 s in f32.
+pub const NARROW_LAPLACIAN_MASSES: usize = MAX_DIRECT_MASSES;
+
+/// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,
+/// factored: it does not depend on the positions, so one factorization serves a whole
+/// local–global descent (`anderson`). It keeps only what its solves read: the factor in
+/// the compact layout of `triangular`, its order, and its elimination tree's split.
+pub(crate) struct Laplacian {
+    layout: Layout,
+    split: Option<Split>,
+    /// Row k of the factor is mass `order[k]`; mass i is row `place[i]`.
+    order: Vec<u32>,
+    place: Vec<u32>,
+    numbers: Numbers,
+    /// Right-hand sides in the factor's order, all coordinates of a mass together.
+    permuted: Vec<[f64; 3]>,
+    /// Each subtree's updates of the rows above it (`triangular::solve`).
+    deltas: Vec<Vec<[f64; 3]>>,
+}
+
+/// A factor's numbers: as faer computed them, or rounded to f32.
+enum Numbers {
+    Wide(Vec<f64>),
+    /// `len` f32 numbers in the memory of the f64 ones they were rounded from.
+    Narrow {
+        packed: Vec<f64>,
+        len: usize,
+    },
+}
+
+impl Numbers {
+    /// The numbers rounded to f32, written over the f64 ones in their own memory so that the
+    /// two are never alive together: number k goes to bytes 4k..4k+4, which only numbers up
+    /// to k/2 (already read) occupied.
+    fn narrow(mut wide: Vec<f64>) -> Numbers {
+        let len = wide.len();
+        let bytes: &mut [u8] = bytemuck::cast_slice_mut(&mut wide[..]);
+        for k in 0..len {
+            let value = f64::from_ne_bytes(std::array::from_fn(|b| bytes[8 * k + b]));
+            bytes[4 * k..4 * k + 4].copy_from_slice(&(value as f32).to_ne_bytes());
+        }
+        wide.truncate(len.div_ceil(2));
+        wide.shrink_to_fit();
+        Numbers::Narrow { packed: wide, len }
+    }
+}
+
+impl Laplacian {
+    /// Assembles and factors L + shift·I, its numbers kept in f32 if `narrow`. None when faer
+    /// refuses (out of memory), the matrix is not positive definite, or the factor is not
+    /// supernodal.
+    pub fn new(kernel: &Kernel, shift: f64, narrow: bool) -> Option<Laplacian> {
+        let mut solver = DirectSolver::with_dims(kernel, 1)?;
+        solver.values.iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..kernel.masses() {
+            let column = solver.column_start[i];
+            let mut diagonal = shift;
+            for e in kernel.end_range(i) {
+                let k = kernel.end_stiffness(e);
+                diagonal += k;
+                let rank = solver.end_rank[e];
+                if rank != u32::MAX {
+                    solver.values[column + 1 + rank as usize] -= k;
+                }
+            }
+            solver.values[column] = diagonal;
+        }
+        let (SymbolicCholeskyRaw::Supernodal(symbolic), Some(perm)) =
+            (solver.symbolic.raw(), solver.symbolic.perm())
+        else {
+            return None;
+        };
+        let layout = Layout::new(symbolic)?;
+        let to_u32 = |indices: &[usize]| -> Option<Vec<u32>> {
+            indices.iter().map(|&i| u32::try_from(i).ok()).collect()
+        };
+        let (order, place) = (to_u32(perm.arrays().0)?, to_u32(perm.arrays().1)?);
+        if !solver.factor_values() {
+            return None;
+        }
+        let split = Split::new(Factor::new(&layout, &solver.factor));
+        let factor = std::mem::take(&mut solver.factor);
+        // The matrix, its pattern and faer's analysis go before the numbers are narrowed.
+        drop(solver);
+        Some(Laplacian {
+            layout,
+            split,
+            order,
+            place,
+            numbers: if narrow {
+                Numbers::narrow(factor)
+            } else {
+                Numbers::Wide(factor)
+            },
+            permuted: Vec::new(),
+            deltas: Vec::new(),
+        })
+    }
+
+    /// Solves (L + shift·I)·x = rhs for the first `coordinates` coordinates of every mass,
+    /// in place.
+    pub fn solve_coordinates(&mut self, rhs: &mut [[f64; 3]], coordinates: usize) {
+        if coordinates == 2 {
+            self.solve_permuted::<2>(rhs);
+        } else {
+            self.solve_permuted::<3>(rhs);
+        }
+        let c = coordinates.min(3);
+        for (r, &row) in rhs.iter_mut().zip(&self.place) {
+            r[..c].copy_from_slice(&self.permuted[row as usize][..c]);
+        }
+    }
+
+    /// Solves (L + shift·I)·x = rhs for the first `D` coordinates of every mass, into `out`.
+    pub fn solve_into<const D: usize>(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; D]]) {
+        self.solve_permuted::<D>(rhs);
+        for (o, &row) in out.iter_mut().zip(&self.place) {
+            o.copy_from_slice(&self.permuted[row as usize][..D]);
+        }
+    }
+
+    /// Solves for the first `C` coordinates of `rhs` into `permuted`, in the factor's order:
+    /// the supernodal factor is read once per sweep for all of them. The solve is bound by
+    /// reading the factor (at 10⁶ masses 66 numbers per mass), so this is faster than one
+    /// coordinate per thread, each reading all of it (measured in docs/performance.md).
+    fn solve_permuted<const C: usize>(&mut self, rhs: &[[f64; 3]]) {
+        self.permuted.clear();
+        self.permuted
+            .extend(self.order.iter().map(|&mass| rhs[mass as usize]));
+        let (split, permuted, deltas) = (self.split.as_ref(), &mut self.permuted, &mut self.deltas);
+        match &self.numbers {
+            Numbers::Wide(values) => {
+                let factor = Factor::new(&self.layout, values);
+                triangular::solve::<C, _>(factor, split, permuted, deltas);
+            }
+            Numbers::Narrow { packed, len } => {
+                let values: &[f32] = bytemuck::cast_slice(packed);
+                let factor = Factor::new(&self.layout, &values[..*len]);
+                triangular::solve::<C, _>(factor, split, permuted, deltas);
             }
         }
     }
@@ -379,7 +453,8 @@ mod tests {
     #[test]
     fn the_laplacian_factor_solves_the_spring_laplacian() {
         // A small double-bed example, and a sheet wide enough that its elimination tree is
-        // cut into subtrees solved in parallel.
+        // cut into subtrees solved in parallel; the factor in f64, and in f32 (to within the
+        // rounding of its numbers).
         let sheet = "wales 60\nyarn a\nrepeat 30 {\n  row a front \"K\" * 60\n  row a front \"KKKT\" * 15\n}\n";
         for (text, parallel) in [
             (include_str!("../../examples/birdseye_jacquard.knit"), false),
@@ -388,43 +463,68 @@ mod tests {
             let model = model(text);
             let kernel = Kernel::new(&model);
             let shift = 1e-3;
-            let mut laplacian = DirectSolver::laplacian(&kernel, shift).unwrap();
-            if parallel {
-                assert!(laplacian.split.is_some());
-            }
-            let n = kernel.masses();
-            let rhs: Vec<[f64; 3]> = (0..n)
-                .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
-                .collect();
-            let mut x = rhs.clone();
-            laplacian.solve_coordinates(&mut x, 3);
-            for i in 0..n {
-                // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
-                let mut back = x[i].map(|v| shift * v);
-                for e in kernel.end_range(i) {
-                    let j = kernel.end_other(e) as usize;
-                    let k = kernel.end_stiffness(e);
+            for (narrow, within) in [(false, 1e-9), (true, 1e-3)] {
+                let mut laplacian = Laplacian::new(&kernel, shift, narrow).unwrap();
+                if parallel {
+                    assert!(laplacian.split.is_some());
+                }
+                let n = kernel.masses();
+                let rhs: Vec<[f64; 3]> = (0..n)
+                    .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
+                    .collect();
+                let mut x = rhs.clone();
+                laplacian.solve_coordinates(&mut x, 3);
+                let mut worst: f64 = 0.0;
+                for i in 0..n {
+                    // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
+                    let mut back = x[i].map(|v| shift * v);
+                    for e in kernel.end_range(i) {
+                        let j = kernel.end_other(e) as usize;
+                        let k = kernel.end_stiffness(e);
+                        for c in 0..3 {
+                            back[c] += k * (x[i][c] - x[j][c]);
+                        }
+                    }
                     for c in 0..3 {
-                        back[c] += k * (x[i][c] - x[j][c]);
+                        worst = worst.max((back[c] - rhs[i][c]).abs());
                     }
                 }
-                for c in 0..3 {
-                    assert!((back[c] - rhs[i][c]).abs() < 1e-9, "{i} {c}: {back:?}");
+                assert!(worst < within, "narrow {narrow}: residual {worst}");
+                if narrow {
+                    assert!(worst > 1e-12, "an f32 factor cannot solve to {worst}");
                 }
+                // Two coordinates leave the third as it was, into a buffer or in place.
+                let mut y = rhs.clone();
+                laplacian.solve_coordinates(&mut y, 2);
+                assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
+                assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
+                let mut into = vec![[0.0; 2]; n];
+                laplacian.solve_into::<2>(&rhs, &mut into);
+                assert!(into.iter().zip(&y).all(|(a, b)| a[..] == b[..2]));
+                // The same numbers on one thread.
+                let mut z = rhs.clone();
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(1)
+                    .build()
+                    .unwrap()
+                    .install(|| laplacian.solve_coordinates(&mut z, 3));
+                assert_eq!(z, x);
             }
-            // Two coordinates leave the third as it was.
-            let mut y = rhs.clone();
-            laplacian.solve_coordinates(&mut y, 2);
-            assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
-            assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
-            // The same numbers on one thread.
-            let mut z = rhs.clone();
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(1)
-                .build()
-                .unwrap()
-                .install(|| laplacian.solve_coordinates(&mut z, 3));
-            assert_eq!(z, x);
+        }
+    }
+
+    #[test]
+    fn numbers_narrowed_in_place_are_the_f64_numbers_rounded() {
+        for len in [0, 1, 2, 7, 1000] {
+            let wide: Vec<f64> = (0..len).map(|k| (k as f64 * 0.7).sin() * 1e3).collect();
+            let Numbers::Narrow { packed, len: kept } = Numbers::narrow(wide.clone()) else {
+                unreachable!("narrow narrows")
+            };
+            assert_eq!(kept, len);
+            assert_eq!(packed.len(), len.div_ceil(2));
+            let narrow: &[f32] = bytemuck::cast_slice(&packed);
+            let rounded: Vec<f32> = wide.iter().map(|&v| v as f32).collect();
+            assert_eq!(&narrow[..len], &rounded[..]);
         }
     }
 

@@ -18,7 +18,7 @@ const CHUNK: usize = 4096;
 /// tuck pattern (10 314 masses, docs/performance.md): 2 threads take a force evaluation from
 /// 776 to 448 µs.
 pub const MAP_PARALLEL_THRESHOLD: usize = 4_000;
-const MAP_CHUNK: usize = 1024;
+pub(crate) const MAP_CHUNK: usize = 1024;
 
 /// One spring seen from one of its masses: the other mass, and the spring's stiffness and
 /// rest length as an index into the kernel's table of distinct pairs. A fabric has only a

@@ -3,7 +3,7 @@
 //! gradients, matrix-free. It converges quadratically near an equilibrium, which is what
 //! bounds the displacement error instead of only the residual.
 
-use super::direct::{DirectSolver, MAX_DIRECT_MASSES, is_flat};
+use super::direct::{DirectSolver, Laplacian, MAX_DIRECT_MASSES, is_flat};
 use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver, moved, no_higher};
 use rayon::prelude::*;
 
@@ -25,7 +25,7 @@ pub(crate) struct LinearCache {
     exact_at: Option<u64>,
     /// The factored spring Laplacian of a local–global descent: it does not depend on the
     /// state, and it preconditions CG where the Hessian is too large to factor.
-    pub laplacian: Option<Box<DirectSolver>>,
+    pub laplacian: Option<Box<Laplacian>>,
 }
 
 impl LinearCache {
@@ -534,8 +534,11 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
 }
 
 /// A dot product summed in fixed chunks, so it is the same on any number of threads.
+/// Masses per partial sum of a dot product: fixed, so that the sum is the same on any number
+/// of threads.
+pub(crate) const DOT_CHUNK: usize = 4096;
+
 pub(crate) fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
-    const CHUNK: usize = 4096;
     let part = |(x, y): (&[[f64; 3]], &[[f64; 3]])| -> f64 {
         x.iter()
             .zip(y)
@@ -543,11 +546,11 @@ pub(crate) fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
             .sum()
     };
     if a.len() < PARALLEL_THRESHOLD {
-        return a.chunks(CHUNK).zip(b.chunks(CHUNK)).map(part).sum();
+        return a.chunks(DOT_CHUNK).zip(b.chunks(DOT_CHUNK)).map(part).sum();
     }
     let partial: Vec<f64> = a
-        .par_chunks(CHUNK)
-        .zip(b.par_chunks(CHUNK))
+        .par_chunks(DOT_CHUNK)
+        .zip(b.par_chunks(DOT_CHUNK))
         .map(part)
         .collect();
     partial.iter().sum()

@@ -8,7 +8,9 @@
 //! is read once per sweep for all coordinates. Disjoint subtrees of the elimination tree do
 //! not touch each other's rows, so they are swept in parallel; what the forward sweep of a
 //! subtree adds to rows outside it is kept apart and added afterwards in a fixed order, so the
-//! result is the same on any number of threads.
+//! result is the same on any number of threads. Each supernode's rows are copied into a dense
+//! buffer, one coordinate after the other, so that every column is one loop over contiguous
+//! numbers. The factor's numbers may be f32 (`Value`); the arithmetic is f64.
 
 use std::ops::Range;
 
@@ -37,44 +39,103 @@ const LARGEST_SHARE: usize = 16;
 /// Most subtrees of a cut.
 const MOST_SUBTREES: usize = 256;
 
-/// The factor's supernodes: where each begins, its rows below the diagonal block, its values.
-#[derive(Clone, Copy)]
-pub(crate) struct Factor<'a> {
-    symbolic: &'a SymbolicSupernodalCholesky<usize>,
-    values: &'a [f64],
+/// A supernodal factor's structure, compact: one record per supernode and 32-bit row
+/// indices, read at every sweep (at 10⁶ masses there are 300 000 supernodes, of 3.4 columns
+/// on average, and 3.8 million row indices).
+pub(crate) struct Layout {
+    supernodes: Vec<Supernode>,
+    rows: Vec<u32>,
+    nrows: usize,
 }
 
-impl<'a> Factor<'a> {
-    pub fn new(symbolic: &'a SymbolicSupernodalCholesky<usize>, values: &'a [f64]) -> Self {
-        Factor { symbolic, values }
+/// Where a supernode's columns begin, how many it has, where its rows below the diagonal
+/// block are in `Layout::rows` and how many, and where its values begin.
+#[derive(Clone, Copy)]
+struct Supernode {
+    first: u32,
+    size: u32,
+    rows: u32,
+    below: u32,
+    values: usize,
+}
+
+impl Layout {
+    /// None when the factor is too large for 32-bit row indices.
+    pub fn new(symbolic: &SymbolicSupernodalCholesky<usize>) -> Option<Layout> {
+        let count = symbolic.n_supernodes();
+        let mut rows = Vec::new();
+        let mut supernodes = Vec::with_capacity(count + 1);
+        for s in 0..count {
+            let first = symbolic.supernode_begin()[s];
+            let size = symbolic.supernode_end()[s] - first;
+            let values = symbolic.col_ptr_for_val()[s];
+            let below = (symbolic.col_ptr_for_val()[s + 1] - values) / size - size;
+            let at = symbolic.col_ptr_for_row_idx()[s];
+            supernodes.push(Supernode {
+                first: u32::try_from(first).ok()?,
+                size: u32::try_from(size).ok()?,
+                rows: u32::try_from(rows.len()).ok()?,
+                below: u32::try_from(below).ok()?,
+                values,
+            });
+            for &r in &symbolic.row_idx()[at..at + below] {
+                rows.push(u32::try_from(r).ok()?);
+            }
+        }
+        supernodes.push(Supernode {
+            first: u32::try_from(symbolic.nrows()).ok()?,
+            size: 0,
+            rows: u32::try_from(rows.len()).ok()?,
+            below: 0,
+            values: symbolic.len_val(),
+        });
+        Some(Layout {
+            supernodes,
+            rows,
+            nrows: symbolic.nrows(),
+        })
+    }
+}
+
+/// The factor's supernodes: where each begins, its rows below the diagonal block, its values.
+#[derive(Clone, Copy)]
+pub(crate) struct Factor<'a, T> {
+    layout: &'a Layout,
+    values: &'a [T],
+}
+
+/// A factor's numbers: f64 as faer computed them, or f32 copies of them.
+pub(crate) trait Value: Copy + Into<f64> + Send + Sync {}
+impl Value for f64 {}
+impl Value for f32 {}
+
+impl<'a, T: Value> Factor<'a, T> {
+    pub fn new(layout: &'a Layout, values: &'a [T]) -> Self {
+        Factor { layout, values }
     }
 
     fn len(&self) -> usize {
-        self.symbolic.n_supernodes()
+        self.layout.supernodes.len() - 1
     }
 
     /// The first column, the number of columns, the rows below the diagonal block, and the
     /// values (column-major, diagonal block on top) of supernode `s`.
     #[inline]
-    fn supernode(&self, s: usize) -> (usize, usize, &'a [usize], &'a [f64]) {
-        let symbolic = self.symbolic;
-        let start = symbolic.supernode_begin()[s];
-        let size = symbolic.supernode_end()[s] - start;
-        let values = &self.values[symbolic.col_ptr_for_val()[s]..symbolic.col_ptr_for_val()[s + 1]];
-        let below = values.len() / size - size;
-        let first = symbolic.col_ptr_for_row_idx()[s];
+    fn supernode(&self, s: usize) -> (usize, usize, &'a [u32], &'a [T]) {
+        let node = self.layout.supernodes[s];
+        let end = self.layout.supernodes[s + 1].values;
+        let rows = node.rows as usize;
         (
-            start,
-            size,
-            &symbolic.row_idx()[first..first + below],
-            values,
+            node.first as usize,
+            node.size as usize,
+            &self.layout.rows[rows..rows + node.below as usize],
+            &self.values[node.values..end],
         )
     }
 
     /// The number of values of supernode `s`: the work of sweeping it.
     fn work(&self, s: usize) -> usize {
-        let pointers = self.symbolic.col_ptr_for_val();
-        pointers[s + 1] - pointers[s]
+        self.layout.supernodes[s + 1].values - self.layout.supernodes[s].values
     }
 }
 
@@ -82,9 +143,9 @@ impl Split {
     /// Cuts the tree: the heaviest subtree is replaced by its children (its root joins the
     /// top) until none carries more than 1/`LARGEST_SHARE` of the factor. None when that
     /// leaves fewer than two subtrees.
-    pub fn new(factor: Factor) -> Option<Split> {
+    pub fn new<T: Value>(factor: Factor<T>) -> Option<Split> {
         let count = factor.len();
-        let mut supernode_of_row = vec![0usize; factor.symbolic.nrows()];
+        let mut supernode_of_row = vec![0usize; factor.layout.nrows];
         for s in 0..count {
             let (start, size, _, _) = factor.supernode(s);
             supernode_of_row[start..start + size].fill(s);
@@ -95,7 +156,9 @@ impl Split {
         let mut children = vec![Vec::new(); count + 1]; // the last entry: the roots
         for s in 0..count {
             let (_, _, below, _) = factor.supernode(s);
-            let parent = below.first().map_or(count, |&r| supernode_of_row[r]);
+            let parent = below
+                .first()
+                .map_or(count, |&r| supernode_of_row[r as usize]);
             if parent < count {
                 work[parent] += work[s];
                 first[parent] = first[parent].min(first[s]);
@@ -144,7 +207,7 @@ impl Split {
                 start..start + size
             })
             .collect();
-        let mut top_slot = vec![u32::MAX; factor.symbolic.nrows()];
+        let mut top_slot = vec![u32::MAX; factor.layout.nrows];
         for (k, &r) in top_rows.iter().enumerate() {
             top_slot[r] = k as u32;
         }
@@ -159,15 +222,15 @@ impl Split {
 
 /// Solves L·Lᵀ·x = b in place for the first `C` coordinates of every row of `rows` (already in
 /// the factor's order); `scratch` holds, for each subtree, its updates of the top's rows.
-pub(crate) fn solve<const C: usize>(
-    factor: Factor,
+pub(crate) fn solve<const C: usize, T: Value>(
+    factor: Factor<T>,
     split: Option<&Split>,
     rows: &mut [[f64; 3]],
     scratch: &mut Vec<Vec<[f64; 3]>>,
 ) {
     let Some(split) = split else {
-        forward::<C>(factor, 0..factor.len(), rows, 0, &[], &mut []);
-        backward::<C>(factor, (0..factor.len()).rev(), rows, 0, &[], &[]);
+        forward::<C, _>(factor, 0..factor.len(), rows, 0, &[], &mut []);
+        backward::<C, _>(factor, (0..factor.len()).rev(), rows, 0, &[], &[]);
         return;
     };
     let top = split.top_rows.len();
@@ -187,7 +250,7 @@ pub(crate) fn solve<const C: usize>(
         .zip(&split.subtrees)
         .for_each(|((own, deltas), subtree)| {
             let (range, offset) = (subtree.supernodes.clone(), subtree.rows.start);
-            forward::<C>(factor, range, own, offset, &split.top_slot, deltas);
+            forward::<C, _>(factor, range, own, offset, &split.top_slot, deltas);
         });
     for deltas in deltas.iter() {
         for (d, &r) in deltas.iter().zip(&split.top_rows) {
@@ -196,9 +259,9 @@ pub(crate) fn solve<const C: usize>(
             }
         }
     }
-    forward::<C>(factor, split.top.iter().copied(), rows, 0, &[], &mut []);
+    forward::<C, _>(factor, split.top.iter().copied(), rows, 0, &[], &mut []);
     // Lᵀ·x = y: the top, then the subtrees in parallel, each reading the top's rows.
-    backward::<C>(factor, split.top.iter().rev().copied(), rows, 0, &[], &[]);
+    backward::<C, _>(factor, split.top.iter().rev().copied(), rows, 0, &[], &[]);
     for (v, &r) in top_values.iter_mut().zip(&split.top_rows) {
         *v = rows[r];
     }
@@ -208,7 +271,7 @@ pub(crate) fn solve<const C: usize>(
         .zip(&split.subtrees)
         .for_each(|(own, subtree)| {
             let (range, offset) = (subtree.supernodes.clone().rev(), subtree.rows.start);
-            backward::<C>(factor, range, own, offset, &split.top_slot, top_values);
+            backward::<C, _>(factor, range, own, offset, &split.top_slot, top_values);
         });
 }
 
@@ -229,39 +292,52 @@ fn subtree_rows<'a>(rows: &'a mut [[f64; 3]], split: &Split) -> Vec<&'a mut [[f6
 
 /// L·y = b over `supernodes` (in order), whose columns lie in `own` (its first row is row
 /// `offset`): an update of a row beyond `own` goes to `deltas`, at its place `slot[row]`.
-fn forward<const C: usize>(
-    factor: Factor,
+/// Each supernode's rows are copied into a dense buffer, one coordinate after the other (its
+/// own rows, then zeros for the rows below it, which collect their updates), so that every
+/// column is one loop over contiguous numbers per coordinate; the updates are scattered once.
+fn forward<const C: usize, T: Value>(
+    factor: Factor<T>,
     supernodes: impl Iterator<Item = usize>,
     own: &mut [[f64; 3]],
     offset: usize,
     slot: &[u32],
     deltas: &mut [[f64; 3]],
 ) {
+    let mut work: Vec<f64> = Vec::new();
     for s in supernodes {
         let (start, size, below, values) = factor.supernode(s);
         let stride = size + below.len();
-        let start = start - offset;
+        let block = &mut own[start - offset..start - offset + size];
+        work.clear();
+        for c in 0..C {
+            work.extend(block.iter().map(|row| row[c]));
+            work.resize((c + 1) * stride, 0.0);
+        }
         for j in 0..size {
             let column = &values[j * stride..(j + 1) * stride];
-            let mut x = own[start + j];
-            for value in x.iter_mut().take(C) {
-                *value /= column[j];
-            }
-            own[start + j] = x;
-            for (i, &l) in column[j + 1..size].iter().enumerate() {
-                let row = &mut own[start + j + 1 + i];
-                for c in 0..C {
-                    row[c] -= l * x[c];
+            let diagonal: f64 = column[j].into();
+            for coordinate in work.chunks_exact_mut(stride) {
+                let (done, rest) = coordinate.split_at_mut(j + 1);
+                done[j] /= diagonal;
+                let x = done[j];
+                for (w, &l) in rest.iter_mut().zip(&column[j + 1..]) {
+                    *w -= l.into() * x;
                 }
             }
-            for (&r, &l) in below.iter().zip(&column[size..]) {
-                let row = match own.get_mut(r - offset) {
-                    Some(row) => row,
-                    None => &mut deltas[slot[r] as usize],
-                };
-                for c in 0..C {
-                    row[c] -= l * x[c];
-                }
+        }
+        for (c, coordinate) in work.chunks_exact(stride).enumerate() {
+            for (row, &w) in block.iter_mut().zip(coordinate) {
+                row[c] = w;
+            }
+        }
+        for (k, &r) in below.iter().enumerate() {
+            let r = r as usize;
+            let row = match own.get_mut(r - offset) {
+                Some(row) => row,
+                None => &mut deltas[slot[r] as usize],
+            };
+            for c in 0..C {
+                row[c] += work[c * stride + size + k];
             }
         }
     }
@@ -269,40 +345,72 @@ fn forward<const C: usize>(
 
 /// Lᵀ·x = y over `supernodes` (last first), whose columns lie in `own` (its first row is row
 /// `offset`): a row beyond `own` is read from `values_outside`, at its place `slot[row]`.
-fn backward<const C: usize>(
-    factor: Factor,
+/// Each supernode's rows and the rows below it are gathered into a dense buffer, one
+/// coordinate after the other, so that every column is one dot product over contiguous
+/// numbers per coordinate.
+fn backward<const C: usize, T: Value>(
+    factor: Factor<T>,
     supernodes: impl Iterator<Item = usize>,
     own: &mut [[f64; 3]],
     offset: usize,
     slot: &[u32],
     values_outside: &[[f64; 3]],
 ) {
+    let mut work: Vec<f64> = Vec::new();
     for s in supernodes {
         let (start, size, below, values) = factor.supernode(s);
         let stride = size + below.len();
         let start = start - offset;
+        work.clear();
+        for c in 0..C {
+            work.extend(own[start..start + size].iter().map(|row| row[c]));
+            work.extend(below.iter().map(|&r| match own.get(r as usize - offset) {
+                Some(row) => row[c],
+                None => values_outside[slot[r as usize] as usize][c],
+            }));
+        }
         for j in (0..size).rev() {
             let column = &values[j * stride..(j + 1) * stride];
-            let mut x = own[start + j];
-            for (&r, &l) in below.iter().zip(&column[size..]) {
-                let row = match own.get(r - offset) {
-                    Some(row) => row,
-                    None => &values_outside[slot[r] as usize],
-                };
-                for c in 0..C {
-                    x[c] -= l * row[c];
-                }
+            let diagonal: f64 = column[j].into();
+            for coordinate in work.chunks_exact_mut(stride) {
+                let (upto, rest) = coordinate.split_at_mut(j + 1);
+                upto[j] = (upto[j] - dot(&column[j + 1..], rest)) / diagonal;
             }
-            for (i, &l) in column[j + 1..size].iter().enumerate() {
-                let row = own[start + j + 1 + i];
-                for c in 0..C {
-                    x[c] -= l * row[c];
-                }
+        }
+        for (c, coordinate) in work.chunks_exact(stride).enumerate() {
+            for (row, &w) in own[start..start + size].iter_mut().zip(coordinate) {
+                row[c] = w;
             }
-            for value in x.iter_mut().take(C) {
-                *value /= column[j];
-            }
-            own[start + j] = x;
         }
     }
+}
+
+/// Partial sums of a dot product: interleaved so that the additions do not wait on each
+/// other (and can be vectorized), added in a fixed order.
+const PARTIAL_SUMS: usize = 8;
+
+/// Σ column[k]·rows[k].
+#[inline]
+fn dot<T: Value>(column: &[T], rows: &[f64]) -> f64 {
+    let mut partial = [0.0; PARTIAL_SUMS];
+    let whole = column.len() / PARTIAL_SUMS * PARTIAL_SUMS;
+    for (ls, ws) in column[..whole]
+        .chunks_exact(PARTIAL_SUMS)
+        .zip(rows.chunks_exact(PARTIAL_SUMS))
+    {
+        for q in 0..PARTIAL_SUMS {
+            partial[q] += ls[q].into() * ws[q];
+        }
+    }
+    for (q, (&l, &w)) in column[whole..].iter().zip(&rows[whole..]).enumerate() {
+        partial[q] += l.into() * w;
+    }
+    let mut width = PARTIAL_SUMS;
+    while width > 1 {
+        width /= 2;
+        for q in 0..width {
+            partial[q] += partial[q + width];
+        }
+    }
+    partial[0]
 }
