@@ -533,11 +533,11 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
     x
 }
 
-/// A dot product summed in fixed chunks, so it is the same on any number of threads.
 /// Masses per partial sum of a dot product: fixed, so that the sum is the same on any number
 /// of threads.
 pub(crate) const DOT_CHUNK: usize = 4096;
 
+/// A dot product summed in fixed chunks, so it is the same on any number of threads.
 pub(crate) fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
     let part = |(x, y): (&[[f64; 3]], &[[f64; 3]])| -> f64 {
         x.iter()

@@ -293,8 +293,9 @@ fn subtree_rows<'a>(rows: &'a mut [[f64; 3]], split: &Split) -> Vec<&'a mut [[f6
 /// L·y = b over `supernodes` (in order), whose columns lie in `own` (its first row is row
 /// `offset`): an update of a row beyond `own` goes to `deltas`, at its place `slot[row]`.
 /// Each supernode's rows are copied into a dense buffer, one coordinate after the other (its
-/// own rows, then zeros for the rows below it, which collect their updates), so that every
-/// column is one loop over contiguous numbers per coordinate; the updates are scattered once.
+/// own rows, then zeros for the rows below it, which collect their updates), so that its
+/// columns are loops over contiguous numbers (`forward_columns`); the updates are scattered
+/// once.
 fn forward<const C: usize, T: Value>(
     factor: Factor<T>,
     supernodes: impl Iterator<Item = usize>,
@@ -313,18 +314,7 @@ fn forward<const C: usize, T: Value>(
             work.extend(block.iter().map(|row| row[c]));
             work.resize((c + 1) * stride, 0.0);
         }
-        for j in 0..size {
-            let column = &values[j * stride..(j + 1) * stride];
-            let diagonal: f64 = column[j].into();
-            for coordinate in work.chunks_exact_mut(stride) {
-                let (done, rest) = coordinate.split_at_mut(j + 1);
-                done[j] /= diagonal;
-                let x = done[j];
-                for (w, &l) in rest.iter_mut().zip(&column[j + 1..]) {
-                    *w -= l.into() * x;
-                }
-            }
-        }
+        forward_columns(values, size, stride, &mut work);
         for (c, coordinate) in work.chunks_exact(stride).enumerate() {
             for (row, &w) in block.iter_mut().zip(coordinate) {
                 row[c] = w;
@@ -346,8 +336,8 @@ fn forward<const C: usize, T: Value>(
 /// Lᵀ·x = y over `supernodes` (last first), whose columns lie in `own` (its first row is row
 /// `offset`): a row beyond `own` is read from `values_outside`, at its place `slot[row]`.
 /// Each supernode's rows and the rows below it are gathered into a dense buffer, one
-/// coordinate after the other, so that every column is one dot product over contiguous
-/// numbers per coordinate.
+/// coordinate after the other, so that its columns are dot products over contiguous numbers
+/// (`backward_columns`).
 fn backward<const C: usize, T: Value>(
     factor: Factor<T>,
     supernodes: impl Iterator<Item = usize>,
@@ -369,14 +359,7 @@ fn backward<const C: usize, T: Value>(
                 None => values_outside[slot[r as usize] as usize][c],
             }));
         }
-        for j in (0..size).rev() {
-            let column = &values[j * stride..(j + 1) * stride];
-            let diagonal: f64 = column[j].into();
-            for coordinate in work.chunks_exact_mut(stride) {
-                let (upto, rest) = coordinate.split_at_mut(j + 1);
-                upto[j] = (upto[j] - dot(&column[j + 1..], rest)) / diagonal;
-            }
-        }
+        backward_columns(values, size, stride, &mut work);
         for (c, coordinate) in work.chunks_exact(stride).enumerate() {
             for (row, &w) in own[start..start + size].iter_mut().zip(coordinate) {
                 row[c] = w;
@@ -405,6 +388,109 @@ fn dot<T: Value>(column: &[T], rows: &[f64]) -> f64 {
     for (q, (&l, &w)) in column[whole..].iter().zip(&rows[whole..]).enumerate() {
         partial[q] += l.into() * w;
     }
+    add_partials(partial)
+}
+
+/// The forward sweep of one supernode's columns over its dense buffer `work` (one stretch of
+/// `stride` numbers per coordinate), two columns at a time: each pass over the rows below
+/// applies both, so the buffer is read and written half as often.
+#[inline]
+fn forward_columns<T: Value>(values: &[T], size: usize, stride: usize, work: &mut [f64]) {
+    let mut j = 0;
+    while j + 1 < size {
+        let first = &values[j * stride..(j + 1) * stride];
+        let second = &values[(j + 1) * stride..(j + 2) * stride];
+        let (d0, l10, d1): (f64, f64, f64) =
+            (first[j].into(), first[j + 1].into(), second[j + 1].into());
+        for coordinate in work.chunks_exact_mut(stride) {
+            let x0 = coordinate[j] / d0;
+            let x1 = (coordinate[j + 1] - l10 * x0) / d1;
+            coordinate[j] = x0;
+            coordinate[j + 1] = x1;
+            for ((w, &a), &b) in coordinate[j + 2..]
+                .iter_mut()
+                .zip(&first[j + 2..])
+                .zip(&second[j + 2..])
+            {
+                *w = (*w - a.into() * x0) - b.into() * x1;
+            }
+        }
+        j += 2;
+    }
+    if j < size {
+        let column = &values[j * stride..(j + 1) * stride];
+        let diagonal: f64 = column[j].into();
+        for coordinate in work.chunks_exact_mut(stride) {
+            let (done, rest) = coordinate.split_at_mut(j + 1);
+            done[j] /= diagonal;
+            let x = done[j];
+            for (w, &l) in rest.iter_mut().zip(&column[j + 1..]) {
+                *w -= l.into() * x;
+            }
+        }
+    }
+}
+
+/// The backward sweep of one supernode's columns over its dense buffer `work`, last first,
+/// two columns at a time: one pass over the rows below gives both columns' dot products.
+#[inline]
+fn backward_columns<T: Value>(values: &[T], size: usize, stride: usize, work: &mut [f64]) {
+    let mut j = size;
+    while j >= 2 {
+        let (a, b) = (j - 2, j - 1);
+        let first = &values[a * stride..(a + 1) * stride];
+        let second = &values[b * stride..(b + 1) * stride];
+        let (d0, l10, d1): (f64, f64, f64) = (first[a].into(), first[b].into(), second[b].into());
+        for coordinate in work.chunks_exact_mut(stride) {
+            let (upto, rest) = coordinate.split_at_mut(j);
+            let (sum0, sum1) = dot2(&first[j..], &second[j..], rest);
+            let x1 = (upto[b] - sum1) / d1;
+            let x0 = (upto[a] - (sum0 + l10 * x1)) / d0;
+            upto[b] = x1;
+            upto[a] = x0;
+        }
+        j -= 2;
+    }
+    if j == 1 {
+        let column = &values[..stride];
+        let diagonal: f64 = column[0].into();
+        for coordinate in work.chunks_exact_mut(stride) {
+            let (upto, rest) = coordinate.split_at_mut(1);
+            upto[0] = (upto[0] - dot(&column[1..], rest)) / diagonal;
+        }
+    }
+}
+
+/// Σ first[k]·rows[k] and Σ second[k]·rows[k], each in `PARTIAL_SUMS` partial sums added in
+/// a fixed order.
+#[inline]
+fn dot2<T: Value>(first: &[T], second: &[T], rows: &[f64]) -> (f64, f64) {
+    let mut partial = [[0.0; PARTIAL_SUMS]; 2];
+    let whole = rows.len() / PARTIAL_SUMS * PARTIAL_SUMS;
+    for ((ls, ms), ws) in first[..whole]
+        .chunks_exact(PARTIAL_SUMS)
+        .zip(second[..whole].chunks_exact(PARTIAL_SUMS))
+        .zip(rows[..whole].chunks_exact(PARTIAL_SUMS))
+    {
+        for q in 0..PARTIAL_SUMS {
+            partial[0][q] += ls[q].into() * ws[q];
+            partial[1][q] += ms[q].into() * ws[q];
+        }
+    }
+    for (q, ((&l, &m), &w)) in first[whole..]
+        .iter()
+        .zip(&second[whole..])
+        .zip(&rows[whole..])
+        .enumerate()
+    {
+        partial[0][q] += l.into() * w;
+        partial[1][q] += m.into() * w;
+    }
+    (add_partials(partial[0]), add_partials(partial[1]))
+}
+
+/// The partial sums of a dot product added pairwise, in a fixed order.
+fn add_partials(mut partial: [f64; PARTIAL_SUMS]) -> f64 {
     let mut width = PARTIAL_SUMS;
     while width > 1 {
         width /= 2;
