@@ -351,16 +351,17 @@ impl Laplacian {
     }
 
     /// Solves (L + shift·I)·x = rhs for the first `coordinates` coordinates of every mass,
-    /// in place.
-    pub fn solve_coordinates(&mut self, rhs: &mut [[f64; 3]], coordinates: usize) {
+    /// into `out` (its other coordinates copied from `rhs`).
+    pub fn solve_from(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; 3]], coordinates: usize) {
         if coordinates == 2 {
             self.solve_permuted::<2>(rhs);
         } else {
             self.solve_permuted::<3>(rhs);
         }
         let c = coordinates.min(3);
-        for (r, &row) in rhs.iter_mut().zip(&self.place) {
-            r[..c].copy_from_slice(&self.permuted[row as usize][..c]);
+        for ((o, r), &row) in out.iter_mut().zip(rhs).zip(&self.place) {
+            *o = *r;
+            o[..c].copy_from_slice(&self.permuted[row as usize][..c]);
         }
     }
 
@@ -472,8 +473,8 @@ mod tests {
                 let rhs: Vec<[f64; 3]> = (0..n)
                     .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
                     .collect();
-                let mut x = rhs.clone();
-                laplacian.solve_coordinates(&mut x, 3);
+                let mut x = vec![[0.0; 3]; n];
+                laplacian.solve_from(&rhs, &mut x, 3);
                 let mut worst: f64 = 0.0;
                 for i in 0..n {
                     // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
@@ -493,21 +494,21 @@ mod tests {
                 if narrow {
                     assert!(worst > 1e-12, "an f32 factor cannot solve to {worst}");
                 }
-                // Two coordinates leave the third as it was, into a buffer or in place.
-                let mut y = rhs.clone();
-                laplacian.solve_coordinates(&mut y, 2);
+                // Two coordinates leave the third as it was.
+                let mut y = vec![[0.0; 3]; n];
+                laplacian.solve_from(&rhs, &mut y, 2);
                 assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
                 assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
                 let mut into = vec![[0.0; 2]; n];
                 laplacian.solve_into::<2>(&rhs, &mut into);
                 assert!(into.iter().zip(&y).all(|(a, b)| a[..] == b[..2]));
                 // The same numbers on one thread.
-                let mut z = rhs.clone();
+                let mut z = vec![[0.0; 3]; n];
                 rayon::ThreadPoolBuilder::new()
                     .num_threads(1)
                     .build()
                     .unwrap()
-                    .install(|| laplacian.solve_coordinates(&mut z, 3));
+                    .install(|| laplacian.solve_from(&rhs, &mut z, 3));
                 assert_eq!(z, x);
             }
         }

@@ -20,6 +20,31 @@ const CHUNK: usize = 4096;
 pub const MAP_PARALLEL_THRESHOLD: usize = 4_000;
 pub(crate) const MAP_CHUNK: usize = 1024;
 
+/// `update(i, &mut a[i], &mut b[i])` for every mass i, on rayon's threads from
+/// `MAP_PARALLEL_THRESHOLD` masses: each mass on its own, so the split cannot change a number.
+pub(crate) fn for_each_mass<A: Send, B: Send>(
+    a: &mut [A],
+    b: &mut [B],
+    update: impl Fn(usize, &mut A, &mut B) + Sync,
+) {
+    let chunk = |(c, (a, b)): (usize, (&mut [A], &mut [B]))| {
+        for (k, (a, b)) in a.iter_mut().zip(b).enumerate() {
+            update(c * MAP_CHUNK + k, a, b);
+        }
+    };
+    if a.len() < MAP_PARALLEL_THRESHOLD {
+        a.chunks_mut(MAP_CHUNK)
+            .zip(b.chunks_mut(MAP_CHUNK))
+            .enumerate()
+            .for_each(chunk);
+    } else {
+        a.par_chunks_mut(MAP_CHUNK)
+            .zip(b.par_chunks_mut(MAP_CHUNK))
+            .enumerate()
+            .for_each(chunk);
+    }
+}
+
 /// One spring seen from one of its masses: the other mass, and the spring's stiffness and
 /// rest length as an index into the kernel's table of distinct pairs. A fabric has only a
 /// handful of spring kinds, so an end takes 8 bytes instead of 24 and the gather, which is

@@ -4,6 +4,7 @@
 //! bounds the displacement error instead of only the residual.
 
 use super::direct::{DirectSolver, Laplacian, MAX_DIRECT_MASSES, is_flat};
+use super::kernel::for_each_mass;
 use super::{Kernel, PARALLEL_THRESHOLD, Progress, Run, Solver, moved, no_higher};
 use rayon::prelude::*;
 
@@ -476,10 +477,7 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         None => run.kernel.block_jacobi(&run.positions, mu),
     };
     let mut precondition = |r: &[[f64; 3]], z: &mut [[f64; 3]]| match laplacian.as_mut() {
-        Some(laplacian) => {
-            z.copy_from_slice(r);
-            laplacian.solve_coordinates(z, coordinates);
-        }
+        Some(laplacian) => laplacian.solve_from(r, z, coordinates),
         None => {
             for ((z, r), b) in z.iter_mut().zip(r).zip(&blocks) {
                 for c in 0..3 {
@@ -500,22 +498,22 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         run.kernel
             .hessian_times(&run.positions, &p, &mut ap, clamped);
         run.hessian_products += 1;
-        for (a, q) in ap.iter_mut().zip(&p) {
+        for_each_mass(&mut ap, &mut p, |_, a, q| {
             for c in 0..3 {
                 a[c] += mu * q[c];
             }
-        }
+        });
         let curvature = dot(&p, &ap);
         if curvature.is_nan() || curvature <= 0.0 {
             break;
         }
         let alpha = rz / curvature;
-        for i in 0..n {
+        for_each_mass(&mut x, &mut r, |i, x, r| {
             for c in 0..3 {
-                x[i][c] += alpha * p[i][c];
-                r[i][c] -= alpha * ap[i][c];
+                x[c] += alpha * p[i][c];
+                r[c] -= alpha * ap[i][c];
             }
-        }
+        });
         if dot(&r, &r).sqrt() <= target {
             break;
         }
@@ -523,11 +521,11 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         let rz_next = dot(&r, &z);
         let beta = rz_next / rz;
         rz = rz_next;
-        for (q, zz) in p.iter_mut().zip(&z) {
+        for_each_mass(&mut p, &mut z, |_, q, zz| {
             for c in 0..3 {
                 q[c] = zz[c] + beta * q[c];
             }
-        }
+        });
     }
     run.linear.laplacian = laplacian;
     x
