@@ -308,8 +308,9 @@ fn iterate(
 
 /// Newton steps solved by CG on the exact Hessian, preconditioned by the run's factored
 /// Laplacian (left by a local–global descent), from a state below the residual criterion:
-/// the polish of a model too large to factor. It stops converged once a step moves no mass
-/// more than the displacement tolerance (that step is the error estimate), and gives up after
+/// the polish of a model too large to factor. The first step is solved loosely and always
+/// taken (`FIRST_POLISH_FORCING`); it stops converged once a later step moves no mass more
+/// than the displacement tolerance (that step is the error estimate), and gives up after
 /// `POLISH_STEPS` steps or at a step that raises the energy. Measured on the 100 × 100 and
 /// 340 × 340 tuck patterns after the descent: 23–24 CG iterations to a relative residual of
 /// 1e-2, and the step's length then within 1 % of the direct solve's.
@@ -319,13 +320,19 @@ pub(crate) fn polish_iteratively(
 ) -> bool {
     let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
     let mut energy = run.kernel.energy(&run.positions);
-    for _ in 0..POLISH_STEPS {
+    for polish in 0..POLISH_STEPS {
         if run.steps >= run.max_steps || !run.tell_progress(Solver::Newton, progress) {
             return false;
         }
-        let step = solve_iteratively(run, EXACT_SHIFT * unit, POLISH_FORCING, false);
+        let first = polish == 0;
+        let forcing = if first {
+            FIRST_POLISH_FORCING
+        } else {
+            POLISH_FORCING
+        };
+        let step = solve_iteratively(run, EXACT_SHIFT * unit, forcing, false);
         let largest = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch;
-        if largest < run.displacement_tolerance && run.residual() < run.tolerance {
+        if !first && largest < run.displacement_tolerance && run.residual() < run.tolerance {
             run.converged = true;
             run.error_estimate = Some(largest);
             return true;
@@ -343,12 +350,17 @@ pub(crate) fn polish_iteratively(
     false
 }
 
+/// CG's relative residual for the first step of `polish_iteratively`, which only has to bring
+/// the state closer (its length is not an estimate, so it is always taken): the error falls
+/// about tenfold, for a third of the CG iterations. Measured at 10⁶ masses (docs/performance.md):
+/// 39 Hessian products instead of 53, estimated error 5.7e-7 instead of 7.1e-8 pitches.
+const FIRST_POLISH_FORCING: f64 = 1e-1;
 /// Most Newton steps of `polish_iteratively`.
 const POLISH_STEPS: u32 = 4;
-/// CG's relative residual in `polish_iteratively`: enough for the step's length to within 1 %
-/// (the error estimate) and, from the descent's ρ < 1e-6, for the first step to land within
-/// the displacement tolerance. Measured at 10⁶ masses: 51 Hessian products instead of 77 at
-/// 1e-3, estimated error 4.4e-8 instead of 6.7e-9 pitches.
+/// CG's relative residual in `polish_iteratively` after its first step: enough for the step's
+/// length to within 1 % (the error estimate). Measured at 10⁶ masses, when every step used it:
+/// 51 Hessian products instead of 77 at 1e-3, estimated error 4.4e-8 instead of 6.7e-9
+/// pitches.
 const POLISH_FORCING: f64 = 1e-2;
 
 /// Whether the exact Hessian at the current state is positive definite (with the least shift):
