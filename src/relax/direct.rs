@@ -328,6 +328,10 @@ impl Laplacian {
             indices.iter().map(|&i| u32::try_from(i).ok()).collect()
         };
         let (order, place) = (to_u32(perm.arrays().0)?, to_u32(perm.arrays().1)?);
+        // What only the assembly needed goes before the factor is made (the peak).
+        solver.end_rank = Vec::new();
+        solver.upper = Vec::new();
+        solver.column_start = Vec::new();
         if !solver.factor_values() {
             return None;
         }
