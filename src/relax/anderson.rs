@@ -14,11 +14,9 @@
 
 use std::collections::VecDeque;
 
-use rayon::prelude::*;
-
 use super::direct::{Laplacian, NARROW_LAPLACIAN_MASSES, is_flat};
-use super::kernel::{MAP_CHUNK, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
-use super::newton::DOT_CHUNK;
+use super::kernel::for_each_mass;
+use super::newton::{DotPair, dots};
 use super::{Progress, Run, Solver, no_higher};
 
 /// Steps the Anderson mixing remembers. Measured on the generated 100 × 100 tuck pattern
@@ -252,8 +250,7 @@ impl<const D: usize> Mixer<D> {
 
     /// The Anderson mix of the plain step g = x + f into `out` (the other coordinates from
     /// `positions`): g − ΔG·γ with γ minimizing |f − ΔF·γ| (from the dots `push` took);
-    /// false without history or when the
-    /// small least-squares system is singular.
+    /// false without history or when the small least-squares system is singular.
     fn mix(&mut self, plain: &[[f64; D]], positions: &[[f64; 3]], out: &mut [[f64; 3]]) -> bool {
         let m = self.history.len();
         if m == 0 {
@@ -274,69 +271,18 @@ impl<const D: usize> Mixer<D> {
         if gamma.iter().any(|g| !g.is_finite()) {
             return false;
         }
-        let map = |start: usize, out: &mut [[f64; 3]]| {
-            for (offset, o) in out.iter_mut().enumerate() {
-                let i = start + offset;
-                let mut x = plain[i];
-                for ((plain_difference, _), g) in self.history.iter().zip(gamma.iter()) {
-                    for c in 0..D {
-                        x[c] -= g * plain_difference[i][c];
-                    }
+        for_each_mass(out, |i, o| {
+            let mut x = plain[i];
+            for ((plain_difference, _), g) in self.history.iter().zip(gamma.iter()) {
+                for c in 0..D {
+                    x[c] -= g * plain_difference[i][c];
                 }
-                *o = positions[i];
-                o[..D].copy_from_slice(&x);
             }
-        };
-        if out.len() < MAP_PARALLEL_THRESHOLD {
-            map(0, out);
-        } else {
-            out.par_chunks_mut(MAP_CHUNK)
-                .enumerate()
-                .for_each(|(c, out)| map(c * MAP_CHUNK, out));
-        }
+            *o = positions[i];
+            o[..D].copy_from_slice(&x);
+        });
         true
     }
-}
-
-/// Two vectors whose dot product is asked.
-type DotPair<'a, const D: usize> = (&'a [[f64; D]], &'a [[f64; D]]);
-
-/// Several dot products aᵀb in one pass over memory, each summed exactly as `newton::dot`
-/// sums it (per mass, then in fixed chunks of masses, in order): the same numbers on any
-/// number of threads.
-fn dots<const D: usize>(pairs: &[DotPair<D>]) -> Vec<f64> {
-    let Some(&(first, _)) = pairs.first() else {
-        return Vec::new();
-    };
-    let n = first.len();
-    let part = |chunk: usize| -> Vec<f64> {
-        let range = chunk * DOT_CHUNK..((chunk + 1) * DOT_CHUNK).min(n);
-        pairs
-            .iter()
-            .map(|(a, b)| {
-                a[range.clone()]
-                    .iter()
-                    .zip(&b[range.clone()])
-                    .map(|(u, v)| {
-                        let mut sum = u[0] * v[0];
-                        for c in 1..D {
-                            sum += u[c] * v[c];
-                        }
-                        sum
-                    })
-                    .sum()
-            })
-            .collect()
-    };
-    let chunks = n.div_ceil(DOT_CHUNK);
-    let partial: Vec<Vec<f64>> = if n < PARALLEL_THRESHOLD {
-        (0..chunks).map(part).collect()
-    } else {
-        (0..chunks).into_par_iter().map(part).collect()
-    };
-    (0..pairs.len())
-        .map(|k| partial.iter().map(|p| p[k]).sum())
-        .collect()
 }
 
 #[cfg(test)]

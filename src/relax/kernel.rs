@@ -18,30 +18,20 @@ const CHUNK: usize = 4096;
 /// tuck pattern (10 314 masses, docs/performance.md): 2 threads take a force evaluation from
 /// 776 to 448 µs.
 pub const MAP_PARALLEL_THRESHOLD: usize = 4_000;
-pub(crate) const MAP_CHUNK: usize = 1024;
+const MAP_CHUNK: usize = 1024;
 
-/// `update(i, &mut a[i], &mut b[i])` for every mass i, on rayon's threads from
-/// `MAP_PARALLEL_THRESHOLD` masses: each mass on its own, so the split cannot change a number.
-pub(crate) fn for_each_mass<A: Send, B: Send>(
-    a: &mut [A],
-    b: &mut [B],
-    update: impl Fn(usize, &mut A, &mut B) + Sync,
-) {
-    let chunk = |(c, (a, b)): (usize, (&mut [A], &mut [B]))| {
-        for (k, (a, b)) in a.iter_mut().zip(b).enumerate() {
-            update(c * MAP_CHUNK + k, a, b);
+/// `update(i, &mut out[i])` for every mass i, on rayon's threads from `MAP_PARALLEL_THRESHOLD`
+/// masses: each mass on its own, so the split cannot change a number.
+pub(crate) fn for_each_mass<T: Send>(out: &mut [T], update: impl Fn(usize, &mut T) + Sync) {
+    let chunk = |(c, out): (usize, &mut [T])| {
+        for (k, o) in out.iter_mut().enumerate() {
+            update(c * MAP_CHUNK + k, o);
         }
     };
-    if a.len() < MAP_PARALLEL_THRESHOLD {
-        a.chunks_mut(MAP_CHUNK)
-            .zip(b.chunks_mut(MAP_CHUNK))
-            .enumerate()
-            .for_each(chunk);
+    if out.len() < MAP_PARALLEL_THRESHOLD {
+        out.chunks_mut(MAP_CHUNK).enumerate().for_each(chunk);
     } else {
-        a.par_chunks_mut(MAP_CHUNK)
-            .zip(b.par_chunks_mut(MAP_CHUNK))
-            .enumerate()
-            .for_each(chunk);
+        out.par_chunks_mut(MAP_CHUNK).enumerate().for_each(chunk);
     }
 }
 

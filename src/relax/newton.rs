@@ -510,9 +510,9 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         run.kernel
             .hessian_times(&run.positions, &p, &mut ap, clamped);
         run.hessian_products += 1;
-        for_each_mass(&mut ap, &mut p, |_, a, q| {
+        for_each_mass(&mut ap, |i, a| {
             for c in 0..3 {
-                a[c] += mu * q[c];
+                a[c] += mu * p[i][c];
             }
         });
         let curvature = dot(&p, &ap);
@@ -520,9 +520,13 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
             break;
         }
         let alpha = rz / curvature;
-        for_each_mass(&mut x, &mut r, |i, x, r| {
+        for_each_mass(&mut x, |i, x| {
             for c in 0..3 {
                 x[c] += alpha * p[i][c];
+            }
+        });
+        for_each_mass(&mut r, |i, r| {
+            for c in 0..3 {
                 r[c] -= alpha * ap[i][c];
             }
         });
@@ -533,9 +537,9 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         let rz_next = dot(&r, &z);
         let beta = rz_next / rz;
         rz = rz_next;
-        for_each_mass(&mut p, &mut z, |_, q, zz| {
+        for_each_mass(&mut p, |i, q| {
             for c in 0..3 {
-                q[c] = zz[c] + beta * q[c];
+                q[c] = z[i][c] + beta * q[c];
             }
         });
     }
@@ -545,25 +549,51 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
 
 /// Masses per partial sum of a dot product: fixed, so that the sum is the same on any number
 /// of threads.
-pub(crate) const DOT_CHUNK: usize = 4096;
+const DOT_CHUNK: usize = 4096;
 
 /// A dot product summed in fixed chunks, so it is the same on any number of threads.
 pub(crate) fn dot(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
-    let part = |(x, y): (&[[f64; 3]], &[[f64; 3]])| -> f64 {
-        x.iter()
-            .zip(y)
-            .map(|(u, v)| u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
-            .sum()
+    dots(&[(a, b)])[0]
+}
+
+/// Two vectors whose dot product is asked.
+pub(crate) type DotPair<'a, const D: usize> = (&'a [[f64; D]], &'a [[f64; D]]);
+
+/// Several dot products aᵀb in one pass over memory, each summed per mass, then in fixed
+/// chunks of masses, in order: the same numbers on any number of threads.
+pub(crate) fn dots<const D: usize>(pairs: &[DotPair<D>]) -> Vec<f64> {
+    let Some(&(first, _)) = pairs.first() else {
+        return Vec::new();
     };
-    if a.len() < PARALLEL_THRESHOLD {
-        return a.chunks(DOT_CHUNK).zip(b.chunks(DOT_CHUNK)).map(part).sum();
-    }
-    let partial: Vec<f64> = a
-        .par_chunks(DOT_CHUNK)
-        .zip(b.par_chunks(DOT_CHUNK))
-        .map(part)
-        .collect();
-    partial.iter().sum()
+    let n = first.len();
+    let part = |chunk: usize| -> Vec<f64> {
+        let range = chunk * DOT_CHUNK..((chunk + 1) * DOT_CHUNK).min(n);
+        pairs
+            .iter()
+            .map(|(a, b)| {
+                a[range.clone()]
+                    .iter()
+                    .zip(&b[range.clone()])
+                    .map(|(u, v)| {
+                        let mut sum = u[0] * v[0];
+                        for c in 1..D {
+                            sum += u[c] * v[c];
+                        }
+                        sum
+                    })
+                    .sum()
+            })
+            .collect()
+    };
+    let chunks = n.div_ceil(DOT_CHUNK);
+    let partial: Vec<Vec<f64>> = if n < PARALLEL_THRESHOLD {
+        (0..chunks).map(part).collect()
+    } else {
+        (0..chunks).into_par_iter().map(part).collect()
+    };
+    (0..pairs.len())
+        .map(|k| partial.iter().map(|p| p[k]).sum())
+        .collect()
 }
 
 fn norm(v: [f64; 3]) -> f64 {
