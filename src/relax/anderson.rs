@@ -19,10 +19,12 @@ use super::kernel::for_each_mass;
 use super::newton::{DotPair, dots};
 use super::{Progress, Run, Solver, no_higher};
 
-/// Steps the Anderson mixing remembers. Measured on the generated 100 × 100 tuck pattern
-/// (docs/performance.md): 6 takes it from ρ = 0.1 to 1e-6 in about a third of the steps that
-/// plain local–global needs.
-const HISTORY: usize = 6;
+/// Steps the Anderson mixing remembers. Measured on the generated tuck patterns
+/// (docs/performance.md): 3 to 6 take them from ρ = 0.1 to 1e-6 in about a third of the steps
+/// that plain local–global needs (100²: 252 and 258 steps in all; 200²: 240 and 238; 340²:
+/// 238 and 239; 1076²: 227 and 231); each remembered step costs 32 bytes per mass, at 10⁶
+/// masses the descent's peak of memory.
+const HISTORY: usize = 3;
 /// The Laplacian's shift, in units of k_y: a free fabric's Laplacian is singular (rigid
 /// translations), and the forces have no net part, so the shift changes nothing else.
 const LAPLACIAN_SHIFT: f64 = 1e-8;

@@ -11,7 +11,7 @@
 //! (2/3)³ of the cost. The spring Laplacian of the local–global descent is factored here too,
 //! and solved by `triangular` (every coordinate in one pass over its factor).
 
-use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::linalg::cholesky::{
@@ -19,6 +19,7 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky,
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::traits::ComplexField;
 use faer::{Conj, MatMut, Par, Side};
 
 use super::Kernel;
@@ -40,8 +41,8 @@ pub(crate) fn is_flat(positions: &[[f64; 3]]) -> bool {
 /// block, then d rows for every neighbour j > i, ascending.
 pub(crate) struct DirectSolver {
     dims: usize,
-    pattern: SymbolicSparseColMat<usize>,
-    symbolic: SymbolicCholesky<usize>,
+    pattern: SymbolicSparseColMat<u32>,
+    symbolic: SymbolicCholesky<u32>,
     /// Where column d·i's entries start, for every mass (columns d·i+1.. follow).
     column_start: Vec<usize>,
     /// For every spring end (kernel order) from i to j > i: the rank of j among i's distinct
@@ -71,7 +72,7 @@ impl DirectSolver {
         let mut column_pointers = Vec::with_capacity(dims * n + 1);
         let mut column_start = Vec::with_capacity(n);
         let mut rows = Vec::new();
-        column_pointers.push(0usize);
+        column_pointers.push(0u32);
         for i in 0..n {
             neighbours.clear();
             for e in kernel.end_range(i) {
@@ -91,14 +92,15 @@ impl DirectSolver {
             upper.push(distinct.len() as u32);
             column_start.push(rows.len());
             for a in 0..dims {
-                rows.extend((a..dims).map(|b| dims * i + b));
+                rows.extend((a..dims).map(|b| (dims * i + b) as u32));
                 for &j in &distinct {
-                    rows.extend((0..dims).map(|b| dims * j as usize + b));
+                    rows.extend((0..dims).map(|b| (dims * j as usize + b) as u32));
                 }
-                column_pointers.push(rows.len());
+                column_pointers.push(u32::try_from(rows.len()).ok()?);
             }
         }
         let size = dims * n;
+        u32::try_from(size).ok()?;
         let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
         // A Laplacian is solved by `triangular`, which reads the supernodal layout.
         let params = CholeskySymbolicParams {
@@ -112,15 +114,10 @@ impl DirectSolver {
         let symbolic =
             factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, Default::default(), params)
                 .ok()?;
-        let one_column = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
-        let scratch = symbolic
-            .factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default())
-            .or(one_column);
-        let buffer = MemBuffer::try_new(scratch).ok()?;
+        let buffer = scratch::<f64>(&symbolic)?;
+        // The factor is allocated by the first factorization, after the caller has freed
+        // what only the assembly needs.
         let values = vec![0.0; pattern.row_idx().len()];
-        let mut factor = Vec::new();
-        factor.try_reserve_exact(symbolic.len_val()).ok()?;
-        factor.resize(symbolic.len_val(), 0.0);
         Some(DirectSolver {
             dims,
             pattern,
@@ -129,7 +126,7 @@ impl DirectSolver {
             end_rank,
             upper,
             values,
-            factor,
+            factor: Vec::new(),
             right_side: vec![0.0; if dims == 1 { 0 } else { size }],
             buffer,
         })
@@ -185,6 +182,47 @@ impl DirectSolver {
         result.is_ok() && self.factor.iter().all(|v| v.is_finite())
     }
 
+    /// Factors the assembled values and hands the factor over (the solver keeps none).
+    fn factor_values_in_f64(&mut self) -> Option<Vec<f64>> {
+        if self.buffer.is_empty() {
+            self.buffer = scratch::<f64>(&self.symbolic)?;
+        }
+        self.factor_values()
+            .then(|| std::mem::take(&mut self.factor))
+    }
+
+    /// Factors the assembled values with faer's f32 arithmetic: the factor, the matrix and
+    /// the scratch take half the memory of an f64 factorization, which is the peak of a run
+    /// above `NARROW_LAPLACIAN_MASSES` masses. None if f32 does not keep it positive definite
+    /// (then the caller factors in f64 and rounds).
+    fn factor_values_in_f32(&mut self) -> Option<Numbers> {
+        let values: Vec<f32> = self.values.iter().map(|&v| v as f32).collect();
+        // The f64 scratch goes while the f32 one serves; an f64 factorization makes it again.
+        self.buffer = MemBuffer::new(StackReq::EMPTY);
+        let mut buffer = scratch::<f32>(&self.symbolic)?;
+        let len = self.symbolic.len_val();
+        let mut packed: Vec<f64> = Vec::new();
+        packed.try_reserve_exact(len.div_ceil(2)).ok()?;
+        packed.resize(len.div_ceil(2), 0.0);
+        let numbers = &mut bytemuck::cast_slice_mut::<f64, f32>(&mut packed)[..len];
+        let matrix = SparseColMatRef::new(self.pattern.as_ref(), &values);
+        self.symbolic
+            .factorize_numeric_llt::<f32>(
+                numbers,
+                matrix,
+                Side::Lower,
+                LltRegularization::default(),
+                Par::Seq,
+                MemStack::new(&mut buffer),
+                Default::default(),
+            )
+            .ok()?;
+        numbers
+            .iter()
+            .all(|v| v.is_finite())
+            .then_some(Numbers::Narrow { packed, len })
+    }
+
     /// Solves (H + shift·I)·δ = rhs with the last successful factorization, in place (a flat
     /// fabric's z components are left as they are: zero forces give zero steps there).
     pub fn solve(&mut self, rhs: &mut [[f64; 3]]) {
@@ -194,7 +232,7 @@ impl DirectSolver {
         }
         let rows = self.right_side.len();
         let column = MatMut::from_column_major_slice_mut(&mut self.right_side, rows, 1);
-        LltRef::<'_, usize, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
+        LltRef::<'_, u32, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
             Conj::No,
             column,
             Par::Seq,
@@ -247,11 +285,19 @@ impl DirectSolver {
     }
 }
 
-/// Above this many masses a Laplacian's factor is kept in f32. There the Hessian is too large
-/// to factor, so the Laplacian's factor is the run's largest allocation (530 bytes per mass at
-/// 10⁶ masses in f64) and its solves, bound by reading it, most of the run's time. It serves
-/// as the descent's step and CG's preconditioner, whose fixed points do not depend on it.
-/// Measured at 10⁶ masses (docs/performance.md): the run 86 s in f64, 72 s in f32.
+/// Scratch for faer's factorization and for solving one column, in `T`.
+fn scratch<T: ComplexField>(symbolic: &SymbolicCholesky<u32>) -> Option<MemBuffer> {
+    let one_column = symbolic.solve_in_place_scratch::<T>(1, Par::Seq);
+    let factorization = symbolic.factorize_numeric_llt_scratch::<T>(Par::Seq, Default::default());
+    MemBuffer::try_new(factorization.or(one_column)).ok()
+}
+
+/// Above this many masses a Laplacian is factored in f32. There the Hessian is too large to
+/// factor, so the Laplacian's factorization is the run's peak of memory (530 bytes per mass at
+/// 10⁶ masses for an f64 factor) and its solves, bound by reading the factor, most of the
+/// run's time. It serves as the descent's step and CG's preconditioner, whose fixed points do
+/// not depend on it. Measured at 10⁶ masses (docs/performance.md): the run 86 s with an f64
+/// factor, 72 s with it rounded to f32; factored in f32, 1.8 s instead of 3.1 s.
 pub const NARROW_LAPLACIAN_MASSES: usize = MAX_DIRECT_MASSES;
 
 /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,
@@ -271,10 +317,20 @@ pub(crate) struct Laplacian {
     deltas: Vec<Vec<[f64; 3]>>,
 }
 
-/// A factor's numbers: as faer computed them, or rounded to f32.
+/// How a Laplacian is factored.
+#[derive(Clone, Copy, Debug)]
+enum Arithmetic {
+    F64,
+    /// faer's f32 factorization.
+    F32,
+    /// f64, then the numbers rounded to f32.
+    RoundedF64,
+}
+
+/// A factor's numbers: faer's f64, or f32 (faer's f32 factorization, or f64 rounded).
 enum Numbers {
     Wide(Vec<f64>),
-    /// `len` f32 numbers in the memory of the f64 ones they were rounded from.
+    /// `len` f32 numbers packed two to an f64.
     Narrow {
         packed: Vec<f64>,
         len: usize,
@@ -303,6 +359,17 @@ impl Laplacian {
     /// refuses (out of memory), the matrix is not positive definite, or the factor is not
     /// supernodal.
     pub fn new(kernel: &Kernel, shift: f64, narrow: bool) -> Option<Laplacian> {
+        use Arithmetic::*;
+        Laplacian::factored(
+            kernel,
+            shift,
+            if narrow { &[F32, RoundedF64] } else { &[F64] },
+        )
+    }
+
+    /// Assembles L + shift·I and factors it in the first of `arithmetics` that keeps it
+    /// positive definite.
+    fn factored(kernel: &Kernel, shift: f64, arithmetics: &[Arithmetic]) -> Option<Laplacian> {
         let mut solver = DirectSolver::with_dims(kernel, 1)?;
         solver.values.iter_mut().for_each(|v| *v = 0.0);
         for i in 0..kernel.masses() {
@@ -318,37 +385,31 @@ impl Laplacian {
             }
             solver.values[column] = diagonal;
         }
+        // What only the assembly needed goes before the factor is made (the peak), and what
+        // only the solves need is made after.
+        solver.end_rank = Vec::new();
+        solver.upper = Vec::new();
+        solver.column_start = Vec::new();
+        let numbers = arithmetics.iter().find_map(|arithmetic| match arithmetic {
+            Arithmetic::F64 => solver.factor_values_in_f64().map(Numbers::Wide),
+            Arithmetic::F32 => solver.factor_values_in_f32(),
+            Arithmetic::RoundedF64 => solver.factor_values_in_f64().map(Numbers::narrow),
+        })?;
         let (SymbolicCholeskyRaw::Supernodal(symbolic), Some(perm)) =
             (solver.symbolic.raw(), solver.symbolic.perm())
         else {
             return None;
         };
         let layout = Layout::new(symbolic)?;
-        let to_u32 = |indices: &[usize]| -> Option<Vec<u32>> {
-            indices.iter().map(|&i| u32::try_from(i).ok()).collect()
-        };
-        let (order, place) = (to_u32(perm.arrays().0)?, to_u32(perm.arrays().1)?);
-        // What only the assembly needed goes before the factor is made (the peak).
-        solver.end_rank = Vec::new();
-        solver.upper = Vec::new();
-        solver.column_start = Vec::new();
-        if !solver.factor_values() {
-            return None;
-        }
-        let split = Split::new(Factor::new(&layout, &solver.factor));
-        let factor = std::mem::take(&mut solver.factor);
-        // The matrix, its pattern and faer's analysis go before the numbers are narrowed.
+        let (order, place) = (perm.arrays().0.to_vec(), perm.arrays().1.to_vec());
         drop(solver);
+        let split = Split::new(&layout);
         Some(Laplacian {
             layout,
             split,
             order,
             place,
-            numbers: if narrow {
-                Numbers::narrow(factor)
-            } else {
-                Numbers::Wide(factor)
-            },
+            numbers,
             permuted: Vec::new(),
             deltas: Vec::new(),
         })
@@ -458,8 +519,8 @@ mod tests {
     #[test]
     fn the_laplacian_factor_solves_the_spring_laplacian() {
         // A small double-bed example, and a sheet wide enough that its elimination tree is
-        // cut into subtrees solved in parallel; the factor in f64, and in f32 (to within the
-        // rounding of its numbers).
+        // cut into subtrees solved in parallel; factored in f64, in f32, and in f64 rounded to
+        // f32 (to within the rounding of its numbers).
         let sheet = "wales 60\nyarn a\nrepeat 30 {\n  row a front \"K\" * 60\n  row a front \"KKKT\" * 15\n}\n";
         for (text, parallel) in [
             (include_str!("../../examples/birdseye_jacquard.knit"), false),
@@ -468,8 +529,15 @@ mod tests {
             let model = model(text);
             let kernel = Kernel::new(&model);
             let shift = 1e-3;
-            for (narrow, within) in [(false, 1e-9), (true, 1e-3)] {
-                let mut laplacian = Laplacian::new(&kernel, shift, narrow).unwrap();
+            for (arithmetic, within) in [
+                (Arithmetic::F64, 1e-9),
+                // Measured: 1.4–1.7e-3 (f32 arithmetic), 2–3e-4 (rounded), 3e-12 (f64).
+                (Arithmetic::F32, 1e-2),
+                (Arithmetic::RoundedF64, 1e-3),
+            ] {
+                let mut laplacian = Laplacian::factored(&kernel, shift, &[arithmetic]).unwrap();
+                let narrow = !matches!(arithmetic, Arithmetic::F64);
+                assert_eq!(matches!(laplacian.numbers, Numbers::Narrow { .. }), narrow);
                 if parallel {
                     assert!(laplacian.split.is_some());
                 }
@@ -494,7 +562,7 @@ mod tests {
                         worst = worst.max((back[c] - rhs[i][c]).abs());
                     }
                 }
-                assert!(worst < within, "narrow {narrow}: residual {worst}");
+                assert!(worst < within, "{arithmetic:?}: residual {worst}");
                 if narrow {
                     assert!(worst > 1e-12, "an f32 factor cannot solve to {worst}");
                 }

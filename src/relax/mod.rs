@@ -365,20 +365,18 @@ fn large(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let tolerance = run.tolerance;
-    if flat && options.switch_residual > tolerance {
+    // The Laplacian is factored before Verlet starts: the factorization is the run's peak of
+    // memory, and Verlet's velocity and the paused copy would add to it.
+    if flat && options.switch_residual > tolerance && anderson::factor_laplacian(run) {
         run.tolerance = options.switch_residual;
         verlet::run(run, dt, progress);
         run.tolerance = tolerance;
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
-        // The Laplacian is factored before the paused copy is taken: the factorization is the
-        // run's peak of memory (measured at 10⁶ masses: 1 158 bytes per mass with the copy).
-        if !anderson::factor_laplacian(run) {
-            verlet::run(run, dt, progress);
-            return;
-        }
         let paused = run.clone();
+        // Verlet's velocity is kept in the paused copy only.
+        run.previous = None;
         let outcome = descend_within_budget(run, progress);
         if run.failure.is_some() || run.cancelled {
             return;
@@ -397,6 +395,7 @@ fn large(
         }
         run.resume(paused);
     }
+    run.linear.laplacian = None;
     verlet::run(run, dt, progress);
 }
 

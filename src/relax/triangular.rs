@@ -60,30 +60,28 @@ struct Supernode {
 }
 
 impl Layout {
-    /// None when the factor is too large for 32-bit row indices.
-    pub fn new(symbolic: &SymbolicSupernodalCholesky<usize>) -> Option<Layout> {
+    /// None when the rows below a supernode do not fit 32-bit indices.
+    pub fn new(symbolic: &SymbolicSupernodalCholesky<u32>) -> Option<Layout> {
         let count = symbolic.n_supernodes();
         let mut rows = Vec::new();
         let mut supernodes = Vec::with_capacity(count + 1);
         for s in 0..count {
             let first = symbolic.supernode_begin()[s];
-            let size = symbolic.supernode_end()[s] - first;
-            let values = symbolic.col_ptr_for_val()[s];
-            let below = (symbolic.col_ptr_for_val()[s + 1] - values) / size - size;
-            let at = symbolic.col_ptr_for_row_idx()[s];
+            let size = (symbolic.supernode_end()[s] - first) as usize;
+            let values = symbolic.col_ptr_for_val()[s] as usize;
+            let below = (symbolic.col_ptr_for_val()[s + 1] as usize - values) / size - size;
+            let at = symbolic.col_ptr_for_row_idx()[s] as usize;
             supernodes.push(Supernode {
-                first: u32::try_from(first).ok()?,
-                size: u32::try_from(size).ok()?,
+                first,
+                size: size as u32,
                 rows: u32::try_from(rows.len()).ok()?,
-                below: u32::try_from(below).ok()?,
+                below: below as u32,
                 values,
             });
-            for &r in &symbolic.row_idx()[at..at + below] {
-                rows.push(u32::try_from(r).ok()?);
-            }
+            rows.extend_from_slice(&symbolic.row_idx()[at..at + below]);
         }
         supernodes.push(Supernode {
-            first: u32::try_from(symbolic.nrows()).ok()?,
+            first: symbolic.nrows() as u32,
             size: 0,
             rows: u32::try_from(rows.len()).ok()?,
             below: 0,
@@ -109,33 +107,46 @@ pub(crate) trait Value: Copy + Into<f64> + Send + Sync {}
 impl Value for f64 {}
 impl Value for f32 {}
 
+impl Layout {
+    fn len(&self) -> usize {
+        self.supernodes.len() - 1
+    }
+
+    /// The first column, the number of columns and the rows below the diagonal block of
+    /// supernode `s`.
+    #[inline]
+    fn columns(&self, s: usize) -> (usize, usize, &[u32]) {
+        let node = self.supernodes[s];
+        let rows = node.rows as usize;
+        (
+            node.first as usize,
+            node.size as usize,
+            &self.rows[rows..rows + node.below as usize],
+        )
+    }
+
+    /// The number of values of supernode `s`: the work of sweeping it.
+    fn work(&self, s: usize) -> usize {
+        self.supernodes[s + 1].values - self.supernodes[s].values
+    }
+}
+
 impl<'a, T: Value> Factor<'a, T> {
     pub fn new(layout: &'a Layout, values: &'a [T]) -> Self {
         Factor { layout, values }
     }
 
     fn len(&self) -> usize {
-        self.layout.supernodes.len() - 1
+        self.layout.len()
     }
 
     /// The first column, the number of columns, the rows below the diagonal block, and the
     /// values (column-major, diagonal block on top) of supernode `s`.
     #[inline]
     fn supernode(&self, s: usize) -> (usize, usize, &'a [u32], &'a [T]) {
-        let node = self.layout.supernodes[s];
-        let end = self.layout.supernodes[s + 1].values;
-        let rows = node.rows as usize;
-        (
-            node.first as usize,
-            node.size as usize,
-            &self.layout.rows[rows..rows + node.below as usize],
-            &self.values[node.values..end],
-        )
-    }
-
-    /// The number of values of supernode `s`: the work of sweeping it.
-    fn work(&self, s: usize) -> usize {
-        self.layout.supernodes[s + 1].values - self.layout.supernodes[s].values
+        let (first, size, below) = self.layout.columns(s);
+        let values = self.layout.supernodes[s].values..self.layout.supernodes[s + 1].values;
+        (first, size, below, &self.values[values])
     }
 }
 
@@ -143,19 +154,19 @@ impl Split {
     /// Cuts the tree: the heaviest subtree is replaced by its children (its root joins the
     /// top) until none carries more than 1/`LARGEST_SHARE` of the factor. None when that
     /// leaves fewer than two subtrees.
-    pub fn new<T: Value>(factor: Factor<T>) -> Option<Split> {
-        let count = factor.len();
-        let mut supernode_of_row = vec![0usize; factor.layout.nrows];
+    pub fn new(layout: &Layout) -> Option<Split> {
+        let count = layout.len();
+        let mut supernode_of_row = vec![0usize; layout.nrows];
         for s in 0..count {
-            let (start, size, _, _) = factor.supernode(s);
+            let (start, size, _) = layout.columns(s);
             supernode_of_row[start..start + size].fill(s);
         }
         // Children have lower numbers than their parents: one pass in order sums subtrees.
-        let mut work: Vec<usize> = (0..count).map(|s| factor.work(s)).collect();
+        let mut work: Vec<usize> = (0..count).map(|s| layout.work(s)).collect();
         let mut first: Vec<usize> = (0..count).collect();
         let mut children = vec![Vec::new(); count + 1]; // the last entry: the roots
         for s in 0..count {
-            let (_, _, below, _) = factor.supernode(s);
+            let (_, _, below) = layout.columns(s);
             let parent = below
                 .first()
                 .map_or(count, |&r| supernode_of_row[r as usize]);
@@ -192,8 +203,8 @@ impl Split {
             .into_iter()
             .map(|root| {
                 let supernodes = first[root]..root + 1;
-                let (start, _, _, _) = factor.supernode(supernodes.start);
-                let (last, size, _, _) = factor.supernode(root);
+                let (start, _, _) = layout.columns(supernodes.start);
+                let (last, size, _) = layout.columns(root);
                 Subtree {
                     supernodes,
                     rows: start..last + size,
@@ -203,11 +214,11 @@ impl Split {
         let top_rows: Vec<usize> = top
             .iter()
             .flat_map(|&s| {
-                let (start, size, _, _) = factor.supernode(s);
+                let (start, size, _) = layout.columns(s);
                 start..start + size
             })
             .collect();
-        let mut top_slot = vec![u32::MAX; factor.layout.nrows];
+        let mut top_slot = vec![u32::MAX; layout.nrows];
         for (k, &r) in top_rows.iter().enumerate() {
             top_slot[r] = k as u32;
         }
