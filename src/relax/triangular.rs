@@ -303,10 +303,10 @@ fn subtree_rows<'a>(rows: &'a mut [[f64; 3]], split: &Split) -> Vec<&'a mut [[f6
 
 /// L·y = b over `supernodes` (in order), whose columns lie in `own` (its first row is row
 /// `offset`): an update of a row beyond `own` goes to `deltas`, at its place `slot[row]`.
-/// Each supernode's rows are copied into a dense buffer, one coordinate after the other (its
-/// own rows, then zeros for the rows below it, which collect their updates), so that its
-/// columns are loops over contiguous numbers (`forward_columns`); the updates are scattered
-/// once.
+/// Each supernode's rows are copied into a dense buffer (its own rows, then zeros for the rows
+/// below it, which collect their updates), all `C` coordinates of a row together, so that its
+/// columns are loops over contiguous rows that apply each number to every coordinate
+/// (`forward_columns`); the updates are scattered once.
 fn forward<const C: usize, T: Value>(
     factor: Factor<T>,
     supernodes: impl Iterator<Item = usize>,
@@ -315,39 +315,41 @@ fn forward<const C: usize, T: Value>(
     slot: &[u32],
     deltas: &mut [[f64; 3]],
 ) {
-    let mut work: Vec<f64> = Vec::new();
+    let mut work: Vec<[f64; C]> = Vec::new();
     for s in supernodes {
         let (start, size, below, values) = factor.supernode(s);
         let stride = size + below.len();
         let block = &mut own[start - offset..start - offset + size];
         work.clear();
-        for c in 0..C {
-            work.extend(block.iter().map(|row| row[c]));
-            work.resize((c + 1) * stride, 0.0);
-        }
+        work.extend(block.iter().map(first::<C>));
+        work.resize(stride, [0.0; C]);
         forward_columns(values, size, stride, &mut work);
-        for (c, coordinate) in work.chunks_exact(stride).enumerate() {
-            for (row, &w) in block.iter_mut().zip(coordinate) {
-                row[c] = w;
-            }
+        for (row, w) in block.iter_mut().zip(&work) {
+            row[..C].copy_from_slice(w);
         }
-        for (k, &r) in below.iter().enumerate() {
+        for (&r, w) in below.iter().zip(&work[size..]) {
             let r = r as usize;
             let row = match own.get_mut(r - offset) {
                 Some(row) => row,
                 None => &mut deltas[slot[r] as usize],
             };
             for c in 0..C {
-                row[c] += work[c * stride + size + k];
+                row[c] += w[c];
             }
         }
     }
 }
 
+/// The first `C` coordinates of a row.
+#[inline]
+fn first<const C: usize>(row: &[f64; 3]) -> [f64; C] {
+    std::array::from_fn(|c| row[c])
+}
+
 /// Lᵀ·x = y over `supernodes` (last first), whose columns lie in `own` (its first row is row
 /// `offset`): a row beyond `own` is read from `values_outside`, at its place `slot[row]`.
-/// Each supernode's rows and the rows below it are gathered into a dense buffer, one
-/// coordinate after the other, so that its columns are dot products over contiguous numbers
+/// Each supernode's rows and the rows below it are gathered into a dense buffer, all `C`
+/// coordinates of a row together, so that its columns are dot products over contiguous rows
 /// (`backward_columns`).
 fn backward<const C: usize, T: Value>(
     factor: Factor<T>,
@@ -357,24 +359,20 @@ fn backward<const C: usize, T: Value>(
     slot: &[u32],
     values_outside: &[[f64; 3]],
 ) {
-    let mut work: Vec<f64> = Vec::new();
+    let mut work: Vec<[f64; C]> = Vec::new();
     for s in supernodes {
         let (start, size, below, values) = factor.supernode(s);
         let stride = size + below.len();
         let start = start - offset;
         work.clear();
-        for c in 0..C {
-            work.extend(own[start..start + size].iter().map(|row| row[c]));
-            work.extend(below.iter().map(|&r| match own.get(r as usize - offset) {
-                Some(row) => row[c],
-                None => values_outside[slot[r as usize] as usize][c],
-            }));
-        }
+        work.extend(own[start..start + size].iter().map(first::<C>));
+        work.extend(below.iter().map(|&r| match own.get(r as usize - offset) {
+            Some(row) => first::<C>(row),
+            None => first::<C>(&values_outside[slot[r as usize] as usize]),
+        }));
         backward_columns(values, size, stride, &mut work);
-        for (c, coordinate) in work.chunks_exact(stride).enumerate() {
-            for (row, &w) in own[start..start + size].iter_mut().zip(coordinate) {
-                row[c] = w;
-            }
+        for (row, w) in own[start..start + size].iter_mut().zip(&work) {
+            row[..C].copy_from_slice(w);
         }
     }
 }
@@ -383,47 +381,34 @@ fn backward<const C: usize, T: Value>(
 /// other (and can be vectorized), added in a fixed order.
 const PARTIAL_SUMS: usize = 8;
 
-/// Σ column[k]·rows[k].
+/// The forward sweep of one supernode's columns over its dense buffer `work` (`stride` rows
+/// of `C` coordinates), two columns at a time: each pass over the rows below applies both, to
+/// every coordinate, so the buffer is read and written half as often.
 #[inline]
-fn dot<T: Value>(column: &[T], rows: &[f64]) -> f64 {
-    let mut partial = [0.0; PARTIAL_SUMS];
-    let whole = column.len() / PARTIAL_SUMS * PARTIAL_SUMS;
-    for (ls, ws) in column[..whole]
-        .chunks_exact(PARTIAL_SUMS)
-        .zip(rows.chunks_exact(PARTIAL_SUMS))
-    {
-        for q in 0..PARTIAL_SUMS {
-            partial[q] += ls[q].into() * ws[q];
-        }
-    }
-    for (q, (&l, &w)) in column[whole..].iter().zip(&rows[whole..]).enumerate() {
-        partial[q] += l.into() * w;
-    }
-    add_partials(partial)
-}
-
-/// The forward sweep of one supernode's columns over its dense buffer `work` (one stretch of
-/// `stride` numbers per coordinate), two columns at a time: each pass over the rows below
-/// applies both, so the buffer is read and written half as often.
-#[inline]
-fn forward_columns<T: Value>(values: &[T], size: usize, stride: usize, work: &mut [f64]) {
+fn forward_columns<const C: usize, T: Value>(
+    values: &[T],
+    size: usize,
+    stride: usize,
+    work: &mut [[f64; C]],
+) {
     let mut j = 0;
     while j + 1 < size {
         let first = &values[j * stride..(j + 1) * stride];
         let second = &values[(j + 1) * stride..(j + 2) * stride];
         let (d0, l10, d1): (f64, f64, f64) =
             (first[j].into(), first[j + 1].into(), second[j + 1].into());
-        for coordinate in work.chunks_exact_mut(stride) {
-            let x0 = coordinate[j] / d0;
-            let x1 = (coordinate[j + 1] - l10 * x0) / d1;
-            coordinate[j] = x0;
-            coordinate[j + 1] = x1;
-            for ((w, &a), &b) in coordinate[j + 2..]
-                .iter_mut()
-                .zip(&first[j + 2..])
-                .zip(&second[j + 2..])
-            {
-                *w = (*w - a.into() * x0) - b.into() * x1;
+        let x0: [f64; C] = std::array::from_fn(|c| work[j][c] / d0);
+        let x1: [f64; C] = std::array::from_fn(|c| (work[j + 1][c] - l10 * x0[c]) / d1);
+        work[j] = x0;
+        work[j + 1] = x1;
+        for ((w, &a), &b) in work[j + 2..stride]
+            .iter_mut()
+            .zip(&first[j + 2..])
+            .zip(&second[j + 2..])
+        {
+            let (a, b): (f64, f64) = (a.into(), b.into());
+            for c in 0..C {
+                w[c] = (w[c] - a * x0[c]) - b * x1[c];
             }
         }
         j += 2;
@@ -431,73 +416,79 @@ fn forward_columns<T: Value>(values: &[T], size: usize, stride: usize, work: &mu
     if j < size {
         let column = &values[j * stride..(j + 1) * stride];
         let diagonal: f64 = column[j].into();
-        for coordinate in work.chunks_exact_mut(stride) {
-            let (done, rest) = coordinate.split_at_mut(j + 1);
-            done[j] /= diagonal;
-            let x = done[j];
-            for (w, &l) in rest.iter_mut().zip(&column[j + 1..]) {
-                *w -= l.into() * x;
+        let x: [f64; C] = std::array::from_fn(|c| work[j][c] / diagonal);
+        work[j] = x;
+        for (w, &l) in work[j + 1..stride].iter_mut().zip(&column[j + 1..]) {
+            let l: f64 = l.into();
+            for c in 0..C {
+                w[c] -= l * x[c];
             }
         }
     }
 }
 
 /// The backward sweep of one supernode's columns over its dense buffer `work`, last first,
-/// two columns at a time: one pass over the rows below gives both columns' dot products.
+/// two columns at a time: one pass over the rows below gives both columns' dot products with
+/// every coordinate.
 #[inline]
-fn backward_columns<T: Value>(values: &[T], size: usize, stride: usize, work: &mut [f64]) {
+fn backward_columns<const C: usize, T: Value>(
+    values: &[T],
+    size: usize,
+    stride: usize,
+    work: &mut [[f64; C]],
+) {
     let mut j = size;
     while j >= 2 {
         let (a, b) = (j - 2, j - 1);
         let first = &values[a * stride..(a + 1) * stride];
         let second = &values[b * stride..(b + 1) * stride];
         let (d0, l10, d1): (f64, f64, f64) = (first[a].into(), first[b].into(), second[b].into());
-        for coordinate in work.chunks_exact_mut(stride) {
-            let (upto, rest) = coordinate.split_at_mut(j);
-            let (sum0, sum1) = dot2(&first[j..], &second[j..], rest);
-            let x1 = (upto[b] - sum1) / d1;
-            let x0 = (upto[a] - (sum0 + l10 * x1)) / d0;
-            upto[b] = x1;
-            upto[a] = x0;
-        }
+        let (upto, rest) = work.split_at_mut(j);
+        let [sum0, sum1] = column_dots([&first[j..], &second[j..]], rest);
+        let x1: [f64; C] = std::array::from_fn(|c| (upto[b][c] - sum1[c]) / d1);
+        let x0: [f64; C] = std::array::from_fn(|c| (upto[a][c] - (sum0[c] + l10 * x1[c])) / d0);
+        upto[b] = x1;
+        upto[a] = x0;
         j -= 2;
     }
     if j == 1 {
         let column = &values[..stride];
         let diagonal: f64 = column[0].into();
-        for coordinate in work.chunks_exact_mut(stride) {
-            let (upto, rest) = coordinate.split_at_mut(1);
-            upto[0] = (upto[0] - dot(&column[1..], rest)) / diagonal;
-        }
+        let (upto, rest) = work.split_at_mut(1);
+        let [sum] = column_dots([&column[1..]], rest);
+        upto[0] = std::array::from_fn(|c| (upto[0][c] - sum[c]) / diagonal);
     }
 }
 
-/// Σ first[k]·rows[k] and Σ second[k]·rows[k], each in `PARTIAL_SUMS` partial sums added in
-/// a fixed order.
+/// Σ column[k]·rows[k] for each of `K` columns and each coordinate, each in `PARTIAL_SUMS`
+/// partial sums added in a fixed order.
 #[inline]
-fn dot2<T: Value>(first: &[T], second: &[T], rows: &[f64]) -> (f64, f64) {
-    let mut partial = [[0.0; PARTIAL_SUMS]; 2];
+fn column_dots<const K: usize, const C: usize, T: Value>(
+    columns: [&[T]; K],
+    rows: &[[f64; C]],
+) -> [[f64; C]; K] {
+    let mut partial = [[[0.0; PARTIAL_SUMS]; C]; K];
     let whole = rows.len() / PARTIAL_SUMS * PARTIAL_SUMS;
-    for ((ls, ms), ws) in first[..whole]
-        .chunks_exact(PARTIAL_SUMS)
-        .zip(second[..whole].chunks_exact(PARTIAL_SUMS))
-        .zip(rows[..whole].chunks_exact(PARTIAL_SUMS))
-    {
-        for q in 0..PARTIAL_SUMS {
-            partial[0][q] += ls[q].into() * ws[q];
-            partial[1][q] += ms[q].into() * ws[q];
+    for (chunk, ws) in rows[..whole].chunks_exact(PARTIAL_SUMS).enumerate() {
+        for (partial, column) in partial.iter_mut().zip(&columns) {
+            let ls = &column[chunk * PARTIAL_SUMS..(chunk + 1) * PARTIAL_SUMS];
+            for q in 0..PARTIAL_SUMS {
+                let l: f64 = ls[q].into();
+                for c in 0..C {
+                    partial[c][q] += l * ws[q][c];
+                }
+            }
         }
     }
-    for (q, ((&l, &m), &w)) in first[whole..]
-        .iter()
-        .zip(&second[whole..])
-        .zip(&rows[whole..])
-        .enumerate()
-    {
-        partial[0][q] += l.into() * w;
-        partial[1][q] += m.into() * w;
+    for (q, w) in rows[whole..].iter().enumerate() {
+        for (partial, column) in partial.iter_mut().zip(&columns) {
+            let l: f64 = column[whole + q].into();
+            for c in 0..C {
+                partial[c][q] += l * w[c];
+            }
+        }
     }
-    (add_partials(partial[0]), add_partials(partial[1]))
+    partial.map(|columns| columns.map(add_partials))
 }
 
 /// The partial sums of a dot product added pairwise, in a fixed order.
