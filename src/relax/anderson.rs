@@ -17,7 +17,7 @@ use std::collections::VecDeque;
 use super::direct::{Laplacian, NARROW_LAPLACIAN_MASSES, is_flat};
 use super::kernel::for_each_mass;
 use super::newton::{DotPair, dots};
-use super::{Progress, Run, Solver, no_higher};
+use super::{Kernel, Progress, Run, Solver, no_higher};
 
 /// Steps the Anderson mixing remembers. Measured on the generated tuck patterns
 /// (docs/performance.md): 3 to 6 take them from ρ = 0.1 to 1e-6 in about a third of the steps
@@ -68,13 +68,18 @@ pub(crate) fn run(
 /// Factors the run's spring Laplacian unless it has it; false if it cannot be factored.
 pub(crate) fn factor_laplacian(run: &mut Run) -> bool {
     if run.linear.laplacian.is_none() {
-        let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
         run.factorizations += 1;
-        let narrow = run.kernel.masses() > NARROW_LAPLACIAN_MASSES;
-        run.linear.laplacian =
-            Laplacian::new(run.kernel, LAPLACIAN_SHIFT * unit, narrow).map(Box::new);
+        run.linear.laplacian = spring_laplacian(run.kernel, run.wale_pitch);
     }
     run.linear.laplacian.is_some()
+}
+
+/// The factored spring Laplacian of the descent (in f32 above `NARROW_LAPLACIAN_MASSES`); it
+/// depends on the springs only, not on the positions.
+pub(crate) fn spring_laplacian(kernel: &Kernel, wale_pitch: f64) -> Option<Box<Laplacian>> {
+    let unit = kernel.residual(1.0).recip() / wale_pitch; // k_y
+    let narrow = kernel.masses() > NARROW_LAPLACIAN_MASSES;
+    Laplacian::new(kernel, LAPLACIAN_SHIFT * unit, narrow).map(Box::new)
 }
 
 fn descend(

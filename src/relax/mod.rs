@@ -365,15 +365,29 @@ fn large(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let tolerance = run.tolerance;
-    // The Laplacian is factored before Verlet starts: the factorization is the run's peak of
-    // memory, and Verlet's velocity and the paused copy would add to it.
-    if flat && options.switch_residual > tolerance && anderson::factor_laplacian(run) {
-        run.tolerance = options.switch_residual;
-        verlet::run(run, dt, progress);
-        run.tolerance = tolerance;
+    if flat && options.switch_residual > tolerance {
+        // The Laplacian depends on the springs only, so it is factored on a thread of its own
+        // while Verlet runs: the factorization is sequential, Verlet's steps use the other
+        // core meanwhile. (A cancelled run waits for the factorization.)
+        let (kernel, wale_pitch) = (run.kernel, run.wale_pitch);
+        let laplacian = std::thread::scope(|scope| {
+            let factoring = scope.spawn(|| anderson::spring_laplacian(kernel, wale_pitch));
+            run.tolerance = options.switch_residual;
+            verlet::run(run, dt, progress);
+            run.tolerance = tolerance;
+            factoring
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        });
+        run.factorizations += 1;
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
+        let Some(laplacian) = laplacian else {
+            verlet::run(run, dt, progress);
+            return;
+        };
+        run.linear.laplacian = Some(laplacian);
         let paused = run.clone();
         // Verlet's velocity is kept in the paused copy only.
         run.previous = None;
