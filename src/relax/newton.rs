@@ -599,3 +599,63 @@ pub(crate) fn dots<const D: usize>(pairs: &[DotPair<D>]) -> Vec<f64> {
 fn norm(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::relax::{DESCENT_STALL, RelaxOptions, anderson, rigid_distance, verlet};
+
+    /// The polish of a model too large to factor (CG on the exact Hessian, preconditioned by
+    /// the descent's Laplacian), run on a small one as `auto` runs it above 300 000 masses:
+    /// Verlet to ρ = 0.1, the descent to the tolerance, then the polish, which must end within
+    /// the displacement tolerance of the equilibrium that direct Newton converges to. Measured:
+    /// the descent ends 3.5e-6 pitches from it, the polish 3.9e-8 (its estimate 3.5e-8).
+    #[test]
+    fn the_iterative_polish_ends_within_the_displacement_tolerance() {
+        let diagram = crate::compile(
+            "t.knit",
+            include_bytes!("../../examples/tuck_mesh.knit").as_slice(),
+        )
+        .diagram
+        .unwrap();
+        let model = crate::model::build(&diagram).model.unwrap();
+        let kernel = Kernel::new(&model);
+        let options = RelaxOptions {
+            tolerance: Some(1e-6),
+            ..RelaxOptions::default()
+        };
+        let mut run = Run::new(&model, &kernel, &options, &model.positions);
+        let dt = run.time_step(&options, &mut Vec::new()).unwrap();
+        run.tolerance = 0.1;
+        verlet::run(&mut run, dt, &mut |_| true);
+        run.tolerance = 1e-6;
+        let outcome = anderson::run(&mut run, Some(DESCENT_STALL), &mut |_| true);
+        assert_eq!(outcome, anderson::Outcome::Converged);
+        let descended = run.positions.clone();
+
+        let mut reference = run.clone();
+        reference.tolerance = 1e-11;
+        reference.displacement_tolerance = 1e-10;
+        super::run(&mut reference, None, &mut |_| true);
+        assert!(reference.converged);
+        let pitch = model.params.wale_pitch;
+        let before = rigid_distance(&descended, &reference.positions, pitch);
+
+        assert!(
+            run.linear.laplacian.is_some(),
+            "the descent keeps its factor"
+        );
+        let steps = run.steps;
+        assert!(polish_iteratively(&mut run, &mut |_| true));
+        assert!(run.converged && run.steps > steps);
+        assert!(run.hessian_products > 0 && run.factorizations == 1);
+        let estimate = run.error_estimate.unwrap();
+        let after = rigid_distance(&run.positions, &reference.positions, pitch);
+        assert!(estimate < 1e-6, "estimate {estimate}");
+        assert!(after < 1e-6, "{after} pitches from the equilibrium");
+        assert!(
+            before > 10.0 * after,
+            "the descent ended {before}, the polish {after} pitches away"
+        );
+    }
+}
