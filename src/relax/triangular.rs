@@ -45,7 +45,6 @@ const MOST_SUBTREES: usize = 256;
 pub(crate) struct Layout {
     supernodes: Vec<Supernode>,
     rows: Vec<u32>,
-    nrows: usize,
 }
 
 /// Where a supernode's columns begin, how many it has, where its rows below the diagonal
@@ -87,11 +86,7 @@ impl Layout {
             below: 0,
             values: symbolic.len_val(),
         });
-        Some(Layout {
-            supernodes,
-            rows,
-            nrows: symbolic.nrows(),
-        })
+        Some(Layout { supernodes, rows })
     }
 }
 
@@ -110,6 +105,11 @@ impl Value for f32 {}
 impl Layout {
     fn len(&self) -> usize {
         self.supernodes.len() - 1
+    }
+
+    /// The factor's rows: where the sentinel supernode begins.
+    fn nrows(&self) -> usize {
+        self.supernodes[self.len()].first as usize
     }
 
     /// The first column, the number of columns and the rows below the diagonal block of
@@ -156,7 +156,7 @@ impl Split {
     /// leaves fewer than two subtrees.
     pub fn new(layout: &Layout) -> Option<Split> {
         let count = layout.len();
-        let mut supernode_of_row = vec![0usize; layout.nrows];
+        let mut supernode_of_row = vec![0usize; layout.nrows()];
         for s in 0..count {
             let (start, size, _) = layout.columns(s);
             supernode_of_row[start..start + size].fill(s);
@@ -218,7 +218,7 @@ impl Split {
                 start..start + size
             })
             .collect();
-        let mut top_slot = vec![u32::MAX; layout.nrows];
+        let mut top_slot = vec![u32::MAX; layout.nrows()];
         for (k, &r) in top_rows.iter().enumerate() {
             top_slot[r] = k as u32;
         }
