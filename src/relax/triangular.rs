@@ -43,6 +43,7 @@ const MOST_SUBTREES: usize = 256;
 /// indices, read at every sweep (at 10⁶ masses there are 300 000 supernodes, of 3.4 columns
 /// on average, and 3.8 million row indices).
 pub(crate) struct Layout {
+    /// The supernodes, then a sentinel beginning at the last row + 1 with no columns.
     supernodes: Vec<Supernode>,
     rows: Vec<u32>,
 }
