@@ -368,21 +368,32 @@ fn large(
     if flat && options.switch_residual > tolerance {
         // The Laplacian depends on the springs only, so it is factored on a thread of its own
         // while Verlet runs: the factorization is sequential, Verlet's steps use the other
-        // core meanwhile. (A cancelled run waits for the factorization.)
+        // core meanwhile. (A cancelled run waits for the factorization.) If the system gives
+        // no thread, it is factored after Verlet.
         let (kernel, wale_pitch) = (run.kernel, run.wale_pitch);
         let laplacian = std::thread::scope(|scope| {
-            let factoring = scope.spawn(|| anderson::spring_laplacian(kernel, wale_pitch));
+            let factoring = std::thread::Builder::new()
+                .spawn_scoped(scope, || anderson::spring_laplacian(kernel, wale_pitch))
+                .ok();
             run.tolerance = options.switch_residual;
             verlet::run(run, dt, progress);
             run.tolerance = tolerance;
-            factoring
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            factoring.map(|factoring| {
+                factoring
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            })
         });
-        run.factorizations += 1;
+        if laplacian.is_some() {
+            run.factorizations += 1;
+        }
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
+        let laplacian = laplacian.unwrap_or_else(|| {
+            run.factorizations += 1;
+            anderson::spring_laplacian(kernel, wale_pitch)
+        });
         let Some(laplacian) = laplacian else {
             verlet::run(run, dt, progress);
             return;
