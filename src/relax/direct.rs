@@ -191,10 +191,10 @@ impl DirectSolver {
             .then(|| std::mem::take(&mut self.factor))
     }
 
-    /// Factors the assembled values with faer's f32 arithmetic: the factor, the matrix and
-    /// the scratch take half the memory of an f64 factorization, which is the peak of a run
-    /// above `NARROW_LAPLACIAN_MASSES` masses. None if f32 does not keep it positive definite
-    /// (then the caller factors in f64 and rounds).
+    /// Factors the assembled values with faer's f32 arithmetic: the factor and the scratch
+    /// take half the memory of an f64 factorization, which is the peak of a run above
+    /// `NARROW_LAPLACIAN_MASSES` masses (the f64 matrix stays, for the fallback). None if f32
+    /// does not keep it positive definite (then the caller factors in f64 and rounds).
     fn factor_values_in_f32(&mut self) -> Option<Numbers> {
         let values: Vec<f32> = self.values.iter().map(|&v| v as f32).collect();
         // The f64 scratch goes while the f32 one serves; an f64 factorization makes it again.

@@ -60,7 +60,7 @@ struct Supernode {
 }
 
 impl Layout {
-    /// None when the rows below a supernode do not fit 32-bit indices.
+    /// None when the factor has more row indices than u32 counts.
     pub fn new(symbolic: &SymbolicSupernodalCholesky<u32>) -> Option<Layout> {
         let count = symbolic.n_supernodes();
         let mut rows = Vec::new();
