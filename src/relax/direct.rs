@@ -292,13 +292,16 @@ fn scratch<T: ComplexField>(symbolic: &SymbolicCholesky<u32>) -> Option<MemBuffe
     MemBuffer::try_new(factorization.or(one_column)).ok()
 }
 
-/// Above this many masses a Laplacian is factored in f32. There the Hessian is too large to
-/// factor, so the Laplacian's factorization is the run's peak of memory (530 bytes per mass at
-/// 10⁶ masses for an f64 factor) and its solves, bound by reading the factor, most of the
-/// run's time. It serves as the descent's step and CG's preconditioner, whose fixed points do
-/// not depend on it. Measured at 10⁶ masses (docs/performance.md): the run 86 s with an f64
-/// factor, 72 s with it rounded to f32; factored in f32, 1.8 s instead of 3.1 s.
-pub const NARROW_LAPLACIAN_MASSES: usize = MAX_DIRECT_MASSES;
+/// Above this many masses a Laplacian is factored in f32. From there `auto` holds no other
+/// factor on a wide flat fabric (its descent and polish need only this one), so the
+/// Laplacian's factorization is the run's peak of memory (530 bytes per mass at 10⁶ masses for
+/// an f64 factor) and its solves, bound by reading the factor, most of the run's time. It
+/// serves as the descent's step and CG's preconditioner, whose fixed points do not depend on
+/// it. Measured (docs/performance.md): at 10⁶ masses the run took 86 s with an f64 factor, 72 s
+/// with it rounded to f32, and faer's f32 factorization 1.8 s instead of 3.1 s; at 35 200 and
+/// 101 490 masses 1.60 and 4.95 s instead of 1.65 and 5.5 s, peak 622 and 637 bytes per mass
+/// instead of 800 and 818.
+pub const NARROW_LAPLACIAN_MASSES: usize = 20_000;
 
 /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,
 /// factored: it does not depend on the positions, so one factorization serves a whole

@@ -224,11 +224,13 @@ const POLISH_PATIENCE: u32 = 5;
 const NEWTON_BUDGET: u64 = 60;
 /// Most steps `auto` gives the local–global descent.
 const DESCENT_BUDGET: u64 = 1000;
-/// From this many masses `auto`'s first check on a flat fabric solves its Newton step by CG
-/// preconditioned with the spring Laplacian (8–9 iterations) instead of factoring the
-/// Hessian: the descent that follows on a wide fabric needs that factor anyway. Measured
-/// (docs/performance.md): 3–15 % faster on the 152² to 340² tuck patterns, same steps and
-/// result; no gain at 128² and below, where the descent does not follow.
+/// From this many masses `auto` on a flat fabric factors the spring Laplacian beside Verlet's
+/// first leg, its first check solves its Newton step by CG preconditioned with it (8–9
+/// iterations) instead of factoring the Hessian, and after a descent the polish is CG on it
+/// too (`descend_and_polish`): the descent that follows on a wide fabric needs that factor
+/// anyway. Measured (docs/performance.md): the check 3–15 % faster on the 152² to 340² tuck
+/// patterns, same steps and result; no gain at 128² and below, where the descent does not
+/// follow.
 const LAPLACIAN_ESTIMATE_MASSES: usize = 20_000;
 /// Steps without halving the residual after which `auto`'s descent gives up. Measured: the
 /// 100 × 100 and 340 × 340 tuck patterns pass through a plateau of 60–65 steps while the fabric
@@ -271,10 +273,18 @@ fn auto(
     let mut handover = options.switch_residual.max(tolerance);
     let mut descended = false;
     let mut checked = false;
+    // A wide flat fabric's first check uses the spring Laplacian: it is factored beside
+    // Verlet's first leg.
+    let mut factor_beside_verlet =
+        flat && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES && handover > tolerance;
     loop {
-        run.tolerance = handover;
-        verlet::run(run, dt, progress);
-        run.tolerance = tolerance;
+        if std::mem::take(&mut factor_beside_verlet) {
+            verlet_factoring_laplacian(run, dt, handover, progress);
+        } else {
+            run.tolerance = handover;
+            verlet::run(run, dt, progress);
+            run.tolerance = tolerance;
+        }
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
@@ -324,6 +334,8 @@ fn auto(
                 // slide away from), Verlet resumes where it paused.
                 descended = true;
                 let paused = run.clone();
+                // Verlet's velocity is kept in the paused copy only.
+                run.previous = None;
                 if descend_and_polish(run, progress) || run.failure.is_some() || run.cancelled {
                     return;
                 }
@@ -350,6 +362,38 @@ fn auto(
     }
 }
 
+/// Verlet to ρ = `residual` while a scoped thread factors the spring Laplacian into
+/// `run.linear.laplacian`: it depends on the springs only, and its factorization is sequential,
+/// so Verlet's steps use the other core meanwhile (a cancelled run waits for it). False if the
+/// system gave no thread, and the factorization was not attempted.
+fn verlet_factoring_laplacian(
+    run: &mut Run,
+    dt: f64,
+    residual: f64,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> bool {
+    let (kernel, wale_pitch, tolerance) = (run.kernel, run.wale_pitch, run.tolerance);
+    let factored = std::thread::scope(|scope| {
+        let factoring = std::thread::Builder::new()
+            .spawn_scoped(scope, || anderson::spring_laplacian(kernel, wale_pitch))
+            .ok();
+        run.tolerance = residual;
+        verlet::run(run, dt, progress);
+        run.tolerance = tolerance;
+        factoring.map(|factoring| {
+            factoring
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        })
+    });
+    let attempted = factored.is_some();
+    if let Some(laplacian) = factored {
+        run.factorizations += 1;
+        run.linear.laplacian = laplacian;
+    }
+    attempted
+}
+
 /// `auto` on a model too large to factor its Hessian. Newton would solve by CG, which needs
 /// hundreds of block-Jacobi products per step on these ill-conditioned Hessians (at 10⁶
 /// masses its checks cost a third of Verlet's steps in the same 3 minutes), and checks cannot
@@ -366,39 +410,14 @@ fn large(
 ) {
     let tolerance = run.tolerance;
     if flat && options.switch_residual > tolerance {
-        // The Laplacian depends on the springs only, so it is factored on a thread of its own
-        // while Verlet runs: the factorization is sequential, Verlet's steps use the other
-        // core meanwhile. (A cancelled run waits for the factorization.) If the system gives
-        // no thread, it is factored after Verlet.
-        let (kernel, wale_pitch) = (run.kernel, run.wale_pitch);
-        let laplacian = std::thread::scope(|scope| {
-            let factoring = std::thread::Builder::new()
-                .spawn_scoped(scope, || anderson::spring_laplacian(kernel, wale_pitch))
-                .ok();
-            run.tolerance = options.switch_residual;
-            verlet::run(run, dt, progress);
-            run.tolerance = tolerance;
-            factoring.map(|factoring| {
-                factoring
-                    .join()
-                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
-            })
-        });
-        if laplacian.is_some() {
-            run.factorizations += 1;
-        }
+        let attempted = verlet_factoring_laplacian(run, dt, options.switch_residual, progress);
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
-        let laplacian = laplacian.unwrap_or_else(|| {
-            run.factorizations += 1;
-            anderson::spring_laplacian(kernel, wale_pitch)
-        });
-        let Some(laplacian) = laplacian else {
+        if run.linear.laplacian.is_none() && (attempted || !anderson::factor_laplacian(run)) {
             verlet::run(run, dt, progress);
             return;
-        };
-        run.linear.laplacian = Some(laplacian);
+        }
         let paused = run.clone();
         // Verlet's velocity is kept in the paused copy only.
         run.previous = None;
@@ -425,15 +444,32 @@ fn large(
 }
 
 /// The local–global descent to the residual criterion within `DESCENT_BUDGET` steps, then
-/// Newton; true if both converged to a stable equilibrium (the exact Hessian positive definite
-/// there: Newton's last factorization was the exact Hessian, or a check says so).
+/// Newton; true if both converged to a stable equilibrium. From `LAPLACIAN_ESTIMATE_MASSES`
+/// masses Newton is first solved by CG preconditioned with the descent's Laplacian (as on a
+/// model too large to factor its Hessian), so that the run holds no other factor: measured on
+/// the 152² to 340² tuck patterns (docs/performance.md), 620–700 bytes per mass instead of
+/// 1.9–2.3 KiB, in about the same time; stability is then checked by CG too
+/// (`newton::is_stable_iteratively`). Below that size, or if that polish cannot finish, Newton
+/// on the factored Hessian, and the exact Hessian must be positive definite at its end
+/// (Newton's last factorization was the exact Hessian, or a check says so).
 fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) -> bool {
     // One factor at a time: the Hessian's goes while the Laplacian's serves the descent, and
     // the Laplacian's goes before Newton factors the Hessian again.
     run.linear.release_hessian_factor();
     let outcome = descend_within_budget(run, progress);
-    run.linear.laplacian = None;
     run.converged = false;
+    if outcome == anderson::Outcome::Converged && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES {
+        let descended = run.clone();
+        let polished = newton::polish_iteratively(run, progress);
+        let stable = polished && !run.cancelled && newton::is_stable_iteratively(run);
+        run.linear.laplacian = None;
+        if polished || run.failure.is_some() || run.cancelled {
+            // At a saddle Verlet resumes where it paused.
+            return stable;
+        }
+        run.resume(descended);
+    }
+    run.linear.laplacian = None;
     outcome == anderson::Outcome::Converged
         && newton_within_budget(run, None, progress)
         && (run.linear.last_factor_exact() || newton::is_stable(run))

@@ -308,10 +308,11 @@ fn iterate(
 
 /// Newton steps solved by CG on the exact Hessian, preconditioned by the run's factored
 /// Laplacian (left by a local–global descent), from a state below the residual criterion:
-/// the polish of a model too large to factor. The first step is solved loosely and always
-/// taken (`FIRST_POLISH_FORCING`); it stops converged once a later step moves no mass more
-/// than the displacement tolerance (that step is the error estimate), and gives up after
-/// `POLISH_STEPS` steps or at a step that raises the energy. Measured on the 100 × 100 and
+/// the polish after the descent, which then needs no factor of the Hessian. The first step is
+/// solved loosely and always taken (`FIRST_POLISH_FORCING`); it stops converged once a later
+/// step moves no mass more than the displacement tolerance (that step is the error estimate),
+/// and gives up after `POLISH_STEPS` steps, at a step that raises the energy, or where CG
+/// meets non-positive curvature (a saddle). Measured on the 100 × 100 and
 /// 340 × 340 tuck patterns after the descent: 23–24 CG iterations to a relative residual of
 /// 1e-2, and the step's length then within 1 % of the direct solve's.
 pub(crate) fn polish_iteratively(
@@ -330,7 +331,11 @@ pub(crate) fn polish_iteratively(
         } else {
             POLISH_FORCING
         };
-        let step = solve_iteratively(run, EXACT_SHIFT * unit, forcing, false);
+        let (step, definite) = solve_iteratively(run, EXACT_SHIFT * unit, forcing, false);
+        if !definite {
+            // A saddle (or CG broke down): the caller decides with a factored Hessian.
+            return false;
+        }
         let largest = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch;
         if !first && largest < run.displacement_tolerance && run.residual() < run.tolerance {
             run.converged = true;
@@ -382,6 +387,39 @@ pub(crate) fn is_stable(run: &mut Run) -> bool {
     stable
 }
 
+/// Whether the exact Hessian looks positive definite, without factoring it: CG preconditioned
+/// with the run's factored Laplacian, on a fixed pseudo-random right-hand side, for
+/// `STABILITY_ITERATIONS` iterations. CG's curvatures are the pivots of the Lanczos matrix of
+/// the Krylov space it has built, so a negative one means the Hessian has a direction of
+/// negative curvature there: a saddle. No negative curvature within the iterations counts as
+/// stable (a weaker test than `is_stable`'s factorization).
+pub(crate) fn is_stable_iteratively(run: &mut Run) -> bool {
+    let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+    let flat = is_flat(&run.positions);
+    let rhs = (0..run.positions.len())
+        .map(|i| {
+            let t = i as f64;
+            let z = if flat { 0.0 } else { (2.1 * t).sin() };
+            [(1.3 * t).sin(), (0.7 * t + 1.0).cos(), z]
+        })
+        .collect();
+    let (_, definite) = conjugate_gradients(
+        run,
+        rhs,
+        EXACT_SHIFT * unit,
+        0.0,
+        false,
+        STABILITY_ITERATIONS,
+    );
+    definite
+}
+
+/// CG iterations of `is_stable_iteratively`. Measured (docs/performance.md): on the 32 × 32
+/// "KTTK" pattern, whose descent ends at a saddle, the negative curvature shows at the 19th;
+/// on the stable equilibria of the 152² to 340² tuck patterns CG would need about 175 to
+/// converge to 1e-12.
+const STABILITY_ITERATIONS: usize = 30;
+
 /// How far one Newton step from a state moves it, in wale pitches.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Estimate {
@@ -429,7 +467,7 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
     let forcing = estimate_forcing(run);
     let step = match linear {
         Linear::Direct(_) => solve(run, &mut linear, &trust, forcing, false).unwrap_or_default(),
-        Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false),
+        Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false).0,
     };
     linear.put_back(run);
     Estimate::of(run, &step)
@@ -440,7 +478,7 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
 /// follows needs the Laplacian anyway and the Hessian's factorization costs several times as
 /// much (measured in docs/performance.md).
 pub(crate) fn estimate_by_laplacian(run: &mut Run) -> Estimate {
-    let step = solve_iteratively(run, estimate_shift(run), estimate_forcing(run), false);
+    let (step, _) = solve_iteratively(run, estimate_shift(run), estimate_forcing(run), false);
     Estimate::of(run, &step)
 }
 
@@ -470,7 +508,7 @@ fn solve(
             run.linear.exact_at = None;
         }
     }
-    Some(solve_iteratively(run, trust.mu, forcing, true))
+    Some(solve_iteratively(run, trust.mu, forcing, true).0)
 }
 
 /// Solves (H + μI)·δ = F by preconditioned CG to a relative residual `forcing`, on the clamped
@@ -480,7 +518,23 @@ fn solve(
 /// 100 × 100 tuck pattern). CG stops at the first direction of non-positive curvature.
 /// The preconditioner is the run's factored Laplacian when a descent left one (the yarn's
 /// stiffness, the part of the Hessian that spans decades, is all in it), else block Jacobi.
-fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec<[f64; 3]> {
+/// The flag is false when CG stopped at non-positive curvature: the matrix is not positive
+/// definite (the exact Hessian at a saddle), or rounding broke CG down.
+fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> (Vec<[f64; 3]>, bool) {
+    let forces = run.forces.clone();
+    conjugate_gradients(run, forces, mu, forcing, clamped, MAX_CG)
+}
+
+/// (H + μI)·x = `rhs` by preconditioned CG, at most `iterations` of them (see
+/// `solve_iteratively`).
+fn conjugate_gradients(
+    run: &mut Run,
+    rhs: Vec<[f64; 3]>,
+    mu: f64,
+    forcing: f64,
+    clamped: bool,
+    iterations: usize,
+) -> (Vec<[f64; 3]>, bool) {
     let n = run.positions.len();
     let mut laplacian = run.linear.laplacian.take();
     let coordinates = if is_flat(&run.positions) { 2 } else { 3 };
@@ -499,14 +553,15 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         }
     };
     let mut x = vec![[0.0; 3]; n];
-    let mut r = run.forces.clone();
+    let mut r = rhs;
     let mut z = vec![[0.0; 3]; n];
     precondition(&r, &mut z);
     let mut p = z.clone();
     let mut ap = vec![[0.0; 3]; n];
     let mut rz = dot(&r, &z);
     let target = forcing * dot(&r, &r).sqrt();
-    for _ in 0..MAX_CG.min(3 * n + 10) {
+    let mut definite = true;
+    for _ in 0..iterations.min(3 * n + 10) {
         run.kernel
             .hessian_times(&run.positions, &p, &mut ap, clamped);
         run.hessian_products += 1;
@@ -517,6 +572,7 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         });
         let curvature = dot(&p, &ap);
         if curvature.is_nan() || curvature <= 0.0 {
+            definite = false;
             break;
         }
         let alpha = rz / curvature;
@@ -544,7 +600,7 @@ fn solve_iteratively(run: &mut Run, mu: f64, forcing: f64, clamped: bool) -> Vec
         });
     }
     run.linear.laplacian = laplacian;
-    x
+    (x, definite)
 }
 
 /// Masses per partial sum of a dot product: fixed, so that the sum is the same on any number
@@ -657,5 +713,51 @@ mod tests {
             before > 10.0 * after,
             "the descent ended {before}, the polish {after} pitches away"
         );
+    }
+
+    /// The 32 × 32 "KTTK" pattern's descent from Verlet at ρ = 0.1 ends at a saddle (Verlet
+    /// goes on to an equilibrium 5.7e-2 pitches away): the polish converges there, and the
+    /// CG check must say what the factorization says. At the stable equilibrium Verlet reaches
+    /// it must say stable.
+    #[test]
+    fn the_iterative_stability_check_finds_the_saddle_a_descent_ends_at() {
+        let text = "wales 32\nyarn a\nyarn b\nrepeat 16 {\n  row a front \"K\" * 32\n  row b front \"KTTK\" * 8\n}\nrow a front \"K\" * 32\n";
+        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+        let model = crate::model::build(&diagram).model.unwrap();
+        let kernel = Kernel::new(&model);
+        let options = RelaxOptions {
+            tolerance: Some(1e-6),
+            ..RelaxOptions::default()
+        };
+        let mut run = Run::new(&model, &kernel, &options, &model.positions);
+        let dt = run.time_step(&options, &mut Vec::new()).unwrap();
+        let mut verlet_run = run.clone();
+        run.tolerance = 0.1;
+        verlet::run(&mut run, dt, &mut |_| true);
+        run.tolerance = 1e-6;
+        let outcome = anderson::run(&mut run, Some(DESCENT_STALL), &mut |_| true);
+        assert_eq!(outcome, anderson::Outcome::Converged);
+        assert!(polish_iteratively(&mut run, &mut |_| true));
+        assert!(
+            !is_stable_iteratively(&mut run),
+            "the saddle passes as stable"
+        );
+        let products = run.hessian_products;
+        assert!(!is_stable(&mut run), "the factorization disagrees");
+
+        verlet_run.tolerance = 1e-10;
+        verlet_run.max_steps = 3_000_000;
+        verlet::run(&mut verlet_run, dt, &mut |_| true);
+        assert!(verlet_run.converged);
+        let pitch = model.params.wale_pitch;
+        let apart = rigid_distance(&run.positions, &verlet_run.positions, pitch);
+        assert!(
+            apart > 1e-2,
+            "the saddle is {apart} pitches from Verlet's equilibrium"
+        );
+        run.positions = verlet_run.positions.clone();
+        run.evaluate();
+        assert!(is_stable_iteratively(&mut run));
+        assert_eq!(run.hessian_products, products + STABILITY_ITERATIONS as u64);
     }
 }

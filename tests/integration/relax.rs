@@ -672,13 +672,14 @@ fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
 #[test]
 fn a_wide_fabric_decides_on_the_descent_without_factoring_its_hessian() {
     // From 20 000 masses the first check solves its Newton step by CG preconditioned with the
-    // Laplacian the descent then uses: two factorizations in all (the Laplacian, and the
-    // Hessian for the polish), where the check used to factor the Hessian too.
+    // Laplacian the descent then uses, and the polish and its stability check are CG on that
+    // Laplacian too: one factorization in all, where the check and the polish used to factor
+    // the Hessian.
     let model = tuck_rows(160, 160, "KKKT");
     assert!(model.masses.len() >= 20_000);
     let relaxed = relax::relax(&model, &RelaxOptions::default());
     assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
-    assert_eq!(relaxed.stats.factorizations, 2, "{:?}", relaxed.stats);
+    assert_eq!(relaxed.stats.factorizations, 1, "{:?}", relaxed.stats);
     assert!(relaxed.stats.hessian_products > 0);
     assert!(relaxed.stats.error_estimate < 1e-6);
 }
