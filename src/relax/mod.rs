@@ -232,6 +232,10 @@ const DESCENT_BUDGET: u64 = 1000;
 /// patterns, same steps and result; no gain at 128² and below, where the descent does not
 /// follow.
 const LAPLACIAN_ESTIMATE_MASSES: usize = 20_000;
+/// The least residual `auto`'s descent is asked for; the polish after it goes below. Measured
+/// on the 340 × 340 tuck pattern asked for ρ < 1e-11 (docs/performance.md): with its Laplacian
+/// in f32 the descent creeps below ρ ≈ 2e-11 and stalls.
+const DESCENT_FLOOR: f64 = 1e-9;
 /// Steps without halving the residual after which `auto`'s descent gives up. Measured: the
 /// 100 × 100 and 340 × 340 tuck patterns pass through a plateau of 60–65 steps while the fabric
 /// buckles; the 64 × 64 "KT" pattern creeps for over 800 steps at ρ ≈ 1.2e-3–2e-3.
@@ -426,14 +430,15 @@ fn large(
             return;
         }
         if outcome == anderson::Outcome::Converged {
-            // Without a bounded displacement error the descent's own result stands.
+            // Without a bounded displacement error the descent's own result stands, if it
+            // meets the residual criterion.
             let descended = run.clone();
-            if run.displacement_tolerance.is_finite()
+            if (run.displacement_tolerance.is_finite() || !run.converged)
                 && !newton::polish_iteratively(run, progress)
                 && !run.cancelled
             {
                 run.resume(descended);
-                run.converged = true;
+                run.converged = run.residual() < tolerance;
             }
             return;
         }
@@ -475,15 +480,20 @@ fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool
         && (run.linear.last_factor_exact() || newton::is_stable(run))
 }
 
-/// The local–global descent with at most `DESCENT_BUDGET` steps and `auto`'s stall rule.
+/// The local–global descent with at most `DESCENT_BUDGET` steps and `auto`'s stall rule, to
+/// the residual criterion or `DESCENT_FLOOR`, whichever is larger (then it counts as converged
+/// though the run is not yet: the polish that follows finishes).
 fn descend_within_budget(
     run: &mut Run,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> anderson::Outcome {
-    let max_steps = run.max_steps;
+    let (max_steps, tolerance) = (run.max_steps, run.tolerance);
     run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
+    run.tolerance = tolerance.max(DESCENT_FLOOR);
     let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
     run.max_steps = max_steps;
+    run.tolerance = tolerance;
+    run.converged = run.converged && run.residual() < tolerance;
     outcome
 }
 

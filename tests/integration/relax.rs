@@ -683,3 +683,24 @@ fn a_wide_fabric_decides_on_the_descent_without_factoring_its_hessian() {
     assert!(relaxed.stats.hessian_products > 0);
     assert!(relaxed.stats.error_estimate < 1e-6);
 }
+
+/// Asked for ρ < 1e-11, a wide fabric's descent (its Laplacian in f32) stops at ρ < 1e-9 and
+/// the CG polish finishes: no Hessian factored, and no hand-back to Verlet (on the 340 × 340
+/// pattern the descent crept at ρ ≈ 2e-11 until it stalled, and Verlet and Newton took 2 328
+/// steps and 9 factorizations).
+#[test]
+fn a_tight_tolerance_on_a_wide_fabric_is_met_by_the_polish_after_the_descent() {
+    // Narrower patterns (160² to 248²) descend to 1e-11 without creeping.
+    let model = tuck_rows(340, 340, "KKKT");
+    let options = RelaxOptions {
+        tolerance: Some(1e-11),
+        displacement_tolerance: 1e-10,
+        ..RelaxOptions::default()
+    };
+    let relaxed = relax::relax(&model, &options);
+    let stats = &relaxed.stats;
+    assert!(stats.converged && stats.residual < 1e-11, "{stats:?}");
+    assert_eq!(stats.factorizations, 1, "{stats:?}");
+    assert!(stats.steps < 500, "{stats:?}");
+    assert!(stats.error_estimate < 1e-10, "{stats:?}");
+}
