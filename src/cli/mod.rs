@@ -82,7 +82,7 @@ pub enum Command {
     },
     /// Relax the model to equilibrium and print a summary (or write the relaxed JSON).
     #[command(
-        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error; on a wide single-bed fabric the local–global descent in between), verlet (the paper's damped Verlet), newton, fire, anderson (local–global descent with Anderson acceleration, from the initial state).\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far."
+        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n  knitc relax examples/tuck_mesh.knit --solver anderson --against-verlet\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error; on a wide single-bed fabric the local–global descent in between), verlet (the paper's damped Verlet), newton, fire, anderson (local–global descent with Anderson acceleration, from the initial state).\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far."
     )]
     Relax {
         /// The file; `-` reads standard input.
@@ -108,6 +108,10 @@ pub enum Command {
         /// Refuse a dt above the stability bound instead of clamping it.
         #[arg(long)]
         strict: bool,
+        /// Also run the paper's Verlet from the same start to ρ < 1e-10 and print how far the
+        /// result is from its equilibrium (rigid motion removed).
+        #[arg(long)]
+        against_verlet: bool,
     },
     /// Compile a file into its yarn-level and stitch-level spring-mass model.
     #[command(
@@ -242,10 +246,12 @@ pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u
             damping,
             max_steps,
             strict,
+            against_verlet,
         } => relax::run(
             &relax::RelaxArgs {
                 file,
                 output: path,
+                against_verlet,
                 options: crate::relax::RelaxOptions {
                     solver,
                     tolerance,

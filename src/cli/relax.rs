@@ -1,4 +1,5 @@
-//! `knitc relax FILE [-o RELAXED.json] [--solver NAME] [--tolerance X] [--dt X] [--max-steps N]`
+//! `knitc relax FILE [-o RELAXED.json] [--solver NAME] [--tolerance X] [--dt X] [--max-steps N]
+//! [--against-verlet]`
 
 use std::io::{IsTerminal, Write};
 use std::sync::Arc;
@@ -16,6 +17,8 @@ pub struct RelaxArgs {
     pub file: String,
     pub output: Option<String>,
     pub options: RelaxOptions,
+    /// Also report the distance from the paper's Verlet equilibrium.
+    pub against_verlet: bool,
 }
 
 /// Set by Ctrl-C: the run stops at its next progress report and keeps its state.
@@ -58,7 +61,24 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
             return EXIT_ERRORS;
         }
     }
-    let summary = summary(&relaxed);
+    let mut summary = summary(&relaxed);
+    if args.against_verlet && !relaxed.stats.cancelled && !has_errors(&relaxed.diagnostics) {
+        let verlet_options = relax::verlet_reference_options(&model, &args.options);
+        let verlet = relax_with_progress(&model, &verlet_options);
+        // Its summary line says whether it converged; only a divergence is worth a diagnostic.
+        let errors: Vec<_> = verlet
+            .diagnostics
+            .into_iter()
+            .filter(|d| d.is_error())
+            .collect();
+        output.diagnostics(&compiled.source, &errors);
+        summary.push_str(&comparison(
+            &relaxed,
+            &verlet.positions,
+            &verlet.stats,
+            model.params.wale_pitch,
+        ));
+    }
     if args.output.as_deref() == Some("-") {
         let _ = output.err.write_all(summary.as_bytes());
     } else {
@@ -143,6 +163,34 @@ pub fn summary(relaxed: &Relaxed) -> String {
         } else {
             String::new()
         }
+    )
+}
+
+/// The line `--against-verlet` adds: how far `relaxed` ended from the paper's Verlet run to
+/// a tight residual from the same start.
+pub fn comparison(
+    relaxed: &Relaxed,
+    verlet_positions: &[[f64; 3]],
+    v: &relax::RelaxStats,
+    wale_pitch: f64,
+) -> String {
+    let distance = relax::rigid_distance(&relaxed.positions, verlet_positions, wale_pitch);
+    let how = if v.cancelled {
+        format!("interrupted at residual {:.3e}", v.residual)
+    } else if v.converged {
+        format!("to residual {:.3e}", v.residual)
+    } else {
+        format!("not converged, residual {:.3e}", v.residual)
+    };
+    format!(
+        "against verlet ({how} in {steps} steps, {seconds:.3} s): {distance:.2e} pitches from its {state}, rigid motion removed\n",
+        steps = v.steps,
+        seconds = v.seconds,
+        state = if v.converged {
+            "equilibrium"
+        } else {
+            "last state"
+        },
     )
 }
 

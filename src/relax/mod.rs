@@ -804,6 +804,25 @@ pub(crate) fn no_higher(energy: f64, before: f64) -> bool {
     energy <= before + 1e-14 * before.abs().max(1.0)
 }
 
+/// The residual `verlet_reference_options` asks of Verlet: its displacement error is about
+/// 10⁴·ρ pitches on the generated tuck patterns (docs/performance.md), so 1e-10 puts it within
+/// 1e-6 of the equilibrium it is heading to on single-bed fabrics; on double-bed ones that
+/// can take 10⁵–10⁶ steps.
+pub const VERLET_REFERENCE_TOLERANCE: f64 = 1e-10;
+
+/// Options for the paper's Verlet run that another run is compared with (`knitc relax
+/// --against-verlet`): the same Δt, damping and step budget as `options`, to a residual of
+/// `VERLET_REFERENCE_TOLERANCE` (or the run's own tolerance if tighter). The default solver
+/// must reach that equilibrium; the others may settle in another one (MODEL.md §4).
+pub fn verlet_reference_options(model: &Model, options: &RelaxOptions) -> RelaxOptions {
+    let tolerance = options.tolerance.unwrap_or(model.params.tolerance);
+    RelaxOptions {
+        solver: Solver::Verlet,
+        tolerance: Some(tolerance.min(VERLET_REFERENCE_TOLERANCE)),
+        ..options.clone()
+    }
+}
+
 /// Largest distance between two states after removing the rigid motion between them
 /// (Kabsch: best rotation and translation), in wale pitches.
 pub fn rigid_distance(a: &[[f64; 3]], b: &[[f64; 3]], wale_pitch: f64) -> f64 {

@@ -266,3 +266,53 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
     );
     assert_eq!(unknown.status.code(), Some(2));
 }
+
+/// The distance from the paper's Verlet equilibrium, parsed from `--against-verlet`'s line.
+fn distance_from_verlet(solver: &str, extra: &[&str]) -> (f64, String) {
+    let mut args = vec![
+        "relax",
+        "examples/tuck_mesh.knit",
+        "--solver",
+        solver,
+        "--against-verlet",
+    ];
+    args.extend_from_slice(extra);
+    let out = knitc(&args, None);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let summary = text(&out.stdout);
+    let line = summary
+        .lines()
+        .find(|l| l.starts_with("against verlet ("))
+        .unwrap_or_else(|| panic!("no comparison in {summary}"))
+        .to_owned();
+    let distance = line
+        .split("): ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|number| number.parse().ok())
+        .unwrap_or_else(|| panic!("no distance in {line}"));
+    (distance, line)
+}
+
+/// tuck_mesh has several equilibria: `auto` follows Verlet's path into Verlet's, plain Newton
+/// and the descent from the initial state settle in another 1.24 pitches away
+/// (docs/performance.md, work-precision), and `--against-verlet` says so.
+#[test]
+fn relax_against_verlet_says_how_far_each_solver_ended_from_verlets_equilibrium() {
+    let (auto, line) = distance_from_verlet("auto", &[]);
+    assert!(auto < 1e-6, "{line}");
+    assert!(line.contains("from its equilibrium"), "{line}");
+    for solver in ["newton", "anderson"] {
+        let (distance, line) = distance_from_verlet(solver, &[]);
+        assert!((1.0..1.5).contains(&distance), "{solver}: {line}");
+    }
+    // Verlet itself at ρ < 1e-6 is close to where it is heading on this single-bed fabric.
+    let (verlet, line) = distance_from_verlet("verlet", &[]);
+    assert!(verlet > 1e-9 && verlet < 1e-5, "{line}");
+    // A step budget too small for the comparison's Verlet: the distance is to its last state.
+    let (_, line) = distance_from_verlet("auto", &["--max-steps", "500"]);
+    assert!(
+        line.contains("not converged") && line.contains("from its last state"),
+        "{line}"
+    );
+}
