@@ -659,7 +659,31 @@ fn norm(v: [f64; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::Model;
     use crate::relax::{DESCENT_STALL, RelaxOptions, anderson, rigid_distance, verlet};
+
+    fn model_of(text: &[u8]) -> Model {
+        let diagram = crate::compile("t.knit", text).diagram.unwrap();
+        crate::model::build(&diagram).model.unwrap()
+    }
+
+    /// Verlet to ρ = 0.1, then the descent to ρ < 1e-6, as `auto` runs them on a wide flat
+    /// fabric; also a run at the start (for a reference) and the time step.
+    fn verlet_then_descent<'a>(model: &Model, kernel: &'a Kernel) -> (Run<'a>, Run<'a>, f64) {
+        let options = RelaxOptions {
+            tolerance: Some(1e-6),
+            ..RelaxOptions::default()
+        };
+        let mut run = Run::new(model, kernel, &options, &model.positions);
+        let dt = run.time_step(&options, &mut Vec::new()).unwrap();
+        let start = run.clone();
+        run.tolerance = 0.1;
+        verlet::run(&mut run, dt, &mut |_| true);
+        run.tolerance = 1e-6;
+        let outcome = anderson::run(&mut run, Some(DESCENT_STALL), &mut |_| true);
+        assert_eq!(outcome, anderson::Outcome::Converged);
+        (run, start, dt)
+    }
 
     /// The polish of a model too large to factor (CG on the exact Hessian, preconditioned by
     /// the descent's Laplacian), run on a small one as `auto` runs it above 300 000 masses:
@@ -668,25 +692,9 @@ mod tests {
     /// the descent ends 3.5e-6 pitches from it, the polish 3.9e-8 (its estimate 3.5e-8).
     #[test]
     fn the_iterative_polish_ends_within_the_displacement_tolerance() {
-        let diagram = crate::compile(
-            "t.knit",
-            include_bytes!("../../examples/tuck_mesh.knit").as_slice(),
-        )
-        .diagram
-        .unwrap();
-        let model = crate::model::build(&diagram).model.unwrap();
+        let model = model_of(include_bytes!("../../examples/tuck_mesh.knit"));
         let kernel = Kernel::new(&model);
-        let options = RelaxOptions {
-            tolerance: Some(1e-6),
-            ..RelaxOptions::default()
-        };
-        let mut run = Run::new(&model, &kernel, &options, &model.positions);
-        let dt = run.time_step(&options, &mut Vec::new()).unwrap();
-        run.tolerance = 0.1;
-        verlet::run(&mut run, dt, &mut |_| true);
-        run.tolerance = 1e-6;
-        let outcome = anderson::run(&mut run, Some(DESCENT_STALL), &mut |_| true);
-        assert_eq!(outcome, anderson::Outcome::Converged);
+        let (mut run, _, _) = verlet_then_descent(&model, &kernel);
         let descended = run.positions.clone();
 
         let mut reference = run.clone();
@@ -722,21 +730,9 @@ mod tests {
     #[test]
     fn the_iterative_stability_check_finds_the_saddle_a_descent_ends_at() {
         let text = "wales 32\nyarn a\nyarn b\nrepeat 16 {\n  row a front \"K\" * 32\n  row b front \"KTTK\" * 8\n}\nrow a front \"K\" * 32\n";
-        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
-        let model = crate::model::build(&diagram).model.unwrap();
+        let model = model_of(text.as_bytes());
         let kernel = Kernel::new(&model);
-        let options = RelaxOptions {
-            tolerance: Some(1e-6),
-            ..RelaxOptions::default()
-        };
-        let mut run = Run::new(&model, &kernel, &options, &model.positions);
-        let dt = run.time_step(&options, &mut Vec::new()).unwrap();
-        let mut verlet_run = run.clone();
-        run.tolerance = 0.1;
-        verlet::run(&mut run, dt, &mut |_| true);
-        run.tolerance = 1e-6;
-        let outcome = anderson::run(&mut run, Some(DESCENT_STALL), &mut |_| true);
-        assert_eq!(outcome, anderson::Outcome::Converged);
+        let (mut run, mut verlet_run, dt) = verlet_then_descent(&model, &kernel);
         assert!(polish_iteratively(&mut run, &mut |_| true));
         assert!(
             !is_stable_iteratively(&mut run),
