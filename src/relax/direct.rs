@@ -300,7 +300,9 @@ fn scratch<T: ComplexField>(symbolic: &SymbolicCholesky<u32>) -> Option<MemBuffe
 /// it. Measured (docs/performance.md): at 10⁶ masses the run took 86 s with an f64 factor, 72 s
 /// with it rounded to f32, and faer's f32 factorization 1.8 s instead of 3.1 s; at 35 200 and
 /// 101 490 masses 1.60 and 4.95 s instead of 1.65 and 5.5 s, peak 622 and 637 bytes per mass
-/// instead of 800 and 818.
+/// instead of 800 and 818. A descent on an f32 factor creeps below ρ ≈ 2e-11 (340²): `auto`
+/// stops it at `DESCENT_FLOOR` and polishes; `--solver anderson` asked for less stalls there
+/// and hands over to Verlet.
 pub const NARROW_LAPLACIAN_MASSES: usize = 20_000;
 
 /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,

@@ -281,9 +281,12 @@ fn auto(
     // Verlet's first leg.
     let mut factor_beside_verlet =
         flat && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES && handover > tolerance;
+    // A factorization that failed beside Verlet is not tried again for the check.
+    let mut laplacian_failed = false;
     loop {
         if std::mem::take(&mut factor_beside_verlet) {
-            verlet_factoring_laplacian(run, dt, handover, progress);
+            laplacian_failed = verlet_factoring_laplacian(run, dt, handover, progress)
+                && run.linear.laplacian.is_none();
         } else {
             run.tolerance = handover;
             verlet::run(run, dt, progress);
@@ -319,6 +322,7 @@ fn auto(
                 && !descended
                 && !checked
                 && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES
+                && !laplacian_failed
                 && anderson::factor_laplacian(run);
             let estimate = if by_laplacian {
                 newton::estimate_by_laplacian(run)
@@ -440,6 +444,13 @@ fn large(
                 run.resume(descended);
                 run.converged = run.residual() < tolerance;
             }
+            if run.converged || run.cancelled || run.failure.is_some() {
+                return;
+            }
+            // Stopped at `DESCENT_FLOOR` and not polished below it: Verlet finishes from
+            // there, from rest.
+            run.linear.laplacian = None;
+            verlet::run(run, dt, progress);
             return;
         }
         run.resume(paused);
@@ -819,6 +830,8 @@ pub fn verlet_reference_options(model: &Model, options: &RelaxOptions) -> RelaxO
     RelaxOptions {
         solver: Solver::Verlet,
         tolerance: Some(tolerance.min(VERLET_REFERENCE_TOLERANCE)),
+        // The comparison needs its positions only (the estimate would factor a Hessian).
+        estimate_error: false,
         ..options.clone()
     }
 }

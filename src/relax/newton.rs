@@ -307,8 +307,9 @@ fn iterate(
 }
 
 /// Newton steps solved by CG on the exact Hessian, preconditioned by the run's factored
-/// Laplacian (left by a local–global descent), from a state below the residual criterion:
-/// the polish after the descent, which then needs no factor of the Hessian. The first step is
+/// Laplacian (left by a local–global descent), from a state at or near the residual criterion
+/// (`DESCENT_FLOOR` in `auto`): the polish after the descent, which then needs no factor of
+/// the Hessian. The first step is
 /// solved loosely and always taken (`FIRST_POLISH_FORCING`); it stops converged once a later
 /// step moves no mass more than the displacement tolerance (that step is the error estimate),
 /// and gives up after `POLISH_STEPS` steps, at a step that raises the energy, or where CG
@@ -392,7 +393,9 @@ pub(crate) fn is_stable(run: &mut Run) -> bool {
 /// `STABILITY_ITERATIONS` iterations. CG's curvatures are the pivots of the Lanczos matrix of
 /// the Krylov space it has built, so a negative one means the Hessian has a direction of
 /// negative curvature there: a saddle. No negative curvature within the iterations counts as
-/// stable (a weaker test than `is_stable`'s factorization).
+/// stable. It sees only that Krylov space, but with the least shift (1e-8·k_y), where
+/// `is_stable` factors with the trust region's first one (1e-3·k_y); with that shift the
+/// saddle below showed only at the 27th iteration.
 pub(crate) fn is_stable_iteratively(run: &mut Run) -> bool {
     let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
     let flat = is_flat(&run.positions);
@@ -686,7 +689,7 @@ mod tests {
     }
 
     /// The polish of a model too large to factor (CG on the exact Hessian, preconditioned by
-    /// the descent's Laplacian), run on a small one as `auto` runs it above 300 000 masses:
+    /// the descent's Laplacian), run on a small one as `auto` runs it from 20 000 masses:
     /// Verlet to ρ = 0.1, the descent to the tolerance, then the polish, which must end within
     /// the displacement tolerance of the equilibrium that direct Newton converges to. Measured:
     /// the descent ends 3.5e-6 pitches from it, the polish 3.9e-8 (its estimate 3.5e-8).
