@@ -77,7 +77,7 @@ pub(crate) fn factor_laplacian(run: &mut Run) -> bool {
 /// The factored spring Laplacian of the descent (in f32 above `NARROW_LAPLACIAN_MASSES`); it
 /// depends on the springs only, not on the positions.
 pub(crate) fn spring_laplacian(kernel: &Kernel, wale_pitch: f64) -> Option<Box<Laplacian>> {
-    let unit = kernel.residual(1.0).recip() / wale_pitch; // k_y
+    let unit = kernel.k_yarn(wale_pitch);
     let narrow = kernel.masses() > NARROW_LAPLACIAN_MASSES;
     Laplacian::new(kernel, LAPLACIAN_SHIFT * unit, narrow).map(Box::new)
 }

@@ -116,6 +116,12 @@ impl Kernel {
         max_force / self.unit_force
     }
 
+    /// k_y, the yarn's stiffness: the unit of the solvers' shifts, from the residual's unit
+    /// k_y·p.
+    pub fn k_yarn(&self, wale_pitch: f64) -> f64 {
+        self.residual(1.0).recip() / wale_pitch
+    }
+
     /// λ̄ = max_i Σ_j 2·k_ij, the Gershgorin bound on the stiffness matrix's largest eigenvalue.
     pub fn gershgorin(&self) -> f64 {
         (0..self.masses())

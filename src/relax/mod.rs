@@ -281,12 +281,9 @@ fn auto(
     // Verlet's first leg.
     let mut factor_beside_verlet =
         flat && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES && handover > tolerance;
-    // A factorization that failed beside Verlet is not tried again for the check.
-    let mut laplacian_failed = false;
     loop {
         if std::mem::take(&mut factor_beside_verlet) {
-            laplacian_failed = verlet_factoring_laplacian(run, dt, handover, progress)
-                && run.linear.laplacian.is_none();
+            verlet_factoring_laplacian(run, dt, handover, progress);
         } else {
             run.tolerance = handover;
             verlet::run(run, dt, progress);
@@ -318,12 +315,8 @@ fn auto(
                 return;
             }
         } else {
-            let by_laplacian = flat
-                && !descended
-                && !checked
-                && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES
-                && !laplacian_failed
-                && anderson::factor_laplacian(run);
+            // Factored beside Verlet's first leg, unless that failed.
+            let by_laplacian = !checked && run.linear.laplacian.is_some();
             let estimate = if by_laplacian {
                 newton::estimate_by_laplacian(run)
             } else {
@@ -372,14 +365,14 @@ fn auto(
 
 /// Verlet to ρ = `residual` while a scoped thread factors the spring Laplacian into
 /// `run.linear.laplacian`: it depends on the springs only, and its factorization is sequential,
-/// so Verlet's steps use the other core meanwhile (a cancelled run waits for it). False if the
-/// system gave no thread, and the factorization was not attempted.
+/// so Verlet's steps use the other core meanwhile (a cancelled run waits for it). If the
+/// system gives no thread, it is factored after Verlet, unless Verlet ended the run.
 fn verlet_factoring_laplacian(
     run: &mut Run,
     dt: f64,
     residual: f64,
     progress: &mut dyn FnMut(&Progress) -> bool,
-) -> bool {
+) {
     let (kernel, wale_pitch, tolerance) = (run.kernel, run.wale_pitch, run.tolerance);
     let factored = std::thread::scope(|scope| {
         let factoring = std::thread::Builder::new()
@@ -394,12 +387,16 @@ fn verlet_factoring_laplacian(
                 .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
         })
     });
-    let attempted = factored.is_some();
-    if let Some(laplacian) = factored {
-        run.factorizations += 1;
-        run.linear.laplacian = laplacian;
+    match factored {
+        Some(laplacian) => {
+            run.factorizations += 1;
+            run.linear.laplacian = laplacian;
+        }
+        None if run.failure.is_none() && !run.cancelled && run.steps < run.max_steps => {
+            anderson::factor_laplacian(run);
+        }
+        None => {}
     }
-    attempted
 }
 
 /// `auto` on a model too large to factor its Hessian. Newton would solve by CG, which needs
@@ -418,11 +415,11 @@ fn large(
 ) {
     let tolerance = run.tolerance;
     if flat && options.switch_residual > tolerance {
-        let attempted = verlet_factoring_laplacian(run, dt, options.switch_residual, progress);
+        verlet_factoring_laplacian(run, dt, options.switch_residual, progress);
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
-        if run.linear.laplacian.is_none() && (attempted || !anderson::factor_laplacian(run)) {
+        if run.linear.laplacian.is_none() {
             verlet::run(run, dt, progress);
             return;
         }

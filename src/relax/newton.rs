@@ -118,7 +118,7 @@ const MAX_RADIUS: f64 = 1.0;
 
 impl TrustRegion {
     pub fn new(run: &Run) -> TrustRegion {
-        let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+        let unit = run.kernel.k_yarn(run.wale_pitch);
         TrustRegion {
             radius: if run.warm { WARM_RADIUS } else { FIRST_RADIUS },
             mu: 1e-3 * unit,
@@ -320,7 +320,7 @@ pub(crate) fn polish_iteratively(
     run: &mut Run,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> bool {
-    let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+    let unit = run.kernel.k_yarn(run.wale_pitch);
     let mut energy = run.kernel.energy(&run.positions);
     for polish in 0..POLISH_STEPS {
         if run.steps >= run.max_steps || !run.tell_progress(Solver::Newton, progress) {
@@ -397,7 +397,7 @@ pub(crate) fn is_stable(run: &mut Run) -> bool {
 /// `is_stable` factors with the trust region's first one (1e-3·k_y); with that shift the
 /// saddle below showed only at the 27th iteration.
 pub(crate) fn is_stable_iteratively(run: &mut Run) -> bool {
-    let unit = run.kernel.residual(1.0).recip() / run.wale_pitch; // k_y
+    let unit = run.kernel.k_yarn(run.wale_pitch);
     let flat = is_flat(&run.positions);
     let rhs = (0..run.positions.len())
         .map(|i| {
@@ -445,7 +445,7 @@ impl Estimate {
 
 /// The little damping of an estimate's Newton step, 1e-9·k_y.
 fn estimate_shift(run: &Run) -> f64 {
-    1e-9 * run.kernel.residual(1.0).recip() / run.wale_pitch
+    1e-9 * run.kernel.k_yarn(run.wale_pitch)
 }
 
 /// An estimate's CG tolerance: with the Laplacian as preconditioner CG resolves the step's
