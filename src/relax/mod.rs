@@ -18,7 +18,7 @@
 //! fourteenth of a cold run from a warm start. Every run reports an estimate of its remaining
 //! displacement error: one Newton step from the final state.
 
-mod anderson;
+mod descent;
 mod direct;
 mod kernel;
 mod newton;
@@ -182,8 +182,9 @@ pub fn relax_from(
             Solver::Fire => verlet::fire(&mut run, dt, progress),
             Solver::Newton => newton::run(&mut run, None, progress),
             Solver::Anderson => {
-                let outcome = anderson::run(&mut run, Some(DESCENT_STALL), progress);
-                if outcome != anderson::Outcome::Converged
+                let acceleration = descent::Acceleration::Anderson;
+                let outcome = descent::run(&mut run, acceleration, Some(DESCENT_STALL), progress);
+                if outcome != descent::Outcome::Converged
                     && run.failure.is_none()
                     && !run.cancelled
                     && run.steps < run.max_steps
@@ -236,10 +237,16 @@ const LAPLACIAN_ESTIMATE_MASSES: usize = 20_000;
 /// on the 340 × 340 tuck pattern asked for ρ < 1e-11 (docs/performance.md): with its Laplacian
 /// in f32 the descent creeps below ρ ≈ 2e-11 and stalls.
 const DESCENT_FLOOR: f64 = 1e-9;
-/// Steps without halving the residual after which `auto`'s descent gives up. Measured: the
-/// 100 × 100 and 340 × 340 tuck patterns pass through a plateau of 60–65 steps while the fabric
-/// buckles; the 64 × 64 "KT" pattern creeps for over 800 steps at ρ ≈ 1.2e-3–2e-3.
+/// Steps without halving the residual after which the Anderson descent gives up (and `auto`'s
+/// goes on with momentum). Measured: the 100 × 100 and 340 × 340 tuck patterns pass through a
+/// plateau of 60–65 steps while the fabric buckles; the 64 × 64 "KT" pattern creeps for over
+/// 800 steps at ρ ≈ 1.2e-3–2e-3.
 const DESCENT_STALL: u64 = 100;
+/// Steps without halving the residual after which `auto`'s descent gives up with momentum too,
+/// and Verlet resumes where it paused. Measured on the float pattern (`K-KK` rows) at 200²,
+/// 340² and 1076² (docs/performance.md): momentum escapes one nearly unstable state after
+/// another, and the longest run of steps without halving was 120.
+const MOMENTUM_STALL: u64 = 250;
 
 /// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
 /// state, the paper's Verlet until a Newton step says the state is close enough to its
@@ -337,7 +344,10 @@ fn auto(
                 let paused = run.clone();
                 // Verlet's velocity is kept in the paused copy only.
                 run.previous = None;
-                if descend_and_polish(run, progress) || run.failure.is_some() || run.cancelled {
+                if descend_and_polish(run, &paused, progress)
+                    || run.failure.is_some()
+                    || run.cancelled
+                {
                     return;
                 }
                 run.resume(paused);
@@ -376,7 +386,7 @@ fn verlet_factoring_laplacian(
     let (kernel, wale_pitch, tolerance) = (run.kernel, run.wale_pitch, run.tolerance);
     let factored = std::thread::scope(|scope| {
         let factoring = std::thread::Builder::new()
-            .spawn_scoped(scope, || anderson::spring_laplacian(kernel, wale_pitch))
+            .spawn_scoped(scope, || descent::spring_laplacian(kernel, wale_pitch))
             .ok();
         run.tolerance = residual;
         verlet::run(run, dt, progress);
@@ -393,7 +403,7 @@ fn verlet_factoring_laplacian(
             run.linear.laplacian = laplacian;
         }
         None if run.failure.is_none() && !run.cancelled && run.steps < run.max_steps => {
-            anderson::factor_laplacian(run);
+            descent::factor_laplacian(run);
         }
         None => {}
     }
@@ -426,11 +436,11 @@ fn large(
         let paused = run.clone();
         // Verlet's velocity is kept in the paused copy only.
         run.previous = None;
-        let outcome = descend_within_budget(run, progress);
+        let outcome = descend_within_budget(run, &paused, progress);
         if run.failure.is_some() || run.cancelled {
             return;
         }
-        if outcome == anderson::Outcome::Converged {
+        if outcome == descent::Outcome::Converged {
             // Without a bounded displacement error the descent's own result stands, if it
             // meets the residual criterion.
             let descended = run.clone();
@@ -465,13 +475,17 @@ fn large(
 /// (`newton::is_stable_iteratively`). Below that size, or if that polish cannot finish, Newton
 /// on the factored Hessian, and the exact Hessian must be positive definite at its end
 /// (Newton's last factorization was the exact Hessian, or a check says so).
-fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool) -> bool {
+fn descend_and_polish<'a>(
+    run: &mut Run<'a>,
+    paused: &Run<'a>,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> bool {
     // One factor at a time: the Hessian's goes while the Laplacian's serves the descent, and
     // the Laplacian's goes before Newton factors the Hessian again.
     run.linear.release_hessian_factor();
-    let outcome = descend_within_budget(run, progress);
+    let outcome = descend_within_budget(run, paused, progress);
     run.converged = false;
-    if outcome == anderson::Outcome::Converged && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES {
+    if outcome == descent::Outcome::Converged && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES {
         let descended = run.clone();
         let polished = newton::polish_iteratively(run, progress);
         let stable = polished && !run.cancelled && newton::is_stable_iteratively(run);
@@ -483,22 +497,32 @@ fn descend_and_polish(run: &mut Run, progress: &mut dyn FnMut(&Progress) -> bool
         run.resume(descended);
     }
     run.linear.laplacian = None;
-    outcome == anderson::Outcome::Converged
+    outcome == descent::Outcome::Converged
         && newton_within_budget(run, None, progress)
         && (run.linear.last_factor_exact() || newton::is_stable(run))
 }
 
-/// The local–global descent with at most `DESCENT_BUDGET` steps and `auto`'s stall rule, to
-/// the residual criterion or `DESCENT_FLOOR`, whichever is larger (then it counts as converged
-/// though the run is not yet: the polish that follows finishes).
-fn descend_within_budget(
-    run: &mut Run,
+/// The local–global descent from `paused` (the run's state, a paused Verlet) with at most
+/// `DESCENT_BUDGET` steps, to the residual criterion or `DESCENT_FLOOR`, whichever is larger
+/// (then it counts as converged though the run is not yet: the polish that follows finishes).
+/// If the Anderson descent stalls, it starts again from `paused`, at rest, with momentum: from
+/// where Anderson had wandered to, momentum landed 0.25 pitches from Verlet's equilibrium on
+/// the 64 × 64 `KT` pattern (docs/performance.md).
+fn descend_within_budget<'a>(
+    run: &mut Run<'a>,
+    paused: &Run<'a>,
     progress: &mut dyn FnMut(&Progress) -> bool,
-) -> anderson::Outcome {
+) -> descent::Outcome {
     let (max_steps, tolerance) = (run.max_steps, run.tolerance);
     run.max_steps = max_steps.min(run.steps + DESCENT_BUDGET);
     run.tolerance = tolerance.max(DESCENT_FLOOR);
-    let outcome = anderson::run(run, Some(DESCENT_STALL), progress);
+    let anderson = descent::Acceleration::Anderson;
+    let mut outcome = descent::run(run, anderson, Some(DESCENT_STALL), progress);
+    if outcome == descent::Outcome::Stopped && !run.cancelled && run.steps < run.max_steps {
+        run.restart_at(paused);
+        let momentum = descent::Acceleration::Momentum;
+        outcome = descent::run(run, momentum, Some(MOMENTUM_STALL), progress);
+    }
     run.max_steps = max_steps;
     run.tolerance = tolerance;
     run.converged = run.converged && run.residual() < tolerance;
@@ -611,6 +635,17 @@ impl<'a> Run<'a> {
         self.forces = paused.forces;
         self.report = paused.report;
         self.previous = paused.previous;
+        self.converged = false;
+        self.error_estimate = None;
+        self.linear.forget_factor();
+    }
+
+    /// Back to a paused state's positions, at rest: where a second descent starts again.
+    fn restart_at(&mut self, paused: &Run<'a>) {
+        self.positions.clone_from(&paused.positions);
+        self.forces.clone_from(&paused.forces);
+        self.report = paused.report;
+        self.previous = None;
         self.converged = false;
         self.error_estimate = None;
         self.linear.forget_factor();

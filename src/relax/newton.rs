@@ -663,7 +663,7 @@ fn norm(v: [f64; 3]) -> f64 {
 mod tests {
     use super::*;
     use crate::model::Model;
-    use crate::relax::{DESCENT_STALL, RelaxOptions, anderson, rigid_distance, verlet};
+    use crate::relax::{DESCENT_STALL, RelaxOptions, descent, rigid_distance, verlet};
 
     fn model_of(text: &[u8]) -> Model {
         let diagram = crate::compile("t.knit", text).diagram.unwrap();
@@ -683,8 +683,9 @@ mod tests {
         run.tolerance = 0.1;
         verlet::run(&mut run, dt, &mut |_| true);
         run.tolerance = 1e-6;
-        let outcome = anderson::run(&mut run, Some(DESCENT_STALL), &mut |_| true);
-        assert_eq!(outcome, anderson::Outcome::Converged);
+        let acceleration = descent::Acceleration::Anderson;
+        let outcome = descent::run(&mut run, acceleration, Some(DESCENT_STALL), &mut |_| true);
+        assert_eq!(outcome, descent::Outcome::Converged);
         (run, start, dt)
     }
 

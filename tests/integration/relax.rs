@@ -642,6 +642,18 @@ fn a_loose_tolerance_on_a_double_bed_fabric_costs_auto_few_factorizations() {
     assert!(distance < 1e-12, "{distance} pitches from Verlet's result");
 }
 
+/// `auto` as it is, and without the descent (Verlet to a later handover, then Newton).
+fn with_and_without_descent(model: &Model) -> (relax::Relaxed, relax::Relaxed) {
+    let without = RelaxOptions {
+        descent_distance: f64::INFINITY,
+        ..RelaxOptions::default()
+    };
+    (
+        relax::relax(model, &RelaxOptions::default()),
+        relax::relax(model, &without),
+    )
+}
+
 /// On a wide fabric `auto`'s first check finds masses still pitches from the equilibrium (the
 /// unfinished contraction Verlet is slowest at), and the local–global descent finishes it: the
 /// same equilibrium as `auto` without the descent (Verlet to a later handover, then Newton), in
@@ -649,14 +661,7 @@ fn a_loose_tolerance_on_a_double_bed_fabric_costs_auto_few_factorizations() {
 #[test]
 fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
     let model = tuck_rows(152, 152, "KKKT");
-    let descending = relax::relax(&model, &RelaxOptions::default());
-    let verlet_longer = relax::relax(
-        &model,
-        &RelaxOptions {
-            descent_distance: f64::INFINITY,
-            ..RelaxOptions::default()
-        },
-    );
+    let (descending, verlet_longer) = with_and_without_descent(&model);
     assert!(descending.stats.converged && verlet_longer.stats.converged);
     let distance = rigid_distance(&descending.positions, &verlet_longer.positions, 1.0);
     assert!(distance < 1e-6, "{distance} pitches apart");
@@ -667,6 +672,29 @@ fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
         verlet_longer.stats.steps
     );
     assert!(descending.stats.error_estimate < 1e-6);
+}
+
+/// Where the fabric buckles as it contracts (floats: `K-KK` rows), the Anderson descent stalls;
+/// `auto` starts it again from Verlet's paused state with momentum and lands on the same
+/// equilibrium as `auto` without the descent (Verlet to a later handover, then Newton: 1 772
+/// steps and 15 factorizations here), with the Laplacian as its only factor (477 steps).
+/// Before momentum, Verlet resumed from its pause and took those same 1 772 steps.
+#[test]
+fn a_wide_fabric_with_floats_descends_with_momentum_to_the_same_equilibrium() {
+    let model = tuck_rows(176, 176, "K-KK");
+    let (descending, verlet_longer) = with_and_without_descent(&model);
+    let (stats, longer) = (&descending.stats, &verlet_longer.stats);
+    assert!(stats.converged && longer.converged, "{stats:?} {longer:?}");
+    let distance = rigid_distance(&descending.positions, &verlet_longer.positions, 1.0);
+    assert!(distance < 1e-6, "{distance} pitches apart");
+    assert_eq!(stats.factorizations, 1, "{stats:?}");
+    assert!(
+        2 * stats.steps < longer.steps,
+        "{} steps against {}",
+        stats.steps,
+        longer.steps
+    );
+    assert!(stats.error_estimate < 1e-6, "{stats:?}");
 }
 
 #[test]

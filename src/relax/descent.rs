@@ -1,5 +1,5 @@
-//! Local–global descent with Anderson acceleration (`--solver anderson`, and `auto`'s middle
-//! phase on flat fabrics).
+//! Local–global descent, accelerated by Anderson mixing (`--solver anderson`, and `auto`'s
+//! middle phase on flat fabrics) and, where that stalls, by heavy-ball momentum (`auto`).
 //!
 //! The local–global step of Liu et al. ("Fast simulation of mass-spring systems", 2013) for the
 //! energy Σ ½·k·(|x_j − x_i| − L)²: fix every spring's direction, give it its rest length, and
@@ -11,6 +11,13 @@
 //! where Verlet needs thousands of steps. Anderson acceleration (Walker & Ni 2011; Peng et al.
 //! 2018 for this use) mixes the last few steps, and a mixed step that would raise the energy
 //! is replaced by the plain one, so the energy still never rises.
+//!
+//! Where the fabric buckles as it contracts (floats), the Laplacian's full stiffness across
+//! every spring makes the plain step crawl out of each nearly unstable state, and Anderson's
+//! short history does not help (measured: 10 or 20 remembered steps creep the same). Momentum
+//! does: v ← β·v + L⁻¹·F(x), x ← x + v, restarted from the plain step whenever the energy
+//! would rise, so the energy never rises either (the restart of O'Donoghue & Candès 2015; their
+//! other restart, on the force turning against v, halts the escapes and was slower).
 
 use std::collections::VecDeque;
 
@@ -47,12 +54,28 @@ pub(crate) enum Outcome {
     Failed,
 }
 
-/// Local–global descent with Anderson mixing from the run's state until ρ < tolerance. With
-/// `stall = Some(n)` it stops when n steps in a row have not halved the least residual yet
-/// seen: the descent creeps where the fabric buckles slowly (the Laplacian knows nothing of a
-/// spring's lack of transverse stiffness), and `auto` is better off with Verlet there.
+/// How the descent moves from its plain step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Acceleration {
+    /// Anderson mixing of the last `HISTORY` steps.
+    Anderson,
+    /// Heavy-ball momentum (`MOMENTUM`), restarted where the energy would rise; it also gives
+    /// up as soon as the residual rises above the one it started from. `auto` starts it where
+    /// Verlet has picked its equilibrium, and a fabric refolding as much as it did under
+    /// Verlet's first leg settles where the descent's path takes it. Measured
+    /// (docs/performance.md): with `K-` rows momentum rose to ρ = 0.55 from 0.1 and settled in
+    /// folds of 20 % less energy than Verlet's; with `K-KK` rows it stayed below ρ = 0.043 and
+    /// landed on Verlet's equilibrium.
+    Momentum,
+}
+
+/// Local–global descent from the run's state until ρ < tolerance. With `stall = Some(n)` it
+/// stops when n steps in a row have not halved the least residual yet seen: with Anderson
+/// mixing it creeps where the fabric buckles slowly (the Laplacian knows nothing of a spring's
+/// lack of transverse stiffness).
 pub(crate) fn run(
     run: &mut Run,
+    acceleration: Acceleration,
     stall: Option<u64>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
@@ -60,7 +83,7 @@ pub(crate) fn run(
         return Outcome::Failed;
     }
     let mut laplacian = run.linear.laplacian.take().expect("factored just now");
-    let outcome = descend(run, &mut laplacian, stall, progress);
+    let outcome = descend(run, &mut laplacian, acceleration, stall, progress);
     run.linear.laplacian = Some(laplacian);
     outcome
 }
@@ -85,14 +108,15 @@ pub(crate) fn spring_laplacian(kernel: &Kernel, wale_pitch: f64) -> Option<Box<L
 fn descend(
     run: &mut Run,
     laplacian: &mut Laplacian,
+    acceleration: Acceleration,
     stall: Option<u64>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
     // A flat fabric's forces lie in its plane: its z coordinates never move.
     if is_flat(&run.positions) {
-        descend_in::<2>(run, laplacian, stall, progress)
+        descend_in::<2>(run, laplacian, acceleration, stall, progress)
     } else {
-        descend_in::<3>(run, laplacian, stall, progress)
+        descend_in::<3>(run, laplacian, acceleration, stall, progress)
     }
 }
 
@@ -103,6 +127,7 @@ fn descend(
 fn descend_in<const D: usize>(
     run: &mut Run,
     laplacian: &mut Laplacian,
+    acceleration: Acceleration,
     stall: Option<u64>,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
@@ -110,10 +135,16 @@ fn descend_in<const D: usize>(
     let mut energy = run.kernel.energy(&run.positions);
     let mut mixer = Mixer::<D>::new();
     // The plain step f = L⁻¹·F and positions g = x + f of this iteration and the last.
-    let (mut step, mut plain) = (vec![[0.0; D]; n], vec![[0.0; D]; n]);
+    let mut step = vec![[0.0; D]; n];
+    let mut plain = match acceleration {
+        Acceleration::Anderson => vec![[0.0; D]; n],
+        Acceleration::Momentum => Vec::new(),
+    };
     let mut last: Option<Pair<D>> = None;
     let mut trial = run.positions.clone();
     let (mut least, mut least_at) = (run.residual(), run.steps);
+    let start = least;
+    let mut velocity = (acceleration == Acceleration::Momentum).then(|| vec![[0.0; D]; n]);
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
@@ -123,7 +154,9 @@ fn descend_in<const D: usize>(
         if residual < 0.5 * least {
             (least, least_at) = (residual, run.steps);
         }
-        if stall.is_some_and(|n| run.steps - least_at >= n) {
+        if stall.is_some_and(|n| run.steps - least_at >= n)
+            || (velocity.is_some() && residual > start)
+        {
             return Outcome::Stopped;
         }
         if residual < run.tolerance {
@@ -138,6 +171,16 @@ fn descend_in<const D: usize>(
             return Outcome::Stopped;
         }
         laplacian.solve_into::<D>(&run.forces, &mut step);
+        if let Some(velocity) = &mut velocity {
+            let Some(lower) = momentum_step(run, &step, velocity, energy, &mut trial) else {
+                return Outcome::Failed;
+            };
+            energy = lower;
+            std::mem::swap(&mut run.positions, &mut trial);
+            run.steps += 1;
+            run.evaluate();
+            continue;
+        }
         for ((g, x), f) in plain.iter_mut().zip(&run.positions).zip(&step) {
             for c in 0..D {
                 g[c] = x[c] + f[c];
@@ -170,6 +213,47 @@ fn descend_in<const D: usize>(
         run.steps += 1;
         run.evaluate();
     }
+}
+
+/// Momentum's β. Measured on the 200 × 200 float pattern (`K-KK` rows) from Verlet's state at
+/// ρ = 0.1, steps to ρ < 1e-6 in all: 365 with 0.95, 361 with 0.98, 324 with 0.99; on the
+/// 176 × 176 `KKKT` tuck pattern 236 and 232 with 0.95 and 0.98 (Anderson: 230).
+const MOMENTUM: f64 = 0.98;
+
+/// One momentum step from the run's state with the plain step `step` = L⁻¹·F into `trial`:
+/// x + v with v ← β·v + step, or, if that would raise the energy, the plain step x + step with
+/// v ← step (a restart). The new energy, or None if even the plain step raises it.
+fn momentum_step<const D: usize>(
+    run: &Run,
+    step: &[[f64; D]],
+    velocity: &mut [[f64; D]],
+    energy: f64,
+    trial: &mut [[f64; 3]],
+) -> Option<f64> {
+    for_each_mass(velocity, |i, v| {
+        for c in 0..D {
+            v[c] = MOMENTUM * v[c] + step[i][c];
+        }
+    });
+    place_moved(&run.positions, velocity, trial);
+    let moved = run.kernel.energy(trial);
+    if no_higher(moved, energy) {
+        return Some(moved);
+    }
+    velocity.copy_from_slice(step);
+    place_moved(&run.positions, step, trial);
+    let plain = run.kernel.energy(trial);
+    (plain.is_finite() && no_higher(plain, energy)).then_some(plain)
+}
+
+/// `positions` moved by `by` in their first `D` coordinates, into `out`.
+fn place_moved<const D: usize>(positions: &[[f64; 3]], by: &[[f64; D]], out: &mut [[f64; 3]]) {
+    for_each_mass(out, |i, o| {
+        *o = positions[i];
+        for c in 0..D {
+            o[c] += by[i][c];
+        }
+    });
 }
 
 /// Positions with their first `D` coordinates from `first`, the rest from `positions`.
@@ -294,7 +378,8 @@ impl<const D: usize> Mixer<D> {
 
 #[cfg(test)]
 mod tests {
-    use crate::relax::{RelaxOptions, Solver, relax};
+    use super::{Acceleration, Outcome, run as run_descent};
+    use crate::relax::{Kernel, RelaxOptions, Run, Solver, relax, rigid_distance};
 
     fn model(text: &str) -> crate::model::Model {
         let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
@@ -311,13 +396,9 @@ mod tests {
         relax(model, &options)
     }
 
-    #[test]
-    fn no_step_raises_the_energy() {
-        // The run is deterministic, so runs cut after 0, 1, 2, … steps retrace one path.
-        let model = model(include_str!("../../examples/tuck_mesh.knit"));
-        let energies: Vec<f64> = (0..40)
-            .map(|steps| descend(&model, steps).stats.energy)
-            .collect();
+    /// Energies of one path cut after 0, 1, 2, … steps: none above the one before (within
+    /// rounding), and the last below half the first.
+    fn never_rises_and_halves(energies: &[f64]) {
         for (step, pair) in energies.windows(2).enumerate() {
             assert!(
                 pair[1] <= pair[0] * (1.0 + 1e-14),
@@ -326,7 +407,17 @@ mod tests {
                 pair[1]
             );
         }
-        assert!(energies[39] < 0.5 * energies[0]);
+        assert!(energies[energies.len() - 1] < 0.5 * energies[0]);
+    }
+
+    #[test]
+    fn no_step_raises_the_energy() {
+        // The run is deterministic, so runs cut after 0, 1, 2, … steps retrace one path.
+        let model = model(include_str!("../../examples/tuck_mesh.knit"));
+        let energies: Vec<f64> = (0..40)
+            .map(|steps| descend(&model, steps).stats.energy)
+            .collect();
+        never_rises_and_halves(&energies);
     }
 
     #[test]
@@ -348,6 +439,65 @@ mod tests {
             descended.stats.steps,
             verlet.stats.steps
         );
+    }
+
+    /// A descent of tuck_mesh with momentum from `start` to ρ < `tolerance` or `steps` steps.
+    fn with_momentum(
+        model: &crate::model::Model,
+        start: &[[f64; 3]],
+        steps: u64,
+        tolerance: f64,
+    ) -> (Vec<[f64; 3]>, f64, Outcome) {
+        let kernel = Kernel::new(model);
+        let options = RelaxOptions {
+            tolerance: Some(tolerance),
+            max_steps: Some(steps),
+            ..RelaxOptions::default()
+        };
+        let mut run = Run::new(model, &kernel, &options, start);
+        let outcome = run_descent(&mut run, Acceleration::Momentum, None, &mut |_| true);
+        let energy = kernel.energy(&run.positions);
+        (run.positions, energy, outcome)
+    }
+
+    #[test]
+    fn no_momentum_step_raises_the_energy() {
+        let model = model(include_str!("../../examples/tuck_mesh.knit"));
+        let energies: Vec<f64> = (0..40)
+            .map(|steps| with_momentum(&model, &model.positions, steps, 1e-6).1)
+            .collect();
+        never_rises_and_halves(&energies);
+    }
+
+    /// From Verlet's state at ρ = 0.1, where `auto` hands over, momentum and Anderson descend
+    /// to the same equilibrium.
+    #[test]
+    fn momentum_lands_where_anderson_does() {
+        let model = model(include_str!("../../examples/tuck_mesh.knit"));
+        let verlet = relax(
+            &model,
+            &RelaxOptions {
+                solver: Solver::Verlet,
+                tolerance: Some(0.1),
+                estimate_error: false,
+                ..RelaxOptions::default()
+            },
+        );
+        let (momentum, _, outcome) = with_momentum(&model, &verlet.positions, 100_000, 1e-9);
+        assert_eq!(outcome, Outcome::Converged);
+        let kernel = Kernel::new(&model);
+        let options = RelaxOptions {
+            tolerance: Some(1e-9),
+            ..RelaxOptions::default()
+        };
+        let mut anderson = Run::new(&model, &kernel, &options, &verlet.positions);
+        assert_eq!(
+            run_descent(&mut anderson, Acceleration::Anderson, None, &mut |_| true),
+            Outcome::Converged
+        );
+        let pitch = model.params.wale_pitch;
+        let distance = rigid_distance(&momentum, &anderson.positions, pitch);
+        assert!(distance < 1e-6, "{distance} pitches apart");
     }
 
     #[test]
