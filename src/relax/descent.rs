@@ -47,7 +47,8 @@ type Pair<const D: usize> = (Vec<[f64; D]>, Vec<[f64; D]>);
 pub(crate) enum Outcome {
     /// ρ below the run's tolerance.
     Converged,
-    /// Out of steps, stalled, or stopped by the caller: the state is the best so far.
+    /// Out of steps, stalled, given up (momentum's residual above its start), or stopped by
+    /// the caller: the state is where it stopped.
     Stopped,
     /// The Laplacian could not be factored, or a plain step raised the energy (which the
     /// local–global step cannot do, so the model is outside what it assumes).
@@ -447,7 +448,7 @@ mod tests {
         start: &[[f64; 3]],
         steps: u64,
         tolerance: f64,
-    ) -> (Vec<[f64; 3]>, f64, Outcome) {
+    ) -> (Vec<[f64; 3]>, f64, u64, Outcome) {
         let kernel = Kernel::new(model);
         let options = RelaxOptions {
             tolerance: Some(tolerance),
@@ -457,14 +458,19 @@ mod tests {
         let mut run = Run::new(model, &kernel, &options, start);
         let outcome = run_descent(&mut run, Acceleration::Momentum, None, &mut |_| true);
         let energy = kernel.energy(&run.positions);
-        (run.positions, energy, outcome)
+        (run.positions, energy, run.steps, outcome)
     }
 
     #[test]
     fn no_momentum_step_raises_the_energy() {
         let model = model(include_str!("../../examples/tuck_mesh.knit"));
         let energies: Vec<f64> = (0..40)
-            .map(|steps| with_momentum(&model, &model.positions, steps, 1e-6).1)
+            .map(|steps| {
+                let (_, energy, taken, _) = with_momentum(&model, &model.positions, steps, 1e-6);
+                // Not given up before the cut.
+                assert_eq!(taken, steps);
+                energy
+            })
             .collect();
         never_rises_and_halves(&energies);
     }
@@ -483,7 +489,7 @@ mod tests {
                 ..RelaxOptions::default()
             },
         );
-        let (momentum, _, outcome) = with_momentum(&model, &verlet.positions, 100_000, 1e-9);
+        let (momentum, _, _, outcome) = with_momentum(&model, &verlet.positions, 100_000, 1e-9);
         assert_eq!(outcome, Outcome::Converged);
         let kernel = Kernel::new(&model);
         let options = RelaxOptions {

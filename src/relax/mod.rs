@@ -415,7 +415,8 @@ fn verlet_factoring_laplacian(
 /// be made cheaply. A double-bed fabric is Verlet. A flat one is Verlet to ρ =
 /// `switch_residual` (its equilibrium picked, its contraction barely begun), then the
 /// local–global descent, then Newton by CG preconditioned with the descent's Laplacian; if the
-/// descent stalls, Verlet resumes where it paused.
+/// descent stalls, it starts again with momentum (`descend_within_budget`), and if that gives
+/// up too, Verlet resumes where it paused.
 fn large(
     run: &mut Run,
     dt: f64,

@@ -676,9 +676,9 @@ fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
 
 /// Where the fabric buckles as it contracts (floats: `K-KK` rows), the Anderson descent stalls;
 /// `auto` starts it again from Verlet's paused state with momentum and lands on the same
-/// equilibrium as `auto` without the descent (Verlet to a later handover, then Newton: 1 772
-/// steps and 15 factorizations here), with the Laplacian as its only factor (477 steps).
-/// Before momentum, Verlet resumed from its pause and took those same 1 772 steps.
+/// equilibrium as `auto` without the descent (Verlet to a later handover, then Newton), with
+/// the Laplacian as its only factor (477 steps). Before momentum, Verlet resumed from its pause
+/// and the run took 1 772 steps and 15 factorizations.
 #[test]
 fn a_wide_fabric_with_floats_descends_with_momentum_to_the_same_equilibrium() {
     let model = tuck_rows(176, 176, "K-KK");
