@@ -695,6 +695,23 @@ fn a_wide_fabric_with_floats_descends_with_momentum_to_the_same_equilibrium() {
         longer.steps
     );
     assert!(stats.error_estimate < 1e-6, "{stats:?}");
+
+    // Stopped by the caller while momentum runs (from about step 270 to 477 here), the run
+    // keeps that state: no Verlet resumes, no restart.
+    let cancelled = relax::relax_from(
+        &model,
+        &RelaxOptions::default(),
+        &model.positions,
+        &mut |progress| progress.step < 400,
+    );
+    let stats = &cancelled.stats;
+    assert!(stats.cancelled && !stats.converged, "{stats:?}");
+    assert!((400..420).contains(&stats.steps), "{stats:?}");
+    assert!(all_finite(&cancelled.positions));
+    // Near the end (measured: 1.7e-3 pitches), not back at Verlet's pause (masses more than
+    // 5 pitches from it).
+    let distance = rigid_distance(&cancelled.positions, &descending.positions, 1.0);
+    assert!(distance < 0.05, "{distance} pitches from the equilibrium");
 }
 
 #[test]
