@@ -84,7 +84,12 @@ pub(crate) fn run(
         return Outcome::Failed;
     }
     let mut laplacian = run.linear.laplacian.take().expect("factored just now");
-    let outcome = descend(run, &mut laplacian, acceleration, stall, progress);
+    // A flat fabric's forces lie in its plane: its z coordinates never move.
+    let outcome = if is_flat(&run.positions) {
+        descend_in::<2>(run, &mut laplacian, acceleration, stall, progress)
+    } else {
+        descend_in::<3>(run, &mut laplacian, acceleration, stall, progress)
+    };
     run.linear.laplacian = Some(laplacian);
     outcome
 }
@@ -104,21 +109,6 @@ pub(crate) fn spring_laplacian(kernel: &Kernel, wale_pitch: f64) -> Option<Box<L
     let unit = kernel.k_yarn(wale_pitch);
     let narrow = kernel.masses() > NARROW_LAPLACIAN_MASSES;
     Laplacian::new(kernel, LAPLACIAN_SHIFT * unit, narrow).map(Box::new)
-}
-
-fn descend(
-    run: &mut Run,
-    laplacian: &mut Laplacian,
-    acceleration: Acceleration,
-    stall: Option<u64>,
-    progress: &mut dyn FnMut(&Progress) -> bool,
-) -> Outcome {
-    // A flat fabric's forces lie in its plane: its z coordinates never move.
-    if is_flat(&run.positions) {
-        descend_in::<2>(run, laplacian, acceleration, stall, progress)
-    } else {
-        descend_in::<3>(run, laplacian, acceleration, stall, progress)
-    }
 }
 
 /// The descent on the first `D` coordinates. Outside the Laplacian's solve a step is passes

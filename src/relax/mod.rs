@@ -636,9 +636,7 @@ impl<'a> Run<'a> {
         self.forces = paused.forces;
         self.report = paused.report;
         self.previous = paused.previous;
-        self.converged = false;
-        self.error_estimate = None;
-        self.linear.forget_factor();
+        self.forget_result();
     }
 
     /// Back to a paused state's positions, at rest: where a second descent starts again.
@@ -647,6 +645,11 @@ impl<'a> Run<'a> {
         self.forces.clone_from(&paused.forces);
         self.report = paused.report;
         self.previous = None;
+        self.forget_result();
+    }
+
+    /// The state was put back without a step: no result or factor belongs to it.
+    fn forget_result(&mut self) {
         self.converged = false;
         self.error_estimate = None;
         self.linear.forget_factor();
