@@ -1,6 +1,9 @@
 //! The force kernel: every spring end packed in adjacency order (other mass, stiffness, rest
 //! length), so the gather for one mass reads one contiguous run. Forces are gathered per mass,
 //! so each mass's sum has a fixed order and the result is the same on any number of threads.
+//! A mass's ends are taken four at a time, in AVX2 registers where the processor has them
+//! (measured in docs/performance.md: 1.5–1.9× the scalar loop), with the same numbers on any
+//! processor.
 
 use rayon::prelude::*;
 
@@ -60,7 +63,15 @@ pub struct Kernel {
     tiny: f64,
     /// One unit of yarn tension, k_y·p, the residual's scale.
     unit_force: f64,
+    /// Whether the processor has AVX2, for the force kernel's lanes.
+    avx2: bool,
 }
+
+/// Spring ends a mass's force takes at a time (`Kernel::force_on`): four doubles fill an AVX2
+/// register.
+const LANES: usize = 4;
+/// The stiffness and rest length of the lanes past a group's last end.
+const NO_KIND: Kind = Kind { k: 0.0, rest: 0.0 };
 
 /// Forces and what was learned computing them.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -99,6 +110,7 @@ impl Kernel {
             kinds,
             tiny: 1e-12 * model.params.wale_pitch,
             unit_force: model.params.k_yarn * model.params.wale_pitch,
+            avx2: has_avx2(),
         }
     }
 
@@ -137,22 +149,6 @@ impl Kernel {
     /// Net spring force on every mass, written into `forces`.
     pub fn forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> ForceReport {
         let n = self.masses();
-        let chunk_report = |start: usize, out: &mut [[f64; 3]]| {
-            let mut report = ForceReport::default();
-            for (offset, f) in out.iter_mut().enumerate() {
-                let i = start + offset;
-                let (value, skipped) = self.force_on(i, positions);
-                *f = value;
-                report.zero_length += skipped;
-                let magnitude =
-                    (value[0] * value[0] + value[1] * value[1] + value[2] * value[2]).sqrt();
-                if worse(magnitude, report.max_force) {
-                    report.max_force = magnitude;
-                    report.worst_mass = i;
-                }
-            }
-            report
-        };
         let merge = |a: ForceReport, b: ForceReport| ForceReport {
             max_force: if worse(b.max_force, a.max_force) {
                 b.max_force
@@ -167,35 +163,168 @@ impl Kernel {
             zero_length: a.zero_length + b.zero_length,
         };
         if n < MAP_PARALLEL_THRESHOLD {
-            chunk_report(0, &mut forces[..n])
+            self.forces_in(0, positions, &mut forces[..n])
         } else {
             forces[..n]
                 .par_chunks_mut(MAP_CHUNK)
                 .enumerate()
-                .map(|(c, out)| chunk_report(c * MAP_CHUNK, out))
+                .map(|(c, out)| self.forces_in(c * MAP_CHUNK, positions, out))
                 .reduce(ForceReport::default, merge)
         }
     }
 
-    #[inline]
+    /// The forces on masses `start..start + out.len()`: with AVX2 where the processor has it
+    /// (the same numbers: the lanes' arithmetic is exactly rounded either way).
+    fn forces_in(&self, start: usize, positions: &[[f64; 3]], out: &mut [[f64; 3]]) -> ForceReport {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: the processor has AVX2 (checked in `Kernel::new`).
+            return unsafe { self.forces_in_avx2(start, positions, out) };
+        }
+        self.forces_in_lanes(start, positions, out)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn forces_in_avx2(
+        &self,
+        start: usize,
+        positions: &[[f64; 3]],
+        out: &mut [[f64; 3]],
+    ) -> ForceReport {
+        let mut report = ForceReport::default();
+        for (offset, f) in out.iter_mut().enumerate() {
+            let i = start + offset;
+            // SAFETY: this function's caller checked for AVX2.
+            let (value, skipped) = unsafe { self.force_on_avx2(i, positions) };
+            *f = value;
+            report.note(i, value, skipped);
+        }
+        report
+    }
+
+    /// `force_on` in AVX2 registers: the same operations in the same order, so the same
+    /// numbers (every one is exactly rounded, and neither multiplies and adds in one step).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn force_on_avx2(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
+        use std::arch::x86_64::*;
+        let x = positions[i];
+        let x = [
+            _mm256_set1_pd(x[0]),
+            _mm256_set1_pd(x[1]),
+            _mm256_set1_pd(x[2]),
+        ];
+        let tiny = _mm256_set1_pd(self.tiny);
+        let mut sum = [_mm256_setzero_pd(); 3];
+        let mut skipped = 0;
+        for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
+        {
+            // Lanes past the group's end read mass i itself (no length) with no stiffness.
+            let mut other = [i; LANES];
+            let mut kind = [NO_KIND; LANES];
+            for (lane, end) in group.iter().enumerate() {
+                other[lane] = end.other as usize;
+                kind[lane] = self.kind(end);
+            }
+            let p = [
+                positions[other[0]],
+                positions[other[1]],
+                positions[other[2]],
+                positions[other[3]],
+            ];
+            let d = [
+                _mm256_sub_pd(_mm256_set_pd(p[3][0], p[2][0], p[1][0], p[0][0]), x[0]),
+                _mm256_sub_pd(_mm256_set_pd(p[3][1], p[2][1], p[1][1], p[0][1]), x[1]),
+                _mm256_sub_pd(_mm256_set_pd(p[3][2], p[2][2], p[1][2], p[0][2]), x[2]),
+            ];
+            let k = _mm256_set_pd(kind[3].k, kind[2].k, kind[1].k, kind[0].k);
+            let rest = _mm256_set_pd(kind[3].rest, kind[2].rest, kind[1].rest, kind[0].rest);
+            let valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+                _mm256_set1_epi64x(group.len() as i64),
+                _mm256_set_epi64x(3, 2, 1, 0),
+            ));
+            let length = _mm256_sqrt_pd(_mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
+                _mm256_mul_pd(d[2], d[2]),
+            ));
+            let tension = _mm256_div_pd(_mm256_mul_pd(k, _mm256_sub_pd(length, rest)), length);
+            let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
+            let scale = _mm256_andnot_pd(short, tension);
+            skipped +=
+                (_mm256_movemask_pd(_mm256_and_pd(short, valid)) as u32).count_ones() as usize;
+            sum[0] = _mm256_add_pd(sum[0], _mm256_mul_pd(scale, d[0]));
+            sum[1] = _mm256_add_pd(sum[1], _mm256_mul_pd(scale, d[1]));
+            sum[2] = _mm256_add_pd(sum[2], _mm256_mul_pd(scale, d[2]));
+        }
+        let mut lanes = [[0.0; LANES]; 3];
+        // SAFETY: each row of `lanes` holds four doubles.
+        unsafe {
+            _mm256_storeu_pd(lanes[0].as_mut_ptr(), sum[0]);
+            _mm256_storeu_pd(lanes[1].as_mut_ptr(), sum[1]);
+            _mm256_storeu_pd(lanes[2].as_mut_ptr(), sum[2]);
+        }
+        let f = lanes.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
+        (f, skipped)
+    }
+
+    #[inline(always)]
+    fn forces_in_lanes(
+        &self,
+        start: usize,
+        positions: &[[f64; 3]],
+        out: &mut [[f64; 3]],
+    ) -> ForceReport {
+        let mut report = ForceReport::default();
+        for (offset, f) in out.iter_mut().enumerate() {
+            let i = start + offset;
+            let (value, skipped) = self.force_on(i, positions);
+            *f = value;
+            report.note(i, value, skipped);
+        }
+        report
+    }
+
+    /// The force on mass `i`, its ends taken `LANES` at a time: each lane sums its own ends in
+    /// order and the lanes are added pairwise at the end, so the square roots and divisions of
+    /// a group run side by side in vector registers.
+    #[inline(always)]
     fn force_on(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
         let x = positions[i];
-        let mut f = [0.0; 3];
+        let mut sum = [[0.0; LANES]; 3];
         let mut skipped = 0;
-        for end in &self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
-            let y = positions[end.other as usize];
-            let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-            let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            if length < self.tiny {
-                skipped += 1;
-                continue;
+        for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
+        {
+            // Lanes past the group's end stay zero: no length, no force.
+            let mut d = [[0.0; LANES]; 3];
+            let mut k = [0.0; LANES];
+            let mut rest = [0.0; LANES];
+            for (lane, end) in group.iter().enumerate() {
+                let y = positions[end.other as usize];
+                for c in 0..3 {
+                    d[c][lane] = y[c] - x[c];
+                }
+                let kind = self.kind(end);
+                k[lane] = kind.k;
+                rest[lane] = kind.rest;
             }
-            let kind = self.kind(end);
-            let scale = kind.k * (length - kind.rest) / length;
-            f[0] += scale * d[0];
-            f[1] += scale * d[1];
-            f[2] += scale * d[2];
+            let mut scale = [0.0; LANES];
+            for lane in 0..LANES {
+                let length =
+                    (d[0][lane] * d[0][lane] + d[1][lane] * d[1][lane] + d[2][lane] * d[2][lane])
+                        .sqrt();
+                let tension = k[lane] * (length - rest[lane]) / length;
+                let short = length < self.tiny;
+                scale[lane] = if short { 0.0 } else { tension };
+                skipped += usize::from(short && lane < group.len());
+            }
+            for c in 0..3 {
+                for lane in 0..LANES {
+                    sum[c][lane] += scale[lane] * d[c][lane];
+                }
+            }
         }
+        let f = sum.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
         (f, skipped)
     }
 
@@ -383,6 +512,29 @@ impl Kernel {
     }
 }
 
+#[cfg(target_arch = "x86_64")]
+fn has_avx2() -> bool {
+    std::is_x86_feature_detected!("avx2")
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn has_avx2() -> bool {
+    false
+}
+
+impl ForceReport {
+    /// Counts mass `i`'s force `value` and its `skipped` zero-length ends in.
+    #[inline(always)]
+    fn note(&mut self, i: usize, value: [f64; 3], skipped: usize) {
+        self.zero_length += skipped;
+        let magnitude = (value[0] * value[0] + value[1] * value[1] + value[2] * value[2]).sqrt();
+        if worse(magnitude, self.max_force) {
+            self.max_force = magnitude;
+            self.worst_mass = i;
+        }
+    }
+}
+
 /// True when `candidate` should replace `current` as the largest force; a NaN always does, so
 /// that a non-finite force is reported with its mass.
 fn worse(candidate: f64, current: f64) -> bool {
@@ -397,4 +549,90 @@ fn invert3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
         .filter(|inv| inv.iter().all(|x| x.is_finite()))
         .unwrap_or_else(nalgebra::Matrix3::identity);
     std::array::from_fn(|r| std::array::from_fn(|c| inverse[(r, c)]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(text: &str) -> Model {
+        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+        crate::model::build(&diagram).model.unwrap()
+    }
+
+    /// A double-bed model with tucks and floats (every kind of spring) at perturbed positions,
+    /// with one spring made zero-length.
+    fn case() -> (Model, Vec<[f64; 3]>) {
+        let model = model(include_str!("../../examples/birdseye_jacquard.knit"));
+        let mut positions: Vec<[f64; 3]> = model
+            .positions
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let t = i as f64;
+                [
+                    p[0] + 0.1 * t.sin(),
+                    p[1] + 0.1 * (2.0 * t).cos(),
+                    p[2] + 0.05 * (3.0 * t).sin(),
+                ]
+            })
+            .collect();
+        let (a, b) = (model.springs.a[0] as usize, model.springs.b[0] as usize);
+        positions[b] = positions[a];
+        (model, positions)
+    }
+
+    #[test]
+    fn the_lanes_sum_every_end_once() {
+        let (model, positions) = case();
+        let kernel = Kernel::new(&model);
+        let ends = |i: usize| kernel.end_range(i).len();
+        // Masses with several groups of lanes, and with a last group not full.
+        assert!((0..positions.len()).any(|i| ends(i) > LANES));
+        assert!((0..positions.len()).any(|i| ends(i) % LANES != 0));
+        let mut forces = vec![[0.0; 3]; positions.len()];
+        let report = kernel.forces(&positions, &mut forces);
+        assert_eq!(report.zero_length, 2, "both ends of the zero-length spring");
+        // A plain sum over each mass's ends, in order.
+        for (i, f) in forces.iter().enumerate() {
+            let x = positions[i];
+            let mut expected = [0.0f64; 3];
+            for e in kernel.end_range(i) {
+                let y = positions[kernel.end_other(e) as usize];
+                let d = [0, 1, 2].map(|c| y[c] - x[c]);
+                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                if length < kernel.tiny {
+                    continue;
+                }
+                let kind = kernel.kind(&kernel.ends[e]);
+                for c in 0..3 {
+                    expected[c] += kind.k * (length - kind.rest) / length * d[c];
+                }
+            }
+            for c in 0..3 {
+                assert!(
+                    (f[c] - expected[c]).abs() <= 1e-12 * (1.0 + expected[c].abs()),
+                    "mass {i}: {f:?} against {expected:?}"
+                );
+            }
+        }
+        let largest = forces
+            .iter()
+            .map(|f| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt());
+        assert_eq!(report.max_force, largest.fold(0.0, f64::max));
+    }
+
+    #[test]
+    fn every_processor_gets_the_same_forces() {
+        let (model, positions) = case();
+        let mut kernel = Kernel::new(&model);
+        let n = positions.len();
+        let (mut vector, mut portable) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
+        let with = kernel.forces(&positions, &mut vector);
+        kernel.avx2 = false;
+        let without = kernel.forces(&positions, &mut portable);
+        assert_eq!(with, without);
+        let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|c| c.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&vector), bits(&portable));
+    }
 }
