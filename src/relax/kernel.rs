@@ -148,6 +148,20 @@ impl Kernel {
 
     /// Net spring force on every mass, written into `forces`.
     pub fn forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> ForceReport {
+        self.forces_then(positions, forces, &mut [], |_, _, _: &mut ()| {})
+    }
+
+    /// `forces`, and `then(i, force, &mut out[i])` for every mass right after its force, in
+    /// the same pass (unless `out` is empty): Verlet's update of a mass needs only its own
+    /// force, and one pass instead of two saves a sweep over memory and a round of rayon's
+    /// threads every step.
+    pub fn forces_then<T: Send>(
+        &self,
+        positions: &[[f64; 3]],
+        forces: &mut [[f64; 3]],
+        out: &mut [T],
+        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+    ) -> ForceReport {
         let n = self.masses();
         let merge = |a: ForceReport, b: ForceReport| ForceReport {
             max_force: if worse(b.max_force, a.max_force) {
@@ -162,13 +176,27 @@ impl Kernel {
             },
             zero_length: a.zero_length + b.zero_length,
         };
+        let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
+            let report = self.forces_in(start, positions, forces);
+            for (k, o) in out.iter_mut().enumerate() {
+                then(start + k, &forces[k], o);
+            }
+            report
+        };
         if n < MAP_PARALLEL_THRESHOLD {
-            self.forces_in(0, positions, &mut forces[..n])
-        } else {
+            chunk(0, &mut forces[..n], out)
+        } else if out.is_empty() {
             forces[..n]
                 .par_chunks_mut(MAP_CHUNK)
                 .enumerate()
-                .map(|(c, out)| self.forces_in(c * MAP_CHUNK, positions, out))
+                .map(|(c, f)| chunk(c * MAP_CHUNK, f, &mut []))
+                .reduce(ForceReport::default, merge)
+        } else {
+            forces[..n]
+                .par_chunks_mut(MAP_CHUNK)
+                .zip(out[..n].par_chunks_mut(MAP_CHUNK))
+                .enumerate()
+                .map(|(c, (f, o))| chunk(c * MAP_CHUNK, f, o))
                 .reduce(ForceReport::default, merge)
         }
     }

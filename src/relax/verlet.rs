@@ -1,14 +1,7 @@
 //! Time-stepping solvers: the paper's damped position Verlet, and FIRE.
 
-use rayon::prelude::*;
-
-use super::{MAP_PARALLEL_THRESHOLD, Progress, Run, Solver};
-
-/// One mass's current and previous position, force, and next position.
-type StepItem<'a> = (
-    &'a [f64; 3],
-    (&'a [f64; 3], (&'a [f64; 3], &'a mut [f64; 3])),
-);
+use super::kernel::for_each_mass;
+use super::{Progress, Run, Solver};
 
 /// Steps between progress reports and energy checks.
 const REPORT_EVERY: u64 = 128;
@@ -36,10 +29,21 @@ fn steps(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let n = run.positions.len();
-    let mut next = vec![[0.0; 3]; n];
     let keep = 1.0 - run.damping * dt / run.mass;
     let push = dt * dt / run.mass;
     let start_energy = run.kernel.energy(&run.positions);
+    // The next positions: from the run's forces for the first step, then from the pass that
+    // computes each step's forces.
+    let mut next = vec![[0.0; 3]; n];
+    let step = |x: &[f64; 3], p: &[f64; 3], f: &[f64; 3], out: &mut [f64; 3]| {
+        for c in 0..3 {
+            out[c] = x[c] + keep * (x[c] - p[c]) + push * f[c];
+        }
+    };
+    let (positions, before, forces) = (&run.positions, &previous[..], &run.forces);
+    for_each_mass(&mut next, |i, out| {
+        step(&positions[i], &before[i], &forces[i], out)
+    });
     loop {
         if must_stop(run, previous) {
             return;
@@ -58,31 +62,17 @@ fn steps(
                 return;
             }
         }
-        let step = |(x, (p, (f, out))): StepItem| {
-            for c in 0..3 {
-                out[c] = x[c] + keep * (x[c] - p[c]) + push * f[c];
-            }
-        };
-        if n < MAP_PARALLEL_THRESHOLD {
-            run.positions
-                .iter()
-                .zip(previous.iter().zip(run.forces.iter().zip(next.iter_mut())))
-                .for_each(step);
-        } else {
-            run.positions
-                .par_iter()
-                .zip(
-                    previous
-                        .par_iter()
-                        .zip(run.forces.par_iter().zip(next.par_iter_mut())),
-                )
-                .for_each(step);
-        }
         // previous ← current ← next
         std::mem::swap(previous, &mut run.positions);
         std::mem::swap(&mut run.positions, &mut next);
         run.steps += 1;
-        run.evaluate();
+        let (positions, before) = (&run.positions, &previous[..]);
+        run.report = run
+            .kernel
+            .forces_then(positions, &mut run.forces, &mut next, |i, f, out| {
+                step(&positions[i], &before[i], f, out)
+            });
+        run.force_evaluations += 1;
     }
 }
 
