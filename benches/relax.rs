@@ -1,5 +1,5 @@
 //! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
-//! threads, and time to a residual of 1e-6 for Verlet and auto on a 100 × 100 tuck pattern.
+//! threads, the energy and the Hessian product on one thread, and time to a residual of 1e-6 for Verlet and auto on a 100 × 100 tuck pattern.
 //! Results: docs/performance.md.
 
 use std::hint::black_box;
@@ -38,6 +38,35 @@ fn kernel(c: &mut Criterion) {
     group.finish();
 }
 
+/// The energy and the Hessian product (CG's and the descent's other per-step kernels), on one
+/// thread, per spring end.
+fn other_kernels(c: &mut Criterion) {
+    let mut group = c.benchmark_group("other_kernels");
+    group.sample_size(20);
+    group.measurement_time(Duration::from_secs(5));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    for side in [108, 340] {
+        let model = tuck_pattern(side, side);
+        let kernel = Kernel::new(&model);
+        let n = model.masses.len();
+        let v: Vec<[f64; 3]> = (0..n).map(|i| [(i as f64).sin(), 0.5, 0.0]).collect();
+        let mut out = vec![[0.0; 3]; n];
+        group.throughput(Throughput::Elements(kernel.ends() as u64));
+        group.bench_function(BenchmarkId::new("energy", n), |b| {
+            pool.install(|| b.iter(|| black_box(kernel.energy(black_box(&model.positions)))))
+        });
+        group.bench_function(BenchmarkId::new("hessian_times", n), |b| {
+            pool.install(|| {
+                b.iter(|| kernel.hessian_times(black_box(&model.positions), &v, &mut out, false))
+            })
+        });
+    }
+    group.finish();
+}
+
 fn time_to_tolerance(c: &mut Criterion) {
     let mut group = c.benchmark_group("relax_100x100_tucks");
     group.sample_size(10);
@@ -64,5 +93,5 @@ fn time_to_tolerance(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, kernel, time_to_tolerance);
+criterion_group!(benches, kernel, other_kernels, time_to_tolerance);
 criterion_main!(benches);

@@ -387,8 +387,9 @@ impl Kernel {
     }
 
     /// The Hessian times a vector: Σ over springs of k·[(1 − L/l) (I − uuᵀ) + uuᵀ]·(v_i − v_j),
-    /// gathered per mass; `clamped` drops the negative transverse term of compressed springs
-    /// (then it is positive semi-definite), as in `end_block`.
+    /// gathered per mass, `LANES` ends at a time like `force_on`; `clamped` drops the negative
+    /// transverse term of compressed springs (then it is positive semi-definite), as in
+    /// `end_block`.
     pub fn hessian_times(
         &self,
         positions: &[[f64; 3]],
@@ -397,43 +398,168 @@ impl Kernel {
         clamped: bool,
     ) {
         let n = self.masses();
-        let row = |i: usize| {
-            let x = positions[i];
-            let vi = v[i];
-            let mut r = [0.0; 3];
-            for end in &self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize] {
-                let j = end.other as usize;
-                let y = positions[j];
-                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                if length < self.tiny {
-                    continue;
-                }
-                let u = [d[0] / length, d[1] / length, d[2] / length];
-                let w = [vi[0] - v[j][0], vi[1] - v[j][1], vi[2] - v[j][2]];
-                let along = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-                let kind = self.kind(end);
-                let exact = 1.0 - kind.rest / length;
-                let transverse = if clamped { exact.max(0.0) } else { exact };
-                for c in 0..3 {
-                    r[c] += kind.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
-                }
+        let rows = |start: usize, out: &mut [[f64; 3]]| {
+            #[cfg(target_arch = "x86_64")]
+            if self.avx2 {
+                // SAFETY: the processor has AVX2 (checked in `Kernel::new`).
+                unsafe { self.hessian_rows_avx2(start, positions, v, out, clamped) };
+                return;
             }
-            r
+            for (k, o) in out.iter_mut().enumerate() {
+                *o = self.hessian_row(start + k, positions, v, clamped);
+            }
         };
         if n < MAP_PARALLEL_THRESHOLD {
-            for (i, o) in out[..n].iter_mut().enumerate() {
-                *o = row(i);
-            }
+            rows(0, &mut out[..n]);
         } else {
             out[..n]
                 .par_chunks_mut(MAP_CHUNK)
                 .enumerate()
-                .for_each(|(c, chunk)| {
-                    for (k, o) in chunk.iter_mut().enumerate() {
-                        *o = row(c * MAP_CHUNK + k);
-                    }
-                });
+                .for_each(|(c, chunk)| rows(c * MAP_CHUNK, chunk));
+        }
+    }
+
+    #[inline(always)]
+    fn hessian_row(
+        &self,
+        i: usize,
+        positions: &[[f64; 3]],
+        v: &[[f64; 3]],
+        clamped: bool,
+    ) -> [f64; 3] {
+        let (x, vi) = (positions[i], v[i]);
+        let mut sums = [[0.0; 3]; LANES];
+        for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
+        {
+            for (lane, sum) in sums.iter_mut().enumerate() {
+                let (j, kind) = group
+                    .get(lane)
+                    .map_or((i, NO_KIND), |e| (e.other as usize, self.kind(e)));
+                let y = positions[j];
+                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                let short = length < self.tiny;
+                let u = [d[0] / length, d[1] / length, d[2] / length];
+                let w = [vi[0] - v[j][0], vi[1] - v[j][1], vi[2] - v[j][2]];
+                let along = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+                let exact = 1.0 - kind.rest / length;
+                // As `_mm256_max_pd`: 0 for a NaN.
+                let transverse = if !clamped || exact > 0.0 { exact } else { 0.0 };
+                for c in 0..3 {
+                    let term = kind.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
+                    sum[c] += if short { 0.0 } else { term };
+                }
+            }
+        }
+        [0, 1, 2].map(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]))
+    }
+
+    /// `hessian_row` for masses `start..start + out.len()` in AVX2 registers, with the same
+    /// numbers.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn hessian_rows_avx2(
+        &self,
+        start: usize,
+        positions: &[[f64; 3]],
+        v: &[[f64; 3]],
+        out: &mut [[f64; 3]],
+        clamped: bool,
+    ) {
+        use std::arch::x86_64::*;
+        let tiny = _mm256_set1_pd(self.tiny);
+        let one = _mm256_set1_pd(1.0);
+        let zero = _mm256_setzero_pd();
+        for (offset, o) in out.iter_mut().enumerate() {
+            let i = start + offset;
+            let (x, vi) = (positions[i], v[i]);
+            let mut sum = [zero; 3];
+            for group in
+                self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
+            {
+                let mut j = [i; LANES];
+                let mut kind = [NO_KIND; LANES];
+                for (lane, end) in group.iter().enumerate() {
+                    j[lane] = end.other as usize;
+                    kind[lane] = self.kind(end);
+                }
+                let p = [
+                    positions[j[0]],
+                    positions[j[1]],
+                    positions[j[2]],
+                    positions[j[3]],
+                ];
+                let q = [v[j[0]], v[j[1]], v[j[2]], v[j[3]]];
+                let d = [
+                    _mm256_sub_pd(
+                        _mm256_set_pd(p[3][0], p[2][0], p[1][0], p[0][0]),
+                        _mm256_set1_pd(x[0]),
+                    ),
+                    _mm256_sub_pd(
+                        _mm256_set_pd(p[3][1], p[2][1], p[1][1], p[0][1]),
+                        _mm256_set1_pd(x[1]),
+                    ),
+                    _mm256_sub_pd(
+                        _mm256_set_pd(p[3][2], p[2][2], p[1][2], p[0][2]),
+                        _mm256_set1_pd(x[2]),
+                    ),
+                ];
+                let w = [
+                    _mm256_sub_pd(
+                        _mm256_set1_pd(vi[0]),
+                        _mm256_set_pd(q[3][0], q[2][0], q[1][0], q[0][0]),
+                    ),
+                    _mm256_sub_pd(
+                        _mm256_set1_pd(vi[1]),
+                        _mm256_set_pd(q[3][1], q[2][1], q[1][1], q[0][1]),
+                    ),
+                    _mm256_sub_pd(
+                        _mm256_set1_pd(vi[2]),
+                        _mm256_set_pd(q[3][2], q[2][2], q[1][2], q[0][2]),
+                    ),
+                ];
+                let k = _mm256_set_pd(kind[3].k, kind[2].k, kind[1].k, kind[0].k);
+                let rest = _mm256_set_pd(kind[3].rest, kind[2].rest, kind[1].rest, kind[0].rest);
+                let length = _mm256_sqrt_pd(_mm256_add_pd(
+                    _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
+                    _mm256_mul_pd(d[2], d[2]),
+                ));
+                let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
+                let u = [
+                    _mm256_div_pd(d[0], length),
+                    _mm256_div_pd(d[1], length),
+                    _mm256_div_pd(d[2], length),
+                ];
+                let along = _mm256_add_pd(
+                    _mm256_add_pd(_mm256_mul_pd(u[0], w[0]), _mm256_mul_pd(u[1], w[1])),
+                    _mm256_mul_pd(u[2], w[2]),
+                );
+                let exact = _mm256_sub_pd(one, _mm256_div_pd(rest, length));
+                let transverse = if clamped {
+                    _mm256_max_pd(exact, zero)
+                } else {
+                    exact
+                };
+                for c in 0..3 {
+                    let parallel = _mm256_mul_pd(along, u[c]);
+                    let term = _mm256_mul_pd(
+                        k,
+                        _mm256_add_pd(
+                            _mm256_mul_pd(transverse, _mm256_sub_pd(w[c], parallel)),
+                            parallel,
+                        ),
+                    );
+                    sum[c] = _mm256_add_pd(sum[c], _mm256_andnot_pd(short, term));
+                }
+            }
+            let mut lanes = [[0.0; LANES]; 3];
+            // SAFETY: each row of `lanes` holds four doubles.
+            unsafe {
+                _mm256_storeu_pd(lanes[0].as_mut_ptr(), sum[0]);
+                _mm256_storeu_pd(lanes[1].as_mut_ptr(), sum[1]);
+                _mm256_storeu_pd(lanes[2].as_mut_ptr(), sum[2]);
+            }
+            *o = lanes.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
         }
     }
 
@@ -650,17 +776,63 @@ mod tests {
         assert_eq!(report.max_force, largest.fold(0.0, f64::max));
     }
 
+    /// What each kernel computes on this processor, as bits.
+    fn numbers(kernel: &Kernel, positions: &[[f64; 3]]) -> Vec<u64> {
+        let n = positions.len();
+        let mut forces = vec![[0.0; 3]; n];
+        let report = kernel.forces(positions, &mut forces);
+        let v: Vec<[f64; 3]> = (0..n)
+            .map(|i| [0, 1, 2].map(|c| ((3 * i + c) as f64 * 0.37).sin()))
+            .collect();
+        let mut numbers: Vec<f64> = forces.iter().flatten().copied().collect();
+        numbers.push(report.max_force);
+        numbers.push(report.zero_length as f64);
+        numbers.push(kernel.energy(positions));
+        for clamped in [false, true] {
+            let mut product = vec![[0.0; 3]; n];
+            kernel.hessian_times(positions, &v, &mut product, clamped);
+            numbers.extend(product.iter().flatten());
+        }
+        numbers.iter().map(|c| c.to_bits()).collect()
+    }
+
     #[test]
-    fn every_processor_gets_the_same_forces() {
+    fn every_processor_gets_the_same_numbers() {
         let (model, positions) = case();
         let mut kernel = Kernel::new(&model);
-        let n = positions.len();
-        let (mut vector, mut portable) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
-        let with = kernel.forces(&positions, &mut vector);
+        let vector = numbers(&kernel, &positions);
         kernel.avx2 = false;
-        let without = kernel.forces(&positions, &mut portable);
-        assert_eq!(with, without);
-        let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|c| c.to_bits()).collect::<Vec<_>>();
-        assert_eq!(bits(&vector), bits(&portable));
+        assert_eq!(vector, numbers(&kernel, &positions));
+    }
+
+    #[test]
+    fn the_lanes_sum_every_end_into_the_hessian_product() {
+        let (model, positions) = case();
+        let kernel = Kernel::new(&model);
+        // The Hessian: its products with a unit displacement of one coordinate are the blocks
+        // of `end_block`, summed.
+        let n = positions.len();
+        for (i, c) in [(0, 0), (n / 2, 1), (n - 1, 2)] {
+            let mut unit = vec![[0.0; 3]; n];
+            unit[i][c] = 1.0;
+            let mut product = vec![[0.0; 3]; n];
+            kernel.hessian_times(&positions, &unit, &mut product, false);
+            let mut diagonal = [0.0; 3];
+            for e in kernel.end_range(i) {
+                if let Some(block) = kernel.end_block(e, i, &positions, false) {
+                    for r in 0..3 {
+                        diagonal[r] += block[r][c];
+                    }
+                }
+            }
+            for r in 0..3 {
+                let got = product[i][r];
+                assert!(
+                    (got - diagonal[r]).abs() <= 1e-12 * (1.0 + diagonal[r].abs()),
+                    "mass {i}, row {r}: {got} against {}",
+                    diagonal[r]
+                );
+            }
+        }
     }
 }
