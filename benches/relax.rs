@@ -1,5 +1,6 @@
 //! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
-//! threads, the energy and the Hessian product on one thread, and time to a residual of 1e-6 for Verlet and auto on a 100 × 100 tuck pattern.
+//! threads, the energy and the Hessian product on one thread, and time to a residual of 1e-6
+//! for Verlet and auto on a 100 × 100 tuck pattern.
 //! Results: docs/performance.md.
 
 use std::hint::black_box;

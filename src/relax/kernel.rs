@@ -1,9 +1,10 @@
-//! The force kernel: every spring end packed in adjacency order (other mass, stiffness, rest
-//! length), so the gather for one mass reads one contiguous run. Forces are gathered per mass,
-//! so each mass's sum has a fixed order and the result is the same on any number of threads.
-//! A mass's ends are taken four at a time, in AVX2 registers where the processor has them
-//! (measured in docs/performance.md: 1.5–1.9× the scalar loop), with the same numbers on any
-//! processor.
+//! The force kernel: every spring end packed in adjacency order (other mass, index of its
+//! stiffness and rest length), so the gather for one mass reads one contiguous run. Forces are
+//! gathered per mass, so each mass's sum has a fixed order and the result is the same on any
+//! number of threads. For the forces and the Hessian product a mass's ends are taken four at
+//! a time, in AVX2 registers where the processor has them (measured in docs/performance.md:
+//! 1.3–1.9× the scalar loop for the forces, 1.5–2× for the product), with the same finite
+//! numbers on any processor.
 
 use rayon::prelude::*;
 
@@ -63,12 +64,13 @@ pub struct Kernel {
     tiny: f64,
     /// One unit of yarn tension, k_y·p, the residual's scale.
     unit_force: f64,
-    /// Whether the processor has AVX2, for the force kernel's lanes.
+    /// Whether the processor has AVX2, for the lanes of the forces and the Hessian product.
+    #[cfg(target_arch = "x86_64")]
     avx2: bool,
 }
 
-/// Spring ends a mass's force takes at a time (`Kernel::force_on`): four doubles fill an AVX2
-/// register.
+/// Spring ends of a mass taken at a time by the forces and the Hessian product
+/// (`Kernel::force_on`, `Kernel::hessian_row`): four doubles fill an AVX2 register.
 const LANES: usize = 4;
 /// The stiffness and rest length of the lanes past a group's last end.
 const NO_KIND: Kind = Kind { k: 0.0, rest: 0.0 };
@@ -110,7 +112,8 @@ impl Kernel {
             kinds,
             tiny: 1e-12 * model.params.wale_pitch,
             unit_force: model.params.k_yarn * model.params.wale_pitch,
-            avx2: has_avx2(),
+            #[cfg(target_arch = "x86_64")]
+            avx2: std::is_x86_feature_detected!("avx2"),
         }
     }
 
@@ -151,8 +154,8 @@ impl Kernel {
         self.forces_then(positions, forces, &mut [], |_, _, _: &mut ()| {})
     }
 
-    /// `forces`, and `then(i, force, &mut out[i])` for every mass right after its force, in
-    /// the same pass (unless `out` is empty): Verlet's update of a mass needs only its own
+    /// `forces`, and `then(i, force, &mut out[i])` for every mass in the same pass, after each
+    /// chunk's forces (unless `out` is empty): Verlet's update of a mass needs only its own
     /// force, and one pass instead of two saves a sweep over memory and a round of rayon's
     /// threads every step.
     pub fn forces_then<T: Send>(
@@ -163,6 +166,7 @@ impl Kernel {
         then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
     ) -> ForceReport {
         let n = self.masses();
+        assert!(out.is_empty() || out.len() == n, "one output per mass");
         let merge = |a: ForceReport, b: ForceReport| ForceReport {
             max_force: if worse(b.max_force, a.max_force) {
                 b.max_force
@@ -212,6 +216,7 @@ impl Kernel {
         self.forces_in_lanes(start, positions, out)
     }
 
+    /// `forces_in_lanes` with AVX2 enabled, so that `force_on_avx2` inlines into the loop.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn forces_in_avx2(
@@ -231,8 +236,8 @@ impl Kernel {
         report
     }
 
-    /// `force_on` in AVX2 registers: the same operations in the same order, so the same
-    /// numbers (every one is exactly rounded, and neither multiplies and adds in one step).
+    /// `force_on` in AVX2 registers: the same operations in the same order, so the same finite
+    /// numbers (every one is exactly rounded, and none multiplies and adds in one step).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn force_on_avx2(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
@@ -248,7 +253,7 @@ impl Kernel {
         let mut skipped = 0;
         for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
         {
-            // Lanes past the group's end read mass i itself (no length) with no stiffness.
+            // Lanes past the group's end read mass i itself and are masked out.
             let mut other = [i; LANES];
             let mut kind = [NO_KIND; LANES];
             for (lane, end) in group.iter().enumerate() {
@@ -278,7 +283,7 @@ impl Kernel {
             ));
             let tension = _mm256_div_pd(_mm256_mul_pd(k, _mm256_sub_pd(length, rest)), length);
             let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
-            let scale = _mm256_andnot_pd(short, tension);
+            let scale = _mm256_and_pd(valid, _mm256_andnot_pd(short, tension));
             skipped +=
                 (_mm256_movemask_pd(_mm256_and_pd(short, valid)) as u32).count_ones() as usize;
             sum[0] = _mm256_add_pd(sum[0], _mm256_mul_pd(scale, d[0]));
@@ -296,6 +301,7 @@ impl Kernel {
         (f, skipped)
     }
 
+    /// The portable loop of `forces_in`.
     #[inline(always)]
     fn forces_in_lanes(
         &self,
@@ -319,40 +325,29 @@ impl Kernel {
     #[inline(always)]
     fn force_on(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
         let x = positions[i];
-        let mut sum = [[0.0; LANES]; 3];
+        let mut sums = [[0.0; 3]; LANES];
         let mut skipped = 0;
         for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
         {
-            // Lanes past the group's end stay zero: no length, no force.
-            let mut d = [[0.0; LANES]; 3];
-            let mut k = [0.0; LANES];
-            let mut rest = [0.0; LANES];
-            for (lane, end) in group.iter().enumerate() {
-                let y = positions[end.other as usize];
-                for c in 0..3 {
-                    d[c][lane] = y[c] - x[c];
-                }
-                let kind = self.kind(end);
-                k[lane] = kind.k;
-                rest[lane] = kind.rest;
-            }
-            let mut scale = [0.0; LANES];
-            for lane in 0..LANES {
-                let length =
-                    (d[0][lane] * d[0][lane] + d[1][lane] * d[1][lane] + d[2][lane] * d[2][lane])
-                        .sqrt();
-                let tension = k[lane] * (length - rest[lane]) / length;
+            for (lane, sum) in sums.iter_mut().enumerate() {
+                // Lanes past the group's end read mass i itself and are masked out.
+                let (j, kind) = group
+                    .get(lane)
+                    .map_or((i, NO_KIND), |e| (e.other as usize, self.kind(e)));
+                let y = positions[j];
+                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                let tension = kind.k * (length - kind.rest) / length;
                 let short = length < self.tiny;
-                scale[lane] = if short { 0.0 } else { tension };
-                skipped += usize::from(short && lane < group.len());
-            }
-            for c in 0..3 {
-                for lane in 0..LANES {
-                    sum[c][lane] += scale[lane] * d[c][lane];
+                let valid = lane < group.len();
+                let scale = if short || !valid { 0.0 } else { tension };
+                skipped += usize::from(short && valid);
+                for c in 0..3 {
+                    sum[c] += scale * d[c];
                 }
             }
         }
-        let f = sum.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
+        let f = [0, 1, 2].map(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]));
         (f, skipped)
     }
 
@@ -419,6 +414,7 @@ impl Kernel {
         }
     }
 
+    /// Row i of the product, `LANES` ends at a time (the portable path).
     #[inline(always)]
     fn hessian_row(
         &self,
@@ -445,9 +441,10 @@ impl Kernel {
                 let exact = 1.0 - kind.rest / length;
                 // As `_mm256_max_pd`: 0 for a NaN.
                 let transverse = if !clamped || exact > 0.0 { exact } else { 0.0 };
+                let masked = short || lane >= group.len();
                 for c in 0..3 {
                     let term = kind.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
-                    sum[c] += if short { 0.0 } else { term };
+                    sum[c] += if masked { 0.0 } else { term };
                 }
             }
         }
@@ -524,7 +521,12 @@ impl Kernel {
                     _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
                     _mm256_mul_pd(d[2], d[2]),
                 ));
-                let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
+                // Short springs and the lanes past the group's end add nothing.
+                let valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+                    _mm256_set1_epi64x(group.len() as i64),
+                    _mm256_set_epi64x(3, 2, 1, 0),
+                ));
+                let counted = _mm256_andnot_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny), valid);
                 let u = [
                     _mm256_div_pd(d[0], length),
                     _mm256_div_pd(d[1], length),
@@ -549,7 +551,7 @@ impl Kernel {
                             parallel,
                         ),
                     );
-                    sum[c] = _mm256_add_pd(sum[c], _mm256_andnot_pd(short, term));
+                    sum[c] = _mm256_add_pd(sum[c], _mm256_and_pd(counted, term));
                 }
             }
             let mut lanes = [[0.0; LANES]; 3];
@@ -666,16 +668,6 @@ impl Kernel {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-fn has_avx2() -> bool {
-    std::is_x86_feature_detected!("avx2")
-}
-
-#[cfg(not(target_arch = "x86_64"))]
-fn has_avx2() -> bool {
-    false
-}
-
 impl ForceReport {
     /// Counts mass `i`'s force `value` and its `skipped` zero-length ends in.
     #[inline(always)]
@@ -770,10 +762,12 @@ mod tests {
                 );
             }
         }
-        let largest = forces
-            .iter()
-            .map(|f| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt());
-        assert_eq!(report.max_force, largest.fold(0.0, f64::max));
+        let magnitude = |f: &[f64; 3]| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+        assert_eq!(
+            report.max_force,
+            forces.iter().map(magnitude).fold(0.0, f64::max)
+        );
+        assert_eq!(magnitude(&forces[report.worst_mass]), report.max_force);
     }
 
     /// What each kernel computes on this processor, as bits.
@@ -796,10 +790,17 @@ mod tests {
         numbers.iter().map(|c| c.to_bits()).collect()
     }
 
+    /// The AVX2 lanes against the portable ones (a processor without AVX2 has only the latter,
+    /// and the test says so).
+    #[cfg(target_arch = "x86_64")]
     #[test]
     fn every_processor_gets_the_same_numbers() {
         let (model, positions) = case();
         let mut kernel = Kernel::new(&model);
+        if !kernel.avx2 {
+            eprintln!("no AVX2 here: only the portable lanes ran");
+            return;
+        }
         let vector = numbers(&kernel, &positions);
         kernel.avx2 = false;
         assert_eq!(vector, numbers(&kernel, &positions));
@@ -809,17 +810,25 @@ mod tests {
     fn the_lanes_sum_every_end_into_the_hessian_product() {
         let (model, positions) = case();
         let kernel = Kernel::new(&model);
-        // The Hessian: its products with a unit displacement of one coordinate are the blocks
-        // of `end_block`, summed.
+        // Its products with a unit displacement of one coordinate are the blocks of
+        // `end_block`, summed: on a mass whose last group is not full, one with several
+        // groups, and the mass with the zero-length spring.
         let n = positions.len();
-        for (i, c) in [(0, 0), (n / 2, 1), (n - 1, 2)] {
+        let ends = |i: usize| kernel.end_range(i).len();
+        let partial = (0..n).find(|&i| ends(i) % LANES != 0).unwrap();
+        let several = (0..n).find(|&i| ends(i) > LANES).unwrap();
+        let short = model.springs.a[0] as usize;
+        for ((i, c), clamped) in [(partial, 0), (several, 1), (short, 2)]
+            .into_iter()
+            .zip([false, true, false])
+        {
             let mut unit = vec![[0.0; 3]; n];
             unit[i][c] = 1.0;
             let mut product = vec![[0.0; 3]; n];
-            kernel.hessian_times(&positions, &unit, &mut product, false);
+            kernel.hessian_times(&positions, &unit, &mut product, clamped);
             let mut diagonal = [0.0; 3];
             for e in kernel.end_range(i) {
-                if let Some(block) = kernel.end_block(e, i, &positions, false) {
+                if let Some(block) = kernel.end_block(e, i, &positions, clamped) {
                     for r in 0..3 {
                         diagonal[r] += block[r][c];
                     }
