@@ -469,28 +469,7 @@ impl Laplacian {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn model(text: &str) -> crate::model::Model {
-        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
-        crate::model::build(&diagram).model.unwrap()
-    }
-
-    /// Perturbed positions, so that every spring has a direction and a tension of its own.
-    fn perturbed(model: &crate::model::Model) -> Vec<[f64; 3]> {
-        model
-            .positions
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let t = i as f64;
-                [
-                    p[0] + 0.1 * t.sin(),
-                    p[1] + 0.1 * (2.0 * t).cos(),
-                    p[2] + 0.05 * (3.0 * t).sin(),
-                ]
-            })
-            .collect()
-    }
+    use crate::relax::test_support::{model, perturbed};
 
     #[test]
     fn the_factor_solves_the_matrix_free_hessian() {

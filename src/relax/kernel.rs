@@ -452,7 +452,9 @@ impl Kernel {
     }
 
     /// `hessian_row` for masses `start..start + out.len()` in AVX2 registers, with the same
-    /// numbers.
+    /// finite numbers. Its gather repeats `force_on_avx2`'s: a shared `#[target_feature]`
+    /// helper returning the registers was not inlined and halved both kernels' speed
+    /// (measured: 91 M ends/s for the forces against about 200).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn hessian_rows_avx2(
@@ -700,29 +702,13 @@ fn invert3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn model(text: &str) -> Model {
-        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
-        crate::model::build(&diagram).model.unwrap()
-    }
+    use crate::relax::test_support::{model, perturbed};
 
     /// A double-bed model with tucks and floats (every kind of spring) at perturbed positions,
     /// with one spring made zero-length.
     fn case() -> (Model, Vec<[f64; 3]>) {
         let model = model(include_str!("../../examples/birdseye_jacquard.knit"));
-        let mut positions: Vec<[f64; 3]> = model
-            .positions
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let t = i as f64;
-                [
-                    p[0] + 0.1 * t.sin(),
-                    p[1] + 0.1 * (2.0 * t).cos(),
-                    p[2] + 0.05 * (3.0 * t).sin(),
-                ]
-            })
-            .collect();
+        let mut positions = perturbed(&model);
         let (a, b) = (model.springs.a[0] as usize, model.springs.b[0] as usize);
         positions[b] = positions[a];
         (model, positions)

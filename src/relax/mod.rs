@@ -22,6 +22,8 @@ mod descent;
 mod direct;
 mod kernel;
 mod newton;
+#[cfg(test)]
+mod test_support;
 mod triangular;
 mod verlet;
 
