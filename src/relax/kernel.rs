@@ -472,6 +472,16 @@ impl Kernel {
         for (offset, o) in out.iter_mut().enumerate() {
             let i = start + offset;
             let (x, vi) = (positions[i], v[i]);
+            let x = [
+                _mm256_set1_pd(x[0]),
+                _mm256_set1_pd(x[1]),
+                _mm256_set1_pd(x[2]),
+            ];
+            let vi = [
+                _mm256_set1_pd(vi[0]),
+                _mm256_set1_pd(vi[1]),
+                _mm256_set1_pd(vi[2]),
+            ];
             let mut sum = [zero; 3];
             for group in
                 self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
@@ -490,32 +500,14 @@ impl Kernel {
                 ];
                 let q = [v[j[0]], v[j[1]], v[j[2]], v[j[3]]];
                 let d = [
-                    _mm256_sub_pd(
-                        _mm256_set_pd(p[3][0], p[2][0], p[1][0], p[0][0]),
-                        _mm256_set1_pd(x[0]),
-                    ),
-                    _mm256_sub_pd(
-                        _mm256_set_pd(p[3][1], p[2][1], p[1][1], p[0][1]),
-                        _mm256_set1_pd(x[1]),
-                    ),
-                    _mm256_sub_pd(
-                        _mm256_set_pd(p[3][2], p[2][2], p[1][2], p[0][2]),
-                        _mm256_set1_pd(x[2]),
-                    ),
+                    _mm256_sub_pd(_mm256_set_pd(p[3][0], p[2][0], p[1][0], p[0][0]), x[0]),
+                    _mm256_sub_pd(_mm256_set_pd(p[3][1], p[2][1], p[1][1], p[0][1]), x[1]),
+                    _mm256_sub_pd(_mm256_set_pd(p[3][2], p[2][2], p[1][2], p[0][2]), x[2]),
                 ];
                 let w = [
-                    _mm256_sub_pd(
-                        _mm256_set1_pd(vi[0]),
-                        _mm256_set_pd(q[3][0], q[2][0], q[1][0], q[0][0]),
-                    ),
-                    _mm256_sub_pd(
-                        _mm256_set1_pd(vi[1]),
-                        _mm256_set_pd(q[3][1], q[2][1], q[1][1], q[0][1]),
-                    ),
-                    _mm256_sub_pd(
-                        _mm256_set1_pd(vi[2]),
-                        _mm256_set_pd(q[3][2], q[2][2], q[1][2], q[0][2]),
-                    ),
+                    _mm256_sub_pd(vi[0], _mm256_set_pd(q[3][0], q[2][0], q[1][0], q[0][0])),
+                    _mm256_sub_pd(vi[1], _mm256_set_pd(q[3][1], q[2][1], q[1][1], q[0][1])),
+                    _mm256_sub_pd(vi[2], _mm256_set_pd(q[3][2], q[2][2], q[1][2], q[0][2])),
                 ];
                 let k = _mm256_set_pd(kind[3].k, kind[2].k, kind[1].k, kind[0].k);
                 let rest = _mm256_set_pd(kind[3].rest, kind[2].rest, kind[1].rest, kind[0].rest);

@@ -683,9 +683,24 @@ impl<'a> Run<'a> {
 
     /// Recomputes the forces at the current positions.
     pub fn evaluate(&mut self) -> f64 {
-        self.report = self.kernel.forces(&self.positions, &mut self.forces);
-        self.force_evaluations += 1;
+        self.evaluate_then(&mut [], |_, _, _, _: &mut ()| {});
         self.residual()
+    }
+
+    /// `evaluate`, and `then(i, x_i, F_i, &mut out[i])` for every mass in the same pass
+    /// (`Kernel::forces_then`): Verlet's step.
+    pub fn evaluate_then<T: Send>(
+        &mut self,
+        out: &mut [T],
+        then: impl Fn(usize, &[f64; 3], &[f64; 3], &mut T) + Sync,
+    ) {
+        let positions = &self.positions;
+        self.report = self
+            .kernel
+            .forces_then(positions, &mut self.forces, out, |i, f, o| {
+                then(i, &positions[i], f, o)
+            });
+        self.force_evaluations += 1;
     }
 
     pub fn residual(&self) -> f64 {

@@ -66,13 +66,8 @@ fn steps(
         std::mem::swap(previous, &mut run.positions);
         std::mem::swap(&mut run.positions, &mut next);
         run.steps += 1;
-        let (positions, before) = (&run.positions, &previous[..]);
-        run.report = run
-            .kernel
-            .forces_then(positions, &mut run.forces, &mut next, |i, f, out| {
-                step(&positions[i], &before[i], f, out)
-            });
-        run.force_evaluations += 1;
+        let before = &previous[..];
+        run.evaluate_then(&mut next, |i, x, f, out| step(x, &before[i], f, out));
     }
 }
 
