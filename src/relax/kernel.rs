@@ -10,6 +10,8 @@ use rayon::prelude::*;
 
 use crate::model::Model;
 
+mod tensions;
+
 /// Above this many masses the sums over masses (energy, dot products) run on rayon's threads,
 /// in fixed chunks of `CHUNK`. The threshold and the chunks decide how a sum is rounded, so
 /// they stay as they are.
@@ -67,6 +69,9 @@ pub struct Kernel {
     /// Whether the processor has AVX2, for the lanes of the forces and the Hessian product.
     #[cfg(target_arch = "x86_64")]
     avx2: bool,
+    /// Every spring once, for the forces in two passes (up to `tensions::TWO_PASS_MASSES`
+    /// masses).
+    tensions: Option<tensions::Tensions>,
 }
 
 /// Spring ends of a mass taken at a time by the forces and the Hessian product
@@ -105,7 +110,10 @@ impl Kernel {
                     });
                 End { other, kind }
             })
-            .collect();
+            .collect::<Vec<End>>();
+        let tensions = (adjacency.offsets.len() - 1 <= tensions::TWO_PASS_MASSES)
+            .then(|| tensions::Tensions::new(&adjacency.offsets, &ends))
+            .flatten();
         Kernel {
             offsets: adjacency.offsets.clone(),
             ends,
@@ -114,6 +122,7 @@ impl Kernel {
             unit_force: model.params.k_yarn * model.params.wale_pitch,
             #[cfg(target_arch = "x86_64")]
             avx2: std::is_x86_feature_detected!("avx2"),
+            tensions,
         }
     }
 
@@ -180,8 +189,12 @@ impl Kernel {
             },
             zero_length: a.zero_length + b.zero_length,
         };
+        let measured = self.tensions.as_ref().map(|t| self.measure(t, positions));
         let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
-            let report = self.forces_in(start, positions, forces);
+            let report = match &measured {
+                Some(measured) => self.sum_tensions_in(measured, start, positions, forces),
+                None => self.forces_in(start, positions, forces),
+            };
             for (k, o) in out.iter_mut().enumerate() {
                 then(start + k, &forces[k], o);
             }
@@ -205,6 +218,9 @@ impl Kernel {
         };
         // The masses were compared by |F|² (see `ForceReport::note`).
         report.max_force = report.max_force.sqrt();
+        if let Some(measured) = &measured {
+            report.zero_length = measured.skipped;
+        }
         report
     }
 
@@ -788,6 +804,31 @@ mod tests {
         let vector = numbers(&kernel, &positions);
         kernel.avx2 = false;
         assert_eq!(vector, numbers(&kernel, &positions));
+        // And the one-pass gather's lanes.
+        kernel.tensions = None;
+        assert_eq!(vector, numbers(&kernel, &positions));
+        kernel.avx2 = true;
+        assert_eq!(vector, numbers(&kernel, &positions));
+    }
+
+    /// The two passes (each spring's tension once) against the one-pass gather (each tension
+    /// from both ends): the same bits, on any processor.
+    #[test]
+    fn two_passes_give_the_numbers_of_one() {
+        let (model, positions) = case();
+        let two_passes = Kernel::new(&model);
+        assert!(two_passes.tensions.is_some());
+        let mut one_pass = Kernel::new(&model);
+        one_pass.tensions = None;
+        let forces = |kernel: &Kernel| {
+            let mut forces = vec![[0.0; 3]; positions.len()];
+            let report = kernel.forces(&positions, &mut forces);
+            let bits: Vec<u64> = forces.iter().flatten().map(|c| c.to_bits()).collect();
+            (bits, report)
+        };
+        let (bits, report) = forces(&two_passes);
+        assert_eq!(report.zero_length, 2, "both ends of the zero-length spring");
+        assert_eq!((bits, report), forces(&one_pass));
     }
 
     #[test]
