@@ -8,7 +8,7 @@
 
 use rayon::prelude::*;
 
-use crate::model::Model;
+use crate::model::{Model, Springs};
 
 mod tensions;
 
@@ -58,8 +58,9 @@ struct Kind {
     rest: f64,
 }
 
-pub struct Kernel {
-    offsets: Vec<u32>,
+pub struct Kernel<'m> {
+    /// The model's adjacency: where each mass's ends start.
+    offsets: &'m [u32],
     ends: Vec<End>,
     kinds: Vec<Kind>,
     /// Springs shorter than this exert no force (MODEL.md §4: 1e-12·p).
@@ -69,9 +70,12 @@ pub struct Kernel {
     /// Whether the processor has AVX2, for the lanes of the forces and the Hessian product.
     #[cfg(target_arch = "x86_64")]
     avx2: bool,
-    /// Every spring once, for the forces in two passes (up to `tensions::TWO_PASS_MASSES`
-    /// masses).
-    tensions: Option<tensions::Tensions>,
+    /// The model's springs and each end's spring, for the forces' two passes
+    /// (`tensions`).
+    springs: &'m Springs,
+    end_spring: &'m [u32],
+    /// Every spring's tension at the positions being evaluated (see `tensions`).
+    scale: std::sync::Mutex<Vec<f64>>,
 }
 
 /// Spring ends of a mass taken at a time by the forces and the Hessian product
@@ -91,8 +95,8 @@ pub struct ForceReport {
     pub zero_length: usize,
 }
 
-impl Kernel {
-    pub fn new(model: &Model) -> Kernel {
+impl<'m> Kernel<'m> {
+    pub fn new(model: &'m Model) -> Kernel<'m> {
         let adjacency = &model.adjacency;
         let mut kinds = Vec::new();
         let mut index = std::collections::HashMap::new();
@@ -110,19 +114,18 @@ impl Kernel {
                     });
                 End { other, kind }
             })
-            .collect::<Vec<End>>();
-        let tensions = (adjacency.offsets.len() - 1 <= tensions::TWO_PASS_MASSES)
-            .then(|| tensions::Tensions::new(&adjacency.offsets, &ends))
-            .flatten();
+            .collect();
         Kernel {
-            offsets: adjacency.offsets.clone(),
+            offsets: &adjacency.offsets,
             ends,
             kinds,
             tiny: 1e-12 * model.params.wale_pitch,
             unit_force: model.params.k_yarn * model.params.wale_pitch,
             #[cfg(target_arch = "x86_64")]
             avx2: std::is_x86_feature_detected!("avx2"),
-            tensions,
+            springs: &model.springs,
+            end_spring: &adjacency.spring,
+            scale: std::sync::Mutex::new(vec![0.0; model.springs.k.len()]),
         }
     }
 
@@ -189,12 +192,9 @@ impl Kernel {
             },
             zero_length: a.zero_length + b.zero_length,
         };
-        let measured = self.tensions.as_ref().map(|t| self.measure(t, positions));
+        let measured = self.measure(positions);
         let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
-            let report = match &measured {
-                Some(measured) => self.sum_tensions_in(measured, start, positions, forces),
-                None => self.forces_in(start, positions, forces),
-            };
+            let report = self.sum_tensions_in(&measured, start, positions, forces);
             for (k, o) in out.iter_mut().enumerate() {
                 then(start + k, &forces[k], o);
             }
@@ -218,156 +218,8 @@ impl Kernel {
         };
         // The masses were compared by |F|² (see `ForceReport::note`).
         report.max_force = report.max_force.sqrt();
-        if let Some(measured) = &measured {
-            report.zero_length = measured.skipped;
-        }
+        report.zero_length = measured.skipped;
         report
-    }
-
-    /// The forces on masses `start..start + out.len()`: with AVX2 where the processor has it
-    /// (the same numbers: the lanes' arithmetic is exactly rounded either way).
-    fn forces_in(&self, start: usize, positions: &[[f64; 3]], out: &mut [[f64; 3]]) -> ForceReport {
-        #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            // SAFETY: the processor has AVX2 (checked in `Kernel::new`).
-            return unsafe { self.forces_in_avx2(start, positions, out) };
-        }
-        self.forces_in_lanes(start, positions, out)
-    }
-
-    /// `forces_in_lanes` with AVX2 enabled, so that `force_on_avx2` inlines into the loop.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn forces_in_avx2(
-        &self,
-        start: usize,
-        positions: &[[f64; 3]],
-        out: &mut [[f64; 3]],
-    ) -> ForceReport {
-        let mut report = ForceReport::default();
-        for (offset, f) in out.iter_mut().enumerate() {
-            let i = start + offset;
-            // SAFETY: this function's caller checked for AVX2.
-            let (value, skipped) = unsafe { self.force_on_avx2(i, positions) };
-            *f = value;
-            report.note(i, value, skipped);
-        }
-        report
-    }
-
-    /// `force_on` in AVX2 registers: the same operations in the same order, so the same finite
-    /// numbers (every one is exactly rounded, and none multiplies and adds in one step).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn force_on_avx2(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
-        use std::arch::x86_64::*;
-        let x = positions[i];
-        let x = [
-            _mm256_set1_pd(x[0]),
-            _mm256_set1_pd(x[1]),
-            _mm256_set1_pd(x[2]),
-        ];
-        let tiny = _mm256_set1_pd(self.tiny);
-        let mut sum = [_mm256_setzero_pd(); 3];
-        let mut skipped = 0;
-        for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
-        {
-            // Lanes past the group's end read mass i itself and are masked out.
-            let mut other = [i; LANES];
-            let mut kind = [NO_KIND; LANES];
-            for (lane, end) in group.iter().enumerate() {
-                other[lane] = end.other as usize;
-                kind[lane] = self.kind(end);
-            }
-            let p = [
-                positions[other[0]],
-                positions[other[1]],
-                positions[other[2]],
-                positions[other[3]],
-            ];
-            let d = [
-                _mm256_sub_pd(_mm256_set_pd(p[3][0], p[2][0], p[1][0], p[0][0]), x[0]),
-                _mm256_sub_pd(_mm256_set_pd(p[3][1], p[2][1], p[1][1], p[0][1]), x[1]),
-                _mm256_sub_pd(_mm256_set_pd(p[3][2], p[2][2], p[1][2], p[0][2]), x[2]),
-            ];
-            let k = _mm256_set_pd(kind[3].k, kind[2].k, kind[1].k, kind[0].k);
-            let rest = _mm256_set_pd(kind[3].rest, kind[2].rest, kind[1].rest, kind[0].rest);
-            let valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-                _mm256_set1_epi64x(group.len() as i64),
-                _mm256_set_epi64x(3, 2, 1, 0),
-            ));
-            let length = _mm256_sqrt_pd(_mm256_add_pd(
-                _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
-                _mm256_mul_pd(d[2], d[2]),
-            ));
-            let tension = _mm256_div_pd(_mm256_mul_pd(k, _mm256_sub_pd(length, rest)), length);
-            let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
-            let scale = _mm256_and_pd(valid, _mm256_andnot_pd(short, tension));
-            skipped +=
-                (_mm256_movemask_pd(_mm256_and_pd(short, valid)) as u32).count_ones() as usize;
-            sum[0] = _mm256_add_pd(sum[0], _mm256_mul_pd(scale, d[0]));
-            sum[1] = _mm256_add_pd(sum[1], _mm256_mul_pd(scale, d[1]));
-            sum[2] = _mm256_add_pd(sum[2], _mm256_mul_pd(scale, d[2]));
-        }
-        let mut lanes = [[0.0; LANES]; 3];
-        // SAFETY: each row of `lanes` holds four doubles.
-        unsafe {
-            _mm256_storeu_pd(lanes[0].as_mut_ptr(), sum[0]);
-            _mm256_storeu_pd(lanes[1].as_mut_ptr(), sum[1]);
-            _mm256_storeu_pd(lanes[2].as_mut_ptr(), sum[2]);
-        }
-        let f = lanes.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
-        (f, skipped)
-    }
-
-    /// The portable loop of `forces_in`.
-    #[inline(always)]
-    fn forces_in_lanes(
-        &self,
-        start: usize,
-        positions: &[[f64; 3]],
-        out: &mut [[f64; 3]],
-    ) -> ForceReport {
-        let mut report = ForceReport::default();
-        for (offset, f) in out.iter_mut().enumerate() {
-            let i = start + offset;
-            let (value, skipped) = self.force_on(i, positions);
-            *f = value;
-            report.note(i, value, skipped);
-        }
-        report
-    }
-
-    /// The force on mass `i`, its ends taken `LANES` at a time: each lane sums its own ends in
-    /// order and the lanes are added pairwise at the end, so the square roots and divisions of
-    /// a group run side by side in vector registers.
-    #[inline(always)]
-    fn force_on(&self, i: usize, positions: &[[f64; 3]]) -> ([f64; 3], usize) {
-        let x = positions[i];
-        let mut sums = [[0.0; 3]; LANES];
-        let mut skipped = 0;
-        for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
-        {
-            for (lane, sum) in sums.iter_mut().enumerate() {
-                // Lanes past the group's end read mass i itself and are masked out.
-                let (j, kind) = group
-                    .get(lane)
-                    .map_or((i, NO_KIND), |e| (e.other as usize, self.kind(e)));
-                let y = positions[j];
-                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                let tension = kind.k * (length - kind.rest) / length;
-                let short = length < self.tiny;
-                let valid = lane < group.len();
-                let scale = if short || !valid { 0.0 } else { tension };
-                skipped += usize::from(short && valid);
-                for c in 0..3 {
-                    sum[c] += scale * d[c];
-                }
-            }
-        }
-        let f = [0, 1, 2].map(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]));
-        (f, skipped)
     }
 
     /// Elastic energy Σ ½·k·(|d| − L)², each spring counted once.
@@ -739,28 +591,26 @@ mod tests {
         let mut forces = vec![[0.0; 3]; positions.len()];
         let report = kernel.forces(&positions, &mut forces);
         assert_eq!(report.zero_length, 2, "both ends of the zero-length spring");
-        // A plain sum over each mass's ends, in order.
+        // Each end's tension from its own d, as if the spring were seen from that end only,
+        // summed in four lanes of every fourth end: the same bits, though the kernel computes
+        // each spring's tension once, from one of its ends.
         for (i, f) in forces.iter().enumerate() {
             let x = positions[i];
-            let mut expected = [0.0f64; 3];
-            for e in kernel.end_range(i) {
+            let mut lanes = [[0.0f64; 3]; LANES];
+            for (n, e) in kernel.end_range(i).enumerate() {
                 let y = positions[kernel.end_other(e) as usize];
                 let d = [0, 1, 2].map(|c| y[c] - x[c]);
                 let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                if length < kernel.tiny {
-                    continue;
-                }
                 let kind = kernel.kind(&kernel.ends[e]);
+                let tension = kind.k * (length - kind.rest) / length;
+                let scale = if length < kernel.tiny { 0.0 } else { tension };
                 for c in 0..3 {
-                    expected[c] += kind.k * (length - kind.rest) / length * d[c];
+                    lanes[n % LANES][c] += scale * d[c];
                 }
             }
-            for c in 0..3 {
-                assert!(
-                    (f[c] - expected[c]).abs() <= 1e-12 * (1.0 + expected[c].abs()),
-                    "mass {i}: {f:?} against {expected:?}"
-                );
-            }
+            let expected =
+                [0, 1, 2].map(|c| (lanes[0][c] + lanes[1][c]) + (lanes[2][c] + lanes[3][c]));
+            assert_eq!(f.map(f64::to_bits), expected.map(f64::to_bits), "mass {i}");
         }
         let magnitude = |f: &[f64; 3]| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
         assert_eq!(
@@ -804,31 +654,6 @@ mod tests {
         let vector = numbers(&kernel, &positions);
         kernel.avx2 = false;
         assert_eq!(vector, numbers(&kernel, &positions));
-        // And the one-pass gather's lanes.
-        kernel.tensions = None;
-        assert_eq!(vector, numbers(&kernel, &positions));
-        kernel.avx2 = true;
-        assert_eq!(vector, numbers(&kernel, &positions));
-    }
-
-    /// The two passes (each spring's tension once) against the one-pass gather (each tension
-    /// from both ends): the same bits, on any processor.
-    #[test]
-    fn two_passes_give_the_numbers_of_one() {
-        let (model, positions) = case();
-        let two_passes = Kernel::new(&model);
-        assert!(two_passes.tensions.is_some());
-        let mut one_pass = Kernel::new(&model);
-        one_pass.tensions = None;
-        let forces = |kernel: &Kernel| {
-            let mut forces = vec![[0.0; 3]; positions.len()];
-            let report = kernel.forces(&positions, &mut forces);
-            let bits: Vec<u64> = forces.iter().flatten().map(|c| c.to_bits()).collect();
-            (bits, report)
-        };
-        let (bits, report) = forces(&two_passes);
-        assert_eq!(report.zero_length, 2, "both ends of the zero-length spring");
-        assert_eq!((bits, report), forces(&one_pass));
     }
 
     #[test]

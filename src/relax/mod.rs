@@ -562,7 +562,7 @@ fn newton_then_verlet(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress
 /// The state of one run, shared by the solvers.
 #[derive(Clone)]
 pub(crate) struct Run<'a> {
-    pub kernel: &'a Kernel,
+    pub kernel: &'a Kernel<'a>,
     pub positions: Vec<[f64; 3]>,
     pub forces: Vec<[f64; 3]>,
     pub report: ForceReport,
@@ -593,7 +593,7 @@ pub(crate) struct Run<'a> {
 impl<'a> Run<'a> {
     fn new(
         model: &Model,
-        kernel: &'a Kernel,
+        kernel: &'a Kernel<'a>,
         options: &RelaxOptions,
         start: &[[f64; 3]],
     ) -> Run<'a> {

@@ -672,7 +672,7 @@ mod tests {
 
     /// Verlet to ρ = 0.1, then the descent to ρ < 1e-6, as `auto` runs them on a wide flat
     /// fabric; also a run at the start (for a reference) and the time step.
-    fn verlet_then_descent<'a>(model: &Model, kernel: &'a Kernel) -> (Run<'a>, Run<'a>, f64) {
+    fn verlet_then_descent<'a>(model: &Model, kernel: &'a Kernel<'a>) -> (Run<'a>, Run<'a>, f64) {
         let options = RelaxOptions {
             tolerance: Some(1e-6),
             ..RelaxOptions::default()
