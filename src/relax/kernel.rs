@@ -1,10 +1,11 @@
 //! The force kernel: every spring end packed in adjacency order (other mass, index of its
 //! stiffness and rest length), so the gather for one mass reads one contiguous run. Forces are
-//! gathered per mass, so each mass's sum has a fixed order and the result is the same on any
-//! number of threads. For the forces and the Hessian product a mass's ends are taken four at
-//! a time, in AVX2 registers where the processor has them (measured in docs/performance.md:
-//! 1.3–1.9× the scalar loop for the forces, 1.5–2× for the product), with the same finite
-//! numbers on any processor.
+//! summed per mass, so each mass's sum has a fixed order and the result is the same on any
+//! number of threads; they are made in two passes (`tensions`: each spring's tension once,
+//! then each mass's sum). The Hessian product takes a mass's ends four at a time, in AVX2
+//! registers where the processor has them; the forces' first pass takes four springs at a
+//! time. Either gives the same finite numbers on any processor (measured in
+//! docs/performance.md).
 
 use rayon::prelude::*;
 
@@ -43,8 +44,8 @@ pub(crate) fn for_each_mass<T: Send>(out: &mut [T], update: impl Fn(usize, &mut 
 
 /// One spring seen from one of its masses: the other mass, and the spring's stiffness and
 /// rest length as an index into the kernel's table of distinct pairs. A fabric has only a
-/// handful of spring kinds, so an end takes 8 bytes instead of 24 and the gather, which is
-/// memory-bound above 10⁴ masses, streams a third of the bytes.
+/// handful of spring kinds, so an end takes 8 bytes instead of 24 and the gathers, which are
+/// memory-bound above 10⁴ masses, stream a third of the bytes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct End {
     other: u32,
@@ -78,8 +79,9 @@ pub struct Kernel<'m> {
     scale: std::sync::Mutex<Vec<f64>>,
 }
 
-/// Spring ends of a mass taken at a time by the forces and the Hessian product
-/// (`Kernel::force_on`, `Kernel::hessian_row`): four doubles fill an AVX2 register.
+/// Spring ends of a mass taken at a time by the Hessian product (`Kernel::hessian_row`) and
+/// the lanes of the forces' sums, and springs at a time by their first pass: four doubles fill
+/// an AVX2 register.
 const LANES: usize = 4;
 /// The stiffness and rest length of the lanes past a group's last end.
 const NO_KIND: Kind = Kind { k: 0.0, rest: 0.0 };
@@ -253,7 +255,7 @@ impl<'m> Kernel<'m> {
     }
 
     /// The Hessian times a vector: Σ over springs of k·[(1 − L/l) (I − uuᵀ) + uuᵀ]·(v_i − v_j),
-    /// gathered per mass, `LANES` ends at a time like `force_on`; `clamped` drops the negative
+    /// gathered per mass, `LANES` ends at a time; `clamped` drops the negative
     /// transverse term of compressed springs (then it is positive semi-definite), as in
     /// `end_block`.
     pub fn hessian_times(
@@ -323,9 +325,7 @@ impl<'m> Kernel<'m> {
     }
 
     /// `hessian_row` for masses `start..start + out.len()` in AVX2 registers, with the same
-    /// finite numbers. Its gather repeats `force_on_avx2`'s: a shared `#[target_feature]`
-    /// helper returning the registers was not inlined and halved both kernels' speed
-    /// (measured: 91 M ends/s for the forces against about 200).
+    /// finite numbers.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     unsafe fn hessian_rows_avx2(
