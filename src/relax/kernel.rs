@@ -68,7 +68,7 @@ pub struct Kernel<'m> {
     tiny: f64,
     /// One unit of yarn tension, k_y·p, the residual's scale.
     unit_force: f64,
-    /// Whether the processor has AVX2, for the lanes of the forces and the Hessian product.
+    /// Whether the processor has AVX2, for the forces' first pass and the Hessian product.
     #[cfg(target_arch = "x86_64")]
     avx2: bool,
     /// The model's springs and each end's spring, for the forces' two passes
@@ -89,7 +89,7 @@ const NO_KIND: Kind = Kind { k: 0.0, rest: 0.0 };
 /// Forces and what was learned computing them.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ForceReport {
-    /// Largest |F_i|.
+    /// Largest |F_i| (|F_i|² in the reports of chunks being merged, see `ForceReport::note`).
     pub max_force: f64,
     /// The mass with the largest force.
     pub worst_mass: usize,
@@ -536,8 +536,9 @@ impl<'m> Kernel<'m> {
 impl ForceReport {
     /// Counts mass `i`'s force `value` and its `skipped` zero-length ends in. While the
     /// masses are counted, `max_force` holds the largest |F|²: the square root is taken once,
-    /// at the end, not per mass (measured: 11 % of a force evaluation). The square root is
-    /// correctly rounded, so the largest force is the same number either way.
+    /// at the end, not per mass (measured: 11 % of a force evaluation). The square root never
+    /// decreases, so the largest force is the same number either way; of two masses whose |F|
+    /// round to the same number, the one with the larger |F|² is the worst.
     #[inline(always)]
     fn note(&mut self, i: usize, value: [f64; 3], skipped: usize) {
         self.zero_length += skipped;
@@ -580,6 +581,76 @@ mod tests {
         (model, positions)
     }
 
+    /// Asserts that `forces` are, bit for bit, each end's own tension (as if the spring were
+    /// seen from that end only) times its d, summed in four lanes of every fourth end, the
+    /// lanes added pairwise, though the kernel computes each spring's tension once, from one of
+    /// its ends. Returns the ends shorter than `tiny`.
+    fn assert_lane_sums(kernel: &Kernel, positions: &[[f64; 3]], forces: &[[f64; 3]]) -> usize {
+        let mut short = 0;
+        for (i, f) in forces.iter().enumerate() {
+            let x = positions[i];
+            let mut lanes = [[0.0f64; 3]; LANES];
+            for (n, e) in kernel.end_range(i).enumerate() {
+                let y = positions[kernel.end_other(e) as usize];
+                let d = [0, 1, 2].map(|c| y[c] - x[c]);
+                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                let kind = kernel.kind(&kernel.ends[e]);
+                let tension = kind.k * (length - kind.rest) / length;
+                let scale = if length < kernel.tiny { 0.0 } else { tension };
+                short += usize::from(length < kernel.tiny);
+                for c in 0..3 {
+                    lanes[n % LANES][c] += scale * d[c];
+                }
+            }
+            let expected =
+                [0, 1, 2].map(|c| (lanes[0][c] + lanes[1][c]) + (lanes[2][c] + lanes[3][c]));
+            assert_eq!(f.map(f64::to_bits), expected.map(f64::to_bits), "mass {i}");
+        }
+        short
+    }
+
+    /// Above the parallel threshold, with springs for several tasks of the first pass and a
+    /// count that is not a multiple of four, the last spring zero-length (so in the scalar
+    /// remainder): every chunk and the remainder are measured where they belong, on one and two
+    /// threads, and an evaluation inside another's update gets the same numbers.
+    #[test]
+    fn the_first_pass_covers_every_chunk_and_the_remainder() {
+        let model = model(
+            "wales 81\nyarn a\nyarn b\nrepeat 30 {\n  row a front \"K\" * 81\n  row b front \"KKT\" * 27\n}\nrow a front \"K\" * 81\n",
+        );
+        let kernel = Kernel::new(&model);
+        let springs = model.springs.k.len();
+        assert!(kernel.masses() >= MAP_PARALLEL_THRESHOLD);
+        assert!(springs > 2 * tensions::SPRING_CHUNK);
+        assert_ne!(springs % LANES, 0, "a scalar remainder");
+        let mut positions = perturbed(&model);
+        let last = springs - 1;
+        positions[model.springs.b[last] as usize] = positions[model.springs.a[last] as usize];
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut forces = vec![[0.0; 3]; positions.len()];
+            let report = pool.install(|| kernel.forces(&positions, &mut forces));
+            let short = assert_lane_sums(&kernel, &positions, &forces);
+            // Both ends of the last spring, and of any other between the same two masses.
+            assert!(short >= 2);
+            assert_eq!(report.zero_length, short, "{threads} threads");
+        }
+        // The kernel's buffer is held by the outer evaluation: the inner one makes its own.
+        let mut outer = vec![[0.0; 3]; positions.len()];
+        let mut inner = vec![[[0.0; 3]; 1]; positions.len()];
+        kernel.forces_then(&positions, &mut outer, &mut inner, |i, _, inner| {
+            if i == 0 {
+                let mut all = vec![[0.0; 3]; positions.len()];
+                kernel.forces(&positions, &mut all);
+                inner[0] = all[positions.len() - 1];
+            }
+        });
+        assert_eq!(inner[0][0], outer[positions.len() - 1]);
+    }
+
     #[test]
     fn the_lanes_sum_every_end_once() {
         let (model, positions) = case();
@@ -591,27 +662,7 @@ mod tests {
         let mut forces = vec![[0.0; 3]; positions.len()];
         let report = kernel.forces(&positions, &mut forces);
         assert_eq!(report.zero_length, 2, "both ends of the zero-length spring");
-        // Each end's tension from its own d, as if the spring were seen from that end only,
-        // summed in four lanes of every fourth end: the same bits, though the kernel computes
-        // each spring's tension once, from one of its ends.
-        for (i, f) in forces.iter().enumerate() {
-            let x = positions[i];
-            let mut lanes = [[0.0f64; 3]; LANES];
-            for (n, e) in kernel.end_range(i).enumerate() {
-                let y = positions[kernel.end_other(e) as usize];
-                let d = [0, 1, 2].map(|c| y[c] - x[c]);
-                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                let kind = kernel.kind(&kernel.ends[e]);
-                let tension = kind.k * (length - kind.rest) / length;
-                let scale = if length < kernel.tiny { 0.0 } else { tension };
-                for c in 0..3 {
-                    lanes[n % LANES][c] += scale * d[c];
-                }
-            }
-            let expected =
-                [0, 1, 2].map(|c| (lanes[0][c] + lanes[1][c]) + (lanes[2][c] + lanes[3][c]));
-            assert_eq!(f.map(f64::to_bits), expected.map(f64::to_bits), "mass {i}");
-        }
+        assert_eq!(assert_lane_sums(&kernel, &positions, &forces), 2);
         let magnitude = |f: &[f64; 3]| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
         assert_eq!(
             report.max_force,

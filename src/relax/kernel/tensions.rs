@@ -5,26 +5,58 @@
 //! gives the same bits as gathering each end's tension on its own, with half the square roots
 //! and divisions (measured in docs/performance.md). The tensions take 8 bytes per spring.
 
-use std::sync::{MutexGuard, PoisonError};
+use std::sync::{MutexGuard, TryLockError};
 
 use rayon::prelude::*;
 
 use super::{End, ForceReport, Kernel, LANES, MAP_PARALLEL_THRESHOLD};
 
 /// Springs per parallel task of the first pass.
-const SPRING_CHUNK: usize = 4096;
+pub(super) const SPRING_CHUNK: usize = 4096;
 
 /// The first pass's result, read by the second.
 pub(super) struct Measured<'a> {
-    scale: MutexGuard<'a, Vec<f64>>,
+    scale: Scale<'a>,
     /// Spring ends skipped for being shorter than `tiny` (both ends of a short spring).
     pub skipped: usize,
 }
 
+/// Where the tensions are written: the kernel's own buffer, or, while another evaluation
+/// holds it (one on another thread, or one inside `forces_then`'s update), a buffer of this
+/// evaluation's own, so that evaluations never wait for each other.
+enum Scale<'a> {
+    Shared(MutexGuard<'a, Vec<f64>>),
+    Own(Vec<f64>),
+}
+
+impl std::ops::Deref for Scale<'_> {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        match self {
+            Scale::Shared(guard) => guard,
+            Scale::Own(own) => own,
+        }
+    }
+}
+
+impl std::ops::DerefMut for Scale<'_> {
+    fn deref_mut(&mut self) -> &mut [f64] {
+        match self {
+            Scale::Shared(guard) => guard,
+            Scale::Own(own) => own,
+        }
+    }
+}
+
 impl Kernel<'_> {
-    /// The first pass: every spring's k·(l − L)/l at `positions` (0 where l < `tiny`).
+    /// The first pass: every spring's k·(l − L)/l at `positions` (0 where l < `tiny`). A
+    /// poisoned buffer serves as well: this pass writes every number before any is read.
     pub(super) fn measure(&self, positions: &[[f64; 3]]) -> Measured<'_> {
-        let mut scale = self.scale.lock().unwrap_or_else(PoisonError::into_inner);
+        let mut scale = match self.scale.try_lock() {
+            Ok(guard) => Scale::Shared(guard),
+            Err(TryLockError::Poisoned(poisoned)) => Scale::Shared(poisoned.into_inner()),
+            Err(TryLockError::WouldBlock) => Scale::Own(vec![0.0; self.springs.k.len()]),
+        };
         let measure = |(first, scale): (usize, &mut [f64])| {
             let first = first * SPRING_CHUNK;
             #[cfg(target_arch = "x86_64")]
