@@ -534,14 +534,13 @@ impl<'m> Kernel<'m> {
 }
 
 impl ForceReport {
-    /// Counts mass `i`'s force `value` and its `skipped` zero-length ends in. While the
-    /// masses are counted, `max_force` holds the largest |F|²: the square root is taken once,
+    /// Counts mass `i`'s force `value` in (the zero-length ends are counted by the forces'
+    /// first pass). While the masses are counted, `max_force` holds the largest |F|²: the square root is taken once,
     /// at the end, not per mass (measured: 11 % of a force evaluation). The square root never
     /// decreases, so the largest force is the same number either way; of two masses whose |F|
     /// round to the same number, the one with the larger |F|² is the worst.
     #[inline(always)]
-    fn note(&mut self, i: usize, value: [f64; 3], skipped: usize) {
-        self.zero_length += skipped;
+    fn note(&mut self, i: usize, value: [f64; 3]) {
         let squared = value[0] * value[0] + value[1] * value[1] + value[2] * value[2];
         if worse(squared, self.max_force) {
             self.max_force = squared;

@@ -164,7 +164,7 @@ impl Kernel<'_> {
     }
 
     /// The second pass for masses `start..start + out.len()` (its report counts no skipped
-    /// ends: the first pass did).
+    /// ends: the first pass does).
     pub(super) fn sum_tensions_in(
         &self,
         measured: &Measured,
@@ -176,7 +176,7 @@ impl Kernel<'_> {
         for (offset, f) in out.iter_mut().enumerate() {
             let i = start + offset;
             *f = self.sum_on(measured, i, positions);
-            report.note(i, *f, 0);
+            report.note(i, *f);
         }
         report
     }
@@ -198,6 +198,8 @@ impl Kernel<'_> {
                 sum[c] += scale * (y[c] - x[c]);
             }
         };
+        // Whole groups of four, then the rest: the lanes' sums stay in registers (a loop
+        // indexing the lanes by n % 4 ran the two passes at 128–137 M ends/s against 172).
         let groups = ends.chunks_exact(LANES).zip(springs.chunks_exact(LANES));
         for (group, group_springs) in groups {
             for lane in 0..LANES {
