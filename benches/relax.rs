@@ -1,6 +1,7 @@
 //! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
 //! threads, the energy and the Hessian product on one thread, and time to a residual of 1e-6
-//! for Verlet and auto on a 100 × 100 tuck pattern.
+//! for Verlet and auto on a 100 × 100 tuck pattern, and for auto on a 96 × 96 refolding
+//! ("KT") pattern.
 //! Results: docs/performance.md.
 
 use std::hint::black_box;
@@ -11,7 +12,7 @@ use knitc::relax::{Kernel, RelaxOptions, Solver, relax};
 
 #[path = "common/patterns.rs"]
 mod patterns;
-use patterns::tuck_pattern;
+use patterns::{rows_pattern, tuck_pattern};
 
 fn kernel(c: &mut Criterion) {
     let mut group = c.benchmark_group("force_kernel");
@@ -94,5 +95,25 @@ fn time_to_tolerance(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, kernel, other_kernels, time_to_tolerance);
+/// A fabric whose Verlet creeps: `auto` is Verlet with checks for most of the run.
+fn refolding(c: &mut Criterion) {
+    let mut group = c.benchmark_group("relax_96x96_refolding");
+    group.sample_size(10);
+    group.measurement_time(Duration::from_secs(30));
+    let model = rows_pattern(96, 96, "KT");
+    let options = RelaxOptions::default();
+    let result = relax(&model, &options);
+    eprintln!(
+        "auto: {} masses, {} steps, {} factorizations, residual {:.2e}, estimated error {:.2e} pitches",
+        model.masses.len(),
+        result.stats.steps,
+        result.stats.factorizations,
+        result.stats.residual,
+        result.stats.error_estimate
+    );
+    group.bench_function("auto", |b| b.iter(|| black_box(relax(&model, &options))));
+    group.finish();
+}
+
+criterion_group!(benches, kernel, other_kernels, time_to_tolerance, refolding);
 criterion_main!(benches);

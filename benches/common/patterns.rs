@@ -6,10 +6,17 @@ use knitc::model::Model;
 /// A single-bed tuck pattern of about `wales × rows × 7/8` masses: plain rows alternating with
 /// rows tucking every fourth needle, in two yarns.
 pub fn tuck_pattern(wales: usize, rows: usize) -> Model {
+    rows_pattern(wales, rows, "KKKT")
+}
+
+/// Plain rows alternating with rows repeating `row` (wales a multiple of its length), in two
+/// yarns: `"KT"` is the refolding pattern of docs/performance.md, whose Verlet passes by saddles
+/// and creeps for thousands of steps.
+pub fn rows_pattern(wales: usize, rows: usize, row: &str) -> Model {
     let text = format!(
-        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"KKKT\" * {}\n}}\nrow a front \"K\" * {wales}\n",
+        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"{row}\" * {}\n}}\nrow a front \"K\" * {wales}\n",
         rows / 2,
-        wales / 4
+        wales / row.len()
     );
     let diagram = knitc::compile("bench.knit", text.as_bytes())
         .diagram

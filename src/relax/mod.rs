@@ -27,6 +27,8 @@ mod test_support;
 mod triangular;
 mod verlet;
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use crate::diagnostics::{Diagnostic, Span};
@@ -83,6 +85,11 @@ pub struct RelaxOptions {
     /// Residual at which `auto` first asks whether Verlet is close enough to hand over to
     /// Newton (and again at every tenfold fall).
     pub switch_residual: f64,
+    /// Verlet steps after which `auto` on a flat fabric asks again, whatever the residual
+    /// (while above the tolerance): a refolding fabric's Verlet can creep for thousands of
+    /// steps just above the residual of its next check where Newton would already finish
+    /// (measured, docs/performance.md: 2 000 steps).
+    pub check_every: u64,
     /// The start given to `relax_from` is a previous equilibrium (after an edit): `auto` goes
     /// straight to Newton, with long steps.
     pub warm: bool,
@@ -107,6 +114,7 @@ impl Default for RelaxOptions {
             strict: false,
             displacement_tolerance: 1e-6,
             switch_residual: 1e-1,
+            check_every: 2000,
             descent_distance: 5.0,
             warm: false,
             estimate_error: true,
@@ -290,18 +298,27 @@ fn auto(
     // Verlet's first leg.
     let mut factor_beside_verlet =
         flat && run.positions.len() >= LAPLACIAN_ESTIMATE_MASSES && handover > tolerance;
+    // Measured (docs/performance.md): on double-bed fabrics no periodic check handed over
+    // (cable2x2: 205 more factorizations in the same 166 951 steps).
+    let check_every = if flat {
+        options.check_every.max(1)
+    } else {
+        u64::MAX
+    };
+    // Set when the check's Verlet already ran the next leg.
+    let mut leg_done = false;
     loop {
         if std::mem::take(&mut factor_beside_verlet) {
             verlet_factoring_laplacian(run, dt, handover, progress);
-        } else {
-            run.tolerance = handover;
-            verlet::run(run, dt, progress);
-            run.tolerance = tolerance;
+        } else if !std::mem::take(&mut leg_done) {
+            leg(run, dt, handover, check_every, progress);
         }
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
         }
-        if handover <= tolerance {
+        // Paused after `check_every` steps, above the residual of this check.
+        let paused_early = run.residual() >= handover;
+        if handover <= tolerance && !paused_early {
             // Verlet met the criterion itself: Newton polishes within its budget, and if it
             // cannot finish, Verlet's own result stands. In the nearly flat valleys of a
             // double-bed fabric Newton creeps on the clamped Hessian, so there it gets only
@@ -323,56 +340,182 @@ fn auto(
             } else {
                 return;
             }
+            handover /= 10.0;
         } else {
             // Factored beside Verlet's first leg, unless that failed.
             let by_laplacian = !checked && run.linear.laplacian.is_some();
-            let estimate = if by_laplacian {
-                newton::estimate_by_laplacian(run)
+            let descent_distance = options.descent_distance;
+            let next_check = if paused_early {
+                handover
             } else {
-                newton::error_estimate(run)
+                (handover / 10.0).max(tolerance)
+            };
+            let check = |run: &mut Run| {
+                let estimate = if by_laplacian {
+                    newton::estimate_by_laplacian(run)
+                } else {
+                    newton::error_estimate(run)
+                };
+                let verdict = if flat && !descended && estimate.largest > descent_distance {
+                    Verdict::Descend
+                } else if close_enough(estimate)
+                    && (!paused_early || run.linear.last_factor_exact())
+                {
+                    // A periodic check hands over only where the exact Hessian is positive
+                    // definite: on a refolding fabric most are near a saddle, where Newton
+                    // spent up to 47 factorizations before it gave up (docs/performance.md).
+                    Verdict::HandOver
+                } else {
+                    Verdict::GoOn
+                };
+                (estimate, verdict)
+            };
+            let Some((estimate, verdict)) = check_beside_verlet(
+                run,
+                |ahead, progress| leg(ahead, dt, next_check, check_every, progress),
+                check,
+                progress,
+            ) else {
+                return;
             };
             if by_laplacian && estimate.largest <= options.descent_distance {
                 // No descent: its factor goes.
                 run.linear.laplacian = None;
             }
             checked = true;
-            if flat && !descended && estimate.largest > options.descent_distance {
-                // Verlet has gone far enough to pick its equilibrium, but the fabric still has
-                // far to contract, which is what Verlet is slowest at: the local–global
-                // descent finishes it, then Newton polishes. If the descent cannot finish, or
-                // ends where the exact Hessian is not positive definite (a saddle Verlet would
-                // slide away from), Verlet resumes where it paused.
-                descended = true;
-                let paused = run.clone();
-                // Verlet's velocity is kept in the paused copy only.
-                run.previous = None;
-                if descend_and_polish(run, &paused, progress)
-                    || run.failure.is_some()
-                    || run.cancelled
-                {
-                    return;
+            match verdict {
+                Verdict::GoOn => leg_done = true,
+                Verdict::Descend => {
+                    // Verlet has gone far enough to pick its equilibrium, but the fabric
+                    // still has far to contract, which is what Verlet is slowest at: the
+                    // local–global descent finishes it, then Newton polishes. If the descent
+                    // cannot finish, or ends where the exact Hessian is not positive definite
+                    // (a saddle Verlet would slide away from), Verlet resumes where it paused.
+                    descended = true;
+                    let paused = run.clone();
+                    // Verlet's velocity is kept in the paused copy only.
+                    run.previous = None;
+                    if descend_and_polish(run, &paused, progress)
+                        || run.failure.is_some()
+                        || run.cancelled
+                    {
+                        return;
+                    }
+                    run.resume(paused);
                 }
-                run.resume(paused);
-            } else if close_enough(estimate) {
-                // A speculative handover: if Newton does not converge within its budget,
-                // Verlet resumes exactly where it paused, so its path (and equilibrium) is
-                // unchanged.
-                let paused = run.clone();
-                if newton_within_budget(run, Some(0), progress) {
-                    return;
+                Verdict::HandOver => {
+                    // A speculative handover: if Newton does not converge within its budget,
+                    // Verlet resumes exactly where it paused, so its path (and equilibrium)
+                    // is unchanged.
+                    let paused = run.clone();
+                    if newton_within_budget(run, Some(0), progress) {
+                        return;
+                    }
+                    if run.failure.is_some() || run.cancelled {
+                        return;
+                    }
+                    run.resume(paused);
                 }
-                if run.failure.is_some() || run.cancelled {
-                    return;
-                }
-                run.resume(paused);
             }
+            handover = next_check;
         }
-        handover = if handover > tolerance {
-            (handover / 10.0).max(tolerance)
-        } else {
-            handover / 10.0
-        };
     }
+}
+
+/// One leg of `auto`'s Verlet: to ρ = `residual`, or (while that is at or above the run's
+/// tolerance) for `every` steps, whichever comes first.
+fn leg(
+    run: &mut Run,
+    dt: f64,
+    residual: f64,
+    every: u64,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
+    let (tolerance, max_steps) = (run.tolerance, run.max_steps);
+    run.tolerance = residual;
+    if residual >= tolerance {
+        run.max_steps = max_steps.min(run.steps.saturating_add(every));
+    }
+    verlet::run(run, dt, progress);
+    run.tolerance = tolerance;
+    run.max_steps = max_steps;
+}
+
+/// What `auto` does after a check.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Verdict {
+    /// Verlet goes on to the next check.
+    GoOn,
+    /// The local–global descent from the checked state.
+    Descend,
+    /// Newton from the checked state.
+    HandOver,
+}
+
+/// `auto`'s check on a scoped thread, while Verlet runs its next `leg` on this one from the
+/// same state, as it will after a check whose verdict is `GoOn`: a check's factorizations
+/// are sequential, so a check that says "go on" costs Verlet only the second core instead of
+/// its time. Any other verdict halts that Verlet, and the run stays where the check left it.
+/// With `GoOn` the run takes over where that Verlet got to, with the check's work counted:
+/// the same state (Verlet's steps do not depend on the thread count) and the same counts as
+/// when, on one thread, the check runs first and the leg after it. None when the caller
+/// stopped the run during that leg (the run keeps Verlet's state).
+fn check_beside_verlet<'a>(
+    run: &mut Run<'a>,
+    mut leg: impl FnMut(&mut Run<'a>, &mut dyn FnMut(&Progress) -> bool),
+    check: impl Fn(&mut Run<'a>) -> (newton::Estimate, Verdict) + Sync,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Option<(newton::Estimate, Verdict)> {
+    let halt = Arc::new(AtomicBool::new(false));
+    let mut ahead = run.clone();
+    ahead.halt = Some(halt.clone());
+    let counts = |run: &Run| {
+        [
+            run.steps,
+            run.force_evaluations,
+            run.hessian_products,
+            run.factorizations,
+        ]
+    };
+    let before = counts(run);
+    let checked = |run: &mut Run<'a>| {
+        let (estimate, verdict) = check(run);
+        if verdict != Verdict::GoOn {
+            halt.store(true, Ordering::Relaxed);
+        }
+        (estimate, verdict)
+    };
+    let (estimate, verdict) = if rayon::current_num_threads() > 1 {
+        // The check takes one of rayon's threads; Verlet's passes, sent to the same pool,
+        // run on the others meanwhile, so no core is shared by two busy threads.
+        let mut outcome = None;
+        rayon::in_place_scope(|scope| {
+            scope.spawn(|_| outcome = Some(checked(&mut *run)));
+            leg(&mut ahead, progress);
+        });
+        outcome.expect("the scope waits for the check")
+    } else {
+        let (estimate, verdict) = checked(&mut *run);
+        if verdict == Verdict::GoOn {
+            leg(&mut ahead, progress);
+        }
+        (estimate, verdict)
+    };
+    if verdict == Verdict::GoOn || ahead.cancelled {
+        let done = counts(&ahead);
+        let [steps, evaluations, products, factorizations] = counts(run);
+        run.steps = steps + done[0] - before[0];
+        run.force_evaluations = evaluations + done[1] - before[1];
+        run.hessian_products = products + done[2] - before[2];
+        run.factorizations = factorizations + done[3] - before[3];
+        run.cancelled = ahead.cancelled;
+        run.failure = ahead.failure.take();
+        run.resume(ahead);
+        if run.cancelled {
+            return None;
+        }
+    }
+    Some((estimate, verdict))
 }
 
 /// Verlet to ρ = `residual` while a scoped thread factors the spring Laplacian into
@@ -588,6 +731,9 @@ pub(crate) struct Run<'a> {
     pub previous: Option<Vec<[f64; 3]>>,
     /// Newton's linear solver, kept for the whole run.
     pub linear: newton::LinearCache,
+    /// Set by another thread to stop Verlet at its next step: a Verlet that went on beside a
+    /// check whose verdict makes its steps unneeded (`check_beside_verlet`).
+    pub halt: Option<Arc<AtomicBool>>,
 }
 
 impl<'a> Run<'a> {
@@ -627,6 +773,7 @@ impl<'a> Run<'a> {
             failure: None,
             error_estimate: None,
             linear: Default::default(),
+            halt: None,
         };
         run.evaluate();
         run

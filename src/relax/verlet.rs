@@ -86,6 +86,10 @@ fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
         return true;
     }
     run.steps >= run.max_steps
+        || run
+            .halt
+            .as_ref()
+            .is_some_and(|halt| halt.load(std::sync::atomic::Ordering::Relaxed))
 }
 
 /// FIRE (fast inertial relaxation engine, Bitzek et al. 2006, with the 2020 "FIRE 2.0"

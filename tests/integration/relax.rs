@@ -614,6 +614,101 @@ fn auto_reaches_verlet_on_generated_single_bed_patterns() {
     );
 }
 
+/// `auto` on `threads` threads: on two its checks run beside a Verlet that goes on from the
+/// checked state, on one the check runs first and Verlet after it.
+fn auto_on(
+    threads: usize,
+    model: &Model,
+    options: &RelaxOptions,
+    progress: &mut (dyn FnMut(&relax::Progress) -> bool + Send),
+) -> relax::Relaxed {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(|| relax::relax_from(model, options, &model.positions, progress))
+}
+
+/// The 32 × 32 "KTTK" pattern makes five checks that let Verlet go on before its handover
+/// (and with `check_every` 60, periodic ones too, some of which try Newton): the run beside
+/// Verlet takes over where Verlet got to with the check's work counted, so one and two
+/// threads give the same bits and the same counts, and both land on Verlet's equilibrium.
+#[test]
+fn checks_beside_verlet_give_the_same_run_on_one_and_two_threads() {
+    let model = tuck_rows(32, 32, "KTTK");
+    let reference = relax::relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: Some(1e-10),
+            max_steps: Some(3_000_000),
+            ..RelaxOptions::default()
+        },
+    );
+    let periodic = RelaxOptions {
+        check_every: 60,
+        ..RelaxOptions::default()
+    };
+    let mut runs = Vec::new();
+    for options in [RelaxOptions::default(), periodic] {
+        let one = auto_on(1, &model, &options, &mut |_| true);
+        let two = auto_on(2, &model, &options, &mut |_| true);
+        assert!(one.stats.converged, "{:?}", one.stats);
+        assert_eq!(one.positions, two.positions, "{}", options.check_every);
+        assert_eq!(one.stats.steps, two.stats.steps);
+        assert_eq!(one.stats.force_evaluations, two.stats.force_evaluations);
+        assert_eq!(one.stats.factorizations, two.stats.factorizations);
+        assert_eq!(one.stats.error_estimate, two.stats.error_estimate);
+        let distance = rigid_distance(&one.positions, &reference.positions, 1.0);
+        assert!(
+            distance < 1e-6,
+            "{distance} pitches from Verlet's equilibrium"
+        );
+        runs.push(one.stats);
+    }
+    // The counts of the run before the checks moved beside Verlet (each check, then Verlet
+    // from the checked state): a check's work or Verlet's steps left out would change them.
+    let (tenfold, periodic) = (&runs[0], &runs[1]);
+    assert_eq!(
+        (
+            tenfold.steps,
+            tenfold.force_evaluations,
+            tenfold.factorizations
+        ),
+        (899, 900, 16)
+    );
+    // Measured with the periodic checks: 732 steps and 36 factorizations.
+    assert!(
+        periodic.factorizations > tenfold.factorizations + 5,
+        "{runs:?}"
+    );
+    assert!(periodic.steps < tenfold.steps, "{runs:?}");
+}
+
+/// Stopped while Verlet runs beside a check (its first report, at step 128, comes after the
+/// first check at step 121): the run keeps that Verlet's state, the same on one and two
+/// threads.
+#[test]
+fn a_run_cancelled_beside_a_check_keeps_verlets_state() {
+    let model = tuck_rows(32, 32, "KTTK");
+    let cancelled = |threads: usize| {
+        auto_on(threads, &model, &RelaxOptions::default(), &mut |progress| {
+            progress.step < 128
+        })
+    };
+    let (one, two) = (cancelled(1), cancelled(2));
+    assert!(
+        one.stats.cancelled && !one.stats.converged,
+        "{:?}",
+        one.stats
+    );
+    assert_eq!(one.stats.steps, 128, "{:?}", one.stats);
+    assert!(one.stats.factorizations > 0, "{:?}", one.stats);
+    assert!(all_finite(&one.positions));
+    assert_eq!(one.positions, two.positions);
+    assert_eq!(one.stats.steps, two.stats.steps);
+}
+
 /// At a loose tolerance a double-bed fabric is still far from any equilibrium and Newton
 /// creeps in its nearly flat valleys on the clamped Hessian: `auto`'s polish gives up after a
 /// few such steps and Verlet's own result stands (it took 108 factorizations before).
