@@ -83,12 +83,14 @@ pub struct RelaxOptions {
     /// this many wale pitches.
     pub displacement_tolerance: f64,
     /// Residual at which `auto` first asks whether Verlet is close enough to hand over to
-    /// Newton (and again at every tenfold fall).
+    /// Newton (and again at every tenfold fall, and on a flat fabric every `check_every`
+    /// steps).
     pub switch_residual: f64,
-    /// Verlet steps after which `auto` on a flat fabric asks again, whatever the residual
-    /// (while above the tolerance): a refolding fabric's Verlet can creep for thousands of
-    /// steps just above the residual of its next check where Newton would already finish
-    /// (measured, docs/performance.md: 2 000 steps).
+    /// Verlet steps after which `auto` on a flat fabric asks again after its first check,
+    /// whatever the residual (while the next check's residual is at or above the tolerance;
+    /// 0 counts as 1): a refolding fabric's Verlet can creep for thousands of steps just
+    /// above the residual of its next check where Newton would already finish (measured,
+    /// docs/performance.md: 2 000 steps).
     pub check_every: u64,
     /// The start given to `relax_from` is a previous equilibrium (after an edit): `auto` goes
     /// straight to Newton, with long steps.
@@ -261,7 +263,8 @@ const MOMENTUM_STALL: u64 = 250;
 /// `auto`: from a previous equilibrium (a warm start), Newton at once; from the initial
 /// state, the paper's Verlet until a Newton step says the state is close enough to its
 /// equilibrium (see `HANDOVER_ERROR`; checked at ρ = `switch_residual` and every tenfold fall
-/// after it), then Newton to a bounded displacement error. A handover whose Newton meets an
+/// after it, on a flat fabric also every `check_every` steps, each check on another core
+/// while Verlet goes on: `check_beside_verlet`), then Newton to a bounded displacement error. A handover whose Newton meets an
 /// indefinite exact Hessian or does not converge within `NEWTON_BUDGET` iterations is taken
 /// back and Verlet goes on to the next check; at the tolerance itself Newton polishes
 /// Verlet's result within the same budget.
@@ -311,7 +314,9 @@ fn auto(
         if std::mem::take(&mut factor_beside_verlet) {
             verlet_factoring_laplacian(run, dt, handover, progress);
         } else if !std::mem::take(&mut leg_done) {
-            leg(run, dt, handover, check_every, progress);
+            // No periodic check before the first one, at `switch_residual`.
+            let every = if checked { check_every } else { u64::MAX };
+            leg(run, dt, handover, every, progress);
         }
         if run.failure.is_some() || run.cancelled || run.steps >= run.max_steps {
             return;
@@ -356,18 +361,21 @@ fn auto(
                 } else {
                     newton::error_estimate(run)
                 };
-                let verdict = if flat && !descended && estimate.largest > descent_distance {
-                    Verdict::Descend
-                } else if close_enough(estimate)
-                    && (!paused_early || run.linear.last_factor_exact())
-                {
-                    // A periodic check hands over only where the exact Hessian is positive
-                    // definite: on a refolding fabric most are near a saddle, where Newton
-                    // spent up to 47 factorizations before it gave up (docs/performance.md).
-                    Verdict::HandOver
-                } else {
-                    Verdict::GoOn
-                };
+                // The descent starts only at a tenfold fall, as from the first check, which
+                // is where Verlet has picked its equilibrium.
+                let verdict =
+                    if flat && !descended && !paused_early && estimate.largest > descent_distance {
+                        Verdict::Descend
+                    } else if close_enough(estimate)
+                        && (!paused_early || run.linear.last_factor_exact())
+                    {
+                        // A periodic check hands over only where the exact Hessian is positive
+                        // definite: on a refolding fabric most are near a saddle, where Newton
+                        // spent up to 47 factorizations before it gave up (docs/performance.md).
+                        Verdict::HandOver
+                    } else {
+                        Verdict::GoOn
+                    };
                 (estimate, verdict)
             };
             let Some((estimate, verdict)) = check_beside_verlet(
@@ -459,7 +467,9 @@ enum Verdict {
 /// With `GoOn` the run takes over where that Verlet got to, with the check's work counted:
 /// the same state (Verlet's steps do not depend on the thread count) and the same counts as
 /// when, on one thread, the check runs first and the leg after it. None when the caller
-/// stopped the run during that leg (the run keeps Verlet's state).
+/// stopped the run during that leg (the run keeps Verlet's state). The caller's progress
+/// callback may see reports of a leg that is then not taken (their steps run ahead of the
+/// next phase's).
 fn check_beside_verlet<'a>(
     run: &mut Run<'a>,
     mut leg: impl FnMut(&mut Run<'a>, &mut dyn FnMut(&Progress) -> bool),
@@ -501,19 +511,28 @@ fn check_beside_verlet<'a>(
         }
         (estimate, verdict)
     };
-    if verdict == Verdict::GoOn || ahead.cancelled {
-        let done = counts(&ahead);
-        let [steps, evaluations, products, factorizations] = counts(run);
-        run.steps = steps + done[0] - before[0];
-        run.force_evaluations = evaluations + done[1] - before[1];
-        run.hessian_products = products + done[2] - before[2];
-        run.factorizations = factorizations + done[3] - before[3];
-        run.cancelled = ahead.cancelled;
-        run.failure = ahead.failure.take();
+    if verdict != Verdict::GoOn {
+        // That Verlet's steps are not taken, and a stop the caller asked for during them is
+        // asked again by the next report (the descent's or Newton's), as on one thread.
+        return Some((estimate, verdict));
+    }
+    let done = counts(&ahead);
+    let [steps, evaluations, products, factorizations] = counts(run);
+    run.steps = steps + done[0] - before[0];
+    run.force_evaluations = evaluations + done[1] - before[1];
+    run.hessian_products = products + done[2] - before[2];
+    run.factorizations = factorizations + done[3] - before[3];
+    run.cancelled = ahead.cancelled;
+    run.failure = ahead.failure.take();
+    if done[1] == before[1] {
+        // No step (the checked state was already below the leg's residual): the estimate's
+        // factor still belongs to the state, and Newton's first step reuses it.
+        run.previous = ahead.previous;
+    } else {
         run.resume(ahead);
-        if run.cancelled {
-            return None;
-        }
+    }
+    if run.cancelled {
+        return None;
     }
     Some((estimate, verdict))
 }

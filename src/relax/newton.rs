@@ -30,8 +30,8 @@ pub(crate) struct LinearCache {
 }
 
 impl LinearCache {
-    /// The state was changed without a force evaluation (a paused run put back): the factor
-    /// no longer belongs to it.
+    /// The state was put back or taken over from a copy of the run (a paused Verlet, or the
+    /// one beside a check): the factor no longer belongs to it.
     pub fn forget_factor(&mut self) {
         self.exact_at = None;
     }

@@ -72,7 +72,8 @@ fn steps(
 }
 
 /// The checks before every time step: a non-finite force stops the run as diverged and puts
-/// back `last_finite`; the residual criterion and the step budget stop it too.
+/// back `last_finite`; the residual criterion, the step budget and the run's `halt` flag stop
+/// it too.
 fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
     let residual = run.residual();
     if !residual.is_finite() {

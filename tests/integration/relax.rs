@@ -654,10 +654,15 @@ fn checks_beside_verlet_give_the_same_run_on_one_and_two_threads() {
         let one = auto_on(1, &model, &options, &mut |_| true);
         let two = auto_on(2, &model, &options, &mut |_| true);
         assert!(one.stats.converged, "{:?}", one.stats);
-        assert_eq!(one.positions, two.positions, "{}", options.check_every);
+        assert!(
+            one.positions == two.positions,
+            "check_every {}: not the same bits",
+            options.check_every
+        );
         assert_eq!(one.stats.steps, two.stats.steps);
         assert_eq!(one.stats.force_evaluations, two.stats.force_evaluations);
         assert_eq!(one.stats.factorizations, two.stats.factorizations);
+        assert_eq!(one.stats.hessian_products, two.stats.hessian_products);
         assert_eq!(one.stats.error_estimate, two.stats.error_estimate);
         let distance = rigid_distance(&one.positions, &reference.positions, 1.0);
         assert!(
@@ -686,14 +691,15 @@ fn checks_beside_verlet_give_the_same_run_on_one_and_two_threads() {
 }
 
 /// Stopped while Verlet runs beside a check (its first report, at step 128, comes after the
-/// first check at step 121): the run keeps that Verlet's state, the same on one and two
-/// threads.
+/// first check at step 121): the run keeps that Verlet's state, which is the paper's Verlet
+/// stopped at the same step, the same on one and two threads.
 #[test]
 fn a_run_cancelled_beside_a_check_keeps_verlets_state() {
     let model = tuck_rows(32, 32, "KTTK");
+    let stop_at_128 = |progress: &relax::Progress| progress.step < 128;
     let cancelled = |threads: usize| {
-        auto_on(threads, &model, &RelaxOptions::default(), &mut |progress| {
-            progress.step < 128
+        auto_on(threads, &model, &RelaxOptions::default(), &mut |p| {
+            stop_at_128(p)
         })
     };
     let (one, two) = (cancelled(1), cancelled(2));
@@ -705,8 +711,52 @@ fn a_run_cancelled_beside_a_check_keeps_verlets_state() {
     assert_eq!(one.stats.steps, 128, "{:?}", one.stats);
     assert!(one.stats.factorizations > 0, "{:?}", one.stats);
     assert!(all_finite(&one.positions));
-    assert_eq!(one.positions, two.positions);
-    assert_eq!(one.stats.steps, two.stats.steps);
+    let verlet = relax::relax_from(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            ..RelaxOptions::default()
+        },
+        &model.positions,
+        &mut |p| stop_at_128(p),
+    );
+    assert_eq!(verlet.stats.steps, 128);
+    assert!(one.positions == verlet.positions, "not Verlet's state");
+    assert!(one.positions == two.positions, "not the same bits");
+    assert_eq!(
+        (
+            one.stats.steps,
+            one.stats.force_evaluations,
+            one.stats.factorizations
+        ),
+        (
+            two.stats.steps,
+            two.stats.force_evaluations,
+            two.stats.factorizations
+        )
+    );
+}
+
+/// Periodic checks start after the first check at ρ = 0.1: a first leg cut after 10 steps
+/// would start the descent (forced here by a descent distance of 0) before Verlet has picked
+/// its equilibrium.
+#[test]
+fn no_periodic_check_comes_before_the_first() {
+    let model = tuck_rows(32, 32, "KKKT");
+    let descending = |check_every: u64| {
+        relax::relax(
+            &model,
+            &RelaxOptions {
+                descent_distance: 0.0,
+                check_every,
+                ..RelaxOptions::default()
+            },
+        )
+    };
+    let (often, never) = (descending(10), descending(u64::MAX));
+    assert!(often.stats.converged, "{:?}", often.stats);
+    assert!(often.positions == never.positions, "not the same run");
+    assert_eq!(often.stats.steps, never.stats.steps);
 }
 
 /// At a loose tolerance a double-bed fabric is still far from any equilibrium and Newton
