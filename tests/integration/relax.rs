@@ -562,6 +562,19 @@ fn tuck_rows(wales: usize, rows: usize, tuck_row: &str) -> Model {
     ))
 }
 
+/// The paper's Verlet converged to ρ < 1e-10: the equilibrium `auto` must reach.
+fn converged_verlet(model: &Model) -> relax::Relaxed {
+    relax::relax(
+        model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: Some(1e-10),
+            max_steps: Some(3_000_000),
+            ..RelaxOptions::default()
+        },
+    )
+}
+
 /// The handover rule of `auto` (a Newton step moving no spring's ends more than 0.15 pitches
 /// relative to each other) and its saddle check, on 45 single-bed patterns: all land on the
 /// equilibrium of Verlet converged to ρ < 1e-10. The 32 × 32 "KTTK" pattern is the one whose
@@ -579,15 +592,7 @@ fn auto_reaches_verlet_on_generated_single_bed_patterns() {
     for side in [8, 12, 16, 24, 32, 48, 64] {
         for tuck_row in ["KKKT", "KT", "KKT", "KTTK", "KKKKKT", "TKKK"] {
             let model = tuck_rows(side, side, tuck_row);
-            let reference = relax::relax(
-                &model,
-                &RelaxOptions {
-                    solver: Solver::Verlet,
-                    tolerance: Some(1e-10),
-                    max_steps: Some(3_000_000),
-                    ..RelaxOptions::default()
-                },
-            );
+            let reference = converged_verlet(&model);
             assert!(reference.stats.converged, "{side} {tuck_row}");
             for (options, how) in [
                 (RelaxOptions::default(), ""),
@@ -636,15 +641,7 @@ fn auto_on(
 #[test]
 fn checks_beside_verlet_give_the_same_run_on_one_and_two_threads() {
     let model = tuck_rows(32, 32, "KTTK");
-    let reference = relax::relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            tolerance: Some(1e-10),
-            max_steps: Some(3_000_000),
-            ..RelaxOptions::default()
-        },
-    );
+    let reference = converged_verlet(&model);
     let periodic = RelaxOptions {
         check_every: 60,
         ..RelaxOptions::default()
