@@ -386,7 +386,7 @@ fn auto(
             ) else {
                 return;
             };
-            if by_laplacian && estimate.largest <= options.descent_distance {
+            if by_laplacian && estimate.largest <= descent_distance {
                 // No descent: its factor goes.
                 run.linear.laplacian = None;
             }
@@ -460,22 +460,32 @@ enum Verdict {
     HandOver,
 }
 
-/// `auto`'s check on a scoped thread, while Verlet runs its next `leg` on this one from the
-/// same state, as it will after a check whose verdict is `GoOn`: a check's factorizations
-/// are sequential, so a check that says "go on" costs Verlet only the second core instead of
-/// its time. Any other verdict halts that Verlet, and the run stays where the check left it.
-/// With `GoOn` the run takes over where that Verlet got to, with the check's work counted:
-/// the same state (Verlet's steps do not depend on the thread count) and the same counts as
-/// when, on one thread, the check runs first and the leg after it. None when the caller
-/// stopped the run during that leg (the run keeps Verlet's state). The caller's progress
-/// callback may see reports of a leg that is then not taken (their steps run ahead of the
-/// next phase's).
+/// `auto`'s check as a task on one of rayon's threads, while Verlet runs its next `leg` on
+/// this one from the same state on a copy of the run, as it will after a check whose verdict
+/// is `GoOn`: a check's factorizations are sequential, so a check that says "go on" costs
+/// Verlet only the second core instead of its time. Any other verdict halts that Verlet, and
+/// the run stays where the check left it. With `GoOn` the run takes over where that Verlet got
+/// to, with the check's work counted: the same state (Verlet's steps do not depend on the
+/// thread count) and the same counts as on one thread, where the check runs first and the
+/// leg after it on the run itself. None when the caller stopped the run during that leg (the
+/// run keeps Verlet's state). The caller's progress callback may see reports of a leg that is
+/// then not taken (their steps run ahead of the next phase's).
 fn check_beside_verlet<'a>(
     run: &mut Run<'a>,
-    mut leg: impl FnMut(&mut Run<'a>, &mut dyn FnMut(&Progress) -> bool),
+    leg: impl FnOnce(&mut Run<'a>, &mut dyn FnMut(&Progress) -> bool),
     check: impl Fn(&mut Run<'a>) -> (newton::Estimate, Verdict) + Sync,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Option<(newton::Estimate, Verdict)> {
+    if rayon::current_num_threads() < 2 {
+        let (estimate, verdict) = check(run);
+        if verdict == Verdict::GoOn {
+            leg(run, progress);
+            if run.cancelled {
+                return None;
+            }
+        }
+        return Some((estimate, verdict));
+    }
     let halt = Arc::new(AtomicBool::new(false));
     let mut ahead = run.clone();
     ahead.halt = Some(halt.clone());
@@ -488,29 +498,20 @@ fn check_beside_verlet<'a>(
         ]
     };
     let before = counts(run);
-    let checked = |run: &mut Run<'a>| {
-        let (estimate, verdict) = check(run);
-        if verdict != Verdict::GoOn {
-            halt.store(true, Ordering::Relaxed);
-        }
-        (estimate, verdict)
-    };
-    let (estimate, verdict) = if rayon::current_num_threads() > 1 {
-        // The check takes one of rayon's threads; Verlet's passes, sent to the same pool,
-        // run on the others meanwhile, so no core is shared by two busy threads.
-        let mut outcome = None;
-        rayon::in_place_scope(|scope| {
-            scope.spawn(|_| outcome = Some(checked(&mut *run)));
-            leg(&mut ahead, progress);
+    // The check takes one of rayon's threads; Verlet's passes, sent to the same pool, run on
+    // the others meanwhile, so no core is shared by two busy threads.
+    let mut outcome = None;
+    rayon::in_place_scope(|scope| {
+        scope.spawn(|_| {
+            let (estimate, verdict) = check(&mut *run);
+            if verdict != Verdict::GoOn {
+                halt.store(true, Ordering::Relaxed);
+            }
+            outcome = Some((estimate, verdict));
         });
-        outcome.expect("the scope waits for the check")
-    } else {
-        let (estimate, verdict) = checked(&mut *run);
-        if verdict == Verdict::GoOn {
-            leg(&mut ahead, progress);
-        }
-        (estimate, verdict)
-    };
+        leg(&mut ahead, progress);
+    });
+    let (estimate, verdict) = outcome.expect("the scope waits for the check");
     if verdict != Verdict::GoOn {
         // That Verlet's steps are not taken, and a stop the caller asked for during them is
         // asked again by the next report (the descent's or Newton's), as on one thread.
