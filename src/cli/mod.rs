@@ -20,10 +20,13 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 pub use output::Output;
 
-/// Exit codes, as in ripgrep: 0 clean (or warnings only), 1 errors in the input, 2 usage.
+/// Exit codes, as in ripgrep: 0 clean (or warnings only), 1 errors in the input, 2 usage; and
+/// 130 (128 + SIGINT, as shells report) for a relaxation stopped by Ctrl-C, whose output holds
+/// the state so far, so that a script does not take it for a converged result.
 pub const EXIT_OK: u8 = 0;
 pub const EXIT_ERRORS: u8 = 1;
 pub const EXIT_USAGE: u8 = 2;
+pub const EXIT_INTERRUPTED: u8 = 130;
 
 #[derive(Parser, Debug)]
 #[command(
@@ -82,7 +85,7 @@ pub enum Command {
     },
     /// Relax the model to equilibrium and print a summary (or write the relaxed JSON).
     #[command(
-        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n  knitc relax examples/tuck_mesh.knit --solver anderson --against-verlet\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error; on a wide single-bed fabric the local–global descent in between), verlet (the paper's damped Verlet), newton, fire, anderson (local–global descent with Anderson acceleration, from the initial state).\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far."
+        after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n  knitc relax examples/tuck_mesh.knit --solver anderson --against-verlet\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error; on a wide single-bed fabric the local–global descent in between), verlet (the paper's damped Verlet), newton, fire, anderson (local–global descent with Anderson acceleration, from the initial state).\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far (written with -o, marked not converged), and the exit code is then 130."
     )]
     Relax {
         /// The file; `-` reads standard input.

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{EXIT_ERRORS, EXIT_OK, Output, build_model, compile_input};
+use super::{EXIT_ERRORS, EXIT_INTERRUPTED, EXIT_OK, Output, build_model, compile_input};
 use crate::diagnostics::has_errors;
 use crate::model::{self, json::RelaxStats as JsonStats};
 use crate::relax::{self, Progress, RelaxOptions, Relaxed, Solver};
@@ -86,6 +86,8 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
     }
     if has_errors(&relaxed.diagnostics) {
         EXIT_ERRORS
+    } else if relaxed.stats.cancelled {
+        EXIT_INTERRUPTED
     } else {
         EXIT_OK
     }
@@ -138,7 +140,7 @@ pub fn summary(relaxed: &Relaxed) -> String {
         "did not converge"
     };
     format!(
-        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products, {factorizations} factorizations), residual {residual:.3e}, estimated displacement error {error} pitches; masses moved {low:.4}–{high:.4} pitches; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}\n",
+        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products, {factorizations} factorizations), residual {residual:.3e}, {error}; masses moved {low:.4}–{high:.4} pitches; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}\n",
         solver = s.solver.name(),
         steps = s.steps,
         forces = s.force_evaluations,
@@ -146,9 +148,12 @@ pub fn summary(relaxed: &Relaxed) -> String {
         factorizations = s.factorizations,
         residual = s.residual,
         error = if s.error_estimate.is_nan() {
-            "not estimated".to_owned()
+            "displacement error not estimated".to_owned()
         } else {
-            format!("{:.2e}", s.error_estimate)
+            format!(
+                "estimated displacement error {:.2e} pitches",
+                s.error_estimate
+            )
         },
         low = s.displacement.1,
         high = s.displacement.0,

@@ -208,6 +208,58 @@ fn build_writes_json_summary_and_snapshot() {
     assert!(bad.stdout.is_empty());
 }
 
+/// Ctrl-C during `knitc relax`: the run stops at its next progress report, the JSON holds the
+/// state so far (marked not converged), and the exit code (130) tells a script so.
+#[cfg(unix)]
+#[test]
+fn an_interrupted_relaxation_keeps_its_state_and_exits_130() {
+    let dir = std::env::temp_dir().join(format!("knitc-interrupt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("relaxed.json");
+    // Verlet to a residual it needs minutes for: still running when the signal comes.
+    let child = Command::new(env!("CARGO_BIN_EXE_knitc"))
+        .args(["relax", "examples/cable2x2.knit", "--solver", "verlet"])
+        .args(["--tolerance", "1e-14", "--max-steps", "100000000", "-o"])
+        .arg(&json)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    let signal = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(signal.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130), "{}", text(&out.stderr));
+    let summary = text(&out.stdout);
+    assert!(
+        summary.starts_with("verlet: interrupted (state so far kept) after"),
+        "{summary}"
+    );
+    assert!(
+        summary.contains("displacement error not estimated;"),
+        "{summary}"
+    );
+    let value: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(value["stats"]["converged"], false);
+    let steps = value["stats"]["steps"].as_u64().unwrap();
+    assert!(steps > 0 && steps < 100_000_000, "{steps} steps");
+    let relaxed = value["relaxed"].as_array().unwrap();
+    assert_eq!(relaxed.len(), value["masses"].as_array().unwrap().len());
+    // The state so far: moved from the initial positions, and finite.
+    assert!(
+        relaxed
+            .iter()
+            .flat_map(|p| p.as_array().unwrap())
+            .all(|c| c.as_f64().unwrap().is_finite())
+    );
+    assert!(value["stats"]["residual"].as_f64().unwrap() < 1.0);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn relax_prints_a_summary_and_writes_relaxed_json() {
     let out = knitc(&["relax", "examples/tiny_tuck.knit"], None);
