@@ -149,9 +149,14 @@ pub fn summary(relaxed: &Relaxed) -> String {
         residual = s.residual,
         error = if s.error_estimate.is_nan() {
             "displacement error not estimated".to_owned()
-        } else {
+        } else if s.error_estimate_exact {
             format!(
                 "estimated displacement error {:.2e} pitches",
+                s.error_estimate
+            )
+        } else {
+            format!(
+                "estimated displacement error {:.2e} pitches, likely far more (the exact Hessian is not positive definite there; a tighter --tolerance gets closer)",
                 s.error_estimate
             )
         },

@@ -155,6 +155,12 @@ pub struct RelaxStats {
     /// Estimated distance to the equilibrium, in wale pitches (largest over masses, from one
     /// Newton step at the final state); NaN when the run did not converge.
     pub error_estimate: f64,
+    /// The estimate's Newton step solved the exact Hessian, positive definite at the final
+    /// state. When false it solved the clamped Hessian (the exact one is not positive definite
+    /// there: a saddle, or a fold still on its way), and the true distance is usually far
+    /// larger: 12–66 times on the double-bed examples stopped at ρ = 1e-3 to 1e-5
+    /// (docs/performance.md).
+    pub error_estimate_exact: bool,
     /// Spring ends skipped in the last force evaluation for being shorter than 1e-12·p.
     pub zero_length_springs: usize,
     /// Largest and smallest displacement from the initial state, in wale pitches.
@@ -743,7 +749,8 @@ pub(crate) struct Run<'a> {
     pub cancelled: bool,
     /// A divergence: the step and the mass where it was seen, and what happened.
     pub failure: Option<(u64, usize, String)>,
-    pub error_estimate: Option<f64>,
+    /// Pitches, and whether the Newton step solved the exact Hessian (`RelaxStats`).
+    pub error_estimate: Option<(f64, bool)>,
     /// Started from a previous equilibrium (`RelaxOptions::warm`): Newton may take long
     /// steps at once.
     pub warm: bool,
@@ -963,7 +970,8 @@ impl<'a> Run<'a> {
         {
             // Estimated only for converged runs: far from equilibrium one Newton step says
             // little, and on a huge model it costs as much as many time steps.
-            self.error_estimate = Some(newton::error_estimate(&mut self).largest);
+            let estimate = newton::error_estimate(&mut self);
+            self.error_estimate = Some((estimate.largest, estimate.exact));
         }
         let converged = self.residual() < self.tolerance && !self.cancelled;
         if !converged && !self.cancelled && !crate::diagnostics::has_errors(&diagnostics) {
@@ -1007,7 +1015,8 @@ impl<'a> Run<'a> {
                 seconds: clock.elapsed().as_secs_f64(),
                 dt,
                 energy,
-                error_estimate: self.error_estimate.unwrap_or(f64::NAN),
+                error_estimate: self.error_estimate.map_or(f64::NAN, |e| e.0),
+                error_estimate_exact: self.error_estimate.is_some_and(|e| e.1),
                 zero_length_springs: self.report.zero_length,
                 displacement: if displacement.1.is_finite() {
                     displacement

@@ -41,6 +41,15 @@ impl LinearCache {
         self.exact_at.is_some()
     }
 
+    /// A Newton step's length as the run's error estimate: exact if `linear` solved it with a
+    /// factor of the exact Hessian (CG solves the clamped one in Newton's steps).
+    fn estimate_of(&self, linear: &Linear, pitches: f64) -> (f64, bool) {
+        (
+            pitches,
+            matches!(linear, Linear::Direct(_)) && self.last_factor_exact(),
+        )
+    }
+
     /// Frees the Hessian's factor (keeping its symbolic analysis) while a local–global descent
     /// holds the Laplacian's: measured at 10⁵ masses, both alive took the peak from 2.8 to 3.9
     /// KiB per mass.
@@ -275,7 +284,7 @@ fn iterate(
             // below that is more than floating point resolves (measured: 10⁵ masses stop at
             // ρ = 3.5e-13 with steps of 5.5e-9 pitches). The Newton step is the estimate.
             run.converged = true;
-            run.error_estimate = Some(full_step);
+            run.error_estimate = Some(run.linear.estimate_of(linear, full_step));
             return;
         }
         let trial = moved(&run.positions, &step);
@@ -295,7 +304,7 @@ fn iterate(
             reuse = matches!(*linear, Linear::Direct(_)) && run.residual() < 0.25 * residual;
             if run.residual() < run.tolerance && largest < run.displacement_tolerance {
                 run.converged = true;
-                run.error_estimate = Some(largest);
+                run.error_estimate = Some(run.linear.estimate_of(linear, largest));
                 return;
             }
         } else if reuse {
@@ -340,7 +349,8 @@ pub(crate) fn polish_iteratively(
         let largest = step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch;
         if !first && largest < run.displacement_tolerance && run.residual() < run.tolerance {
             run.converged = true;
-            run.error_estimate = Some(largest);
+            // Solved by CG on the exact Hessian, which met no non-positive curvature.
+            run.error_estimate = Some((largest, true));
             return true;
         }
         let trial = moved(&run.positions, &step);
@@ -431,12 +441,18 @@ pub(crate) struct Estimate {
     /// The largest move of any spring's ends relative to each other (a long-wavelength error
     /// such as an unfinished contraction of a wide fabric moves masses far but springs little).
     pub relative: f64,
+    /// The step solved the exact Hessian, positive definite at the state. Where it is not (a
+    /// saddle, or a fold still on its way) the step solved the clamped Hessian, which is
+    /// stiffer, and measures little: on the double-bed examples stopped at ρ = 1e-3 to 1e-5 it
+    /// was 12–66 times shorter than the distance to Verlet's equilibrium (docs/performance.md).
+    pub exact: bool,
 }
 
 impl Estimate {
-    /// The estimate a Newton step `step` gives.
-    fn of(run: &Run, step: &[[f64; 3]]) -> Estimate {
+    /// The estimate a Newton step `step` gives, solved with the exact Hessian if `exact`.
+    fn of(run: &Run, step: &[[f64; 3]], exact: bool) -> Estimate {
         Estimate {
+            exact,
             largest: step.iter().map(|d| norm(*d)).fold(0.0, f64::max) / run.wale_pitch,
             relative: run.kernel.largest_relative_move(step) / run.wale_pitch,
         }
@@ -468,12 +484,15 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
         ..TrustRegion::new(run)
     };
     let forcing = estimate_forcing(run);
-    let step = match linear {
-        Linear::Direct(_) => solve(run, &mut linear, &trust, forcing, false).unwrap_or_default(),
-        Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false).0,
+    let (step, exact) = match linear {
+        Linear::Direct(_) => {
+            let step = solve(run, &mut linear, &trust, forcing, false).unwrap_or_default();
+            (step, run.linear.exact_at.is_some())
+        }
+        Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false),
     };
     linear.put_back(run);
-    Estimate::of(run, &step)
+    Estimate::of(run, &step, exact)
 }
 
 /// `error_estimate` by CG preconditioned with the run's factored Laplacian, without factoring
@@ -481,8 +500,8 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
 /// follows needs the Laplacian anyway and the Hessian's factorization costs several times as
 /// much (measured in docs/performance.md).
 pub(crate) fn estimate_by_laplacian(run: &mut Run) -> Estimate {
-    let (step, _) = solve_iteratively(run, estimate_shift(run), estimate_forcing(run), false);
-    Estimate::of(run, &step)
+    let (step, exact) = solve_iteratively(run, estimate_shift(run), estimate_forcing(run), false);
+    Estimate::of(run, &step, exact)
 }
 
 /// Solves (H + μI)·δ = F: by the sparse Cholesky factor when there is one, else by CG. None
@@ -717,7 +736,8 @@ mod tests {
         assert!(polish_iteratively(&mut run, &mut |_| true));
         assert!(run.converged && run.steps > steps);
         assert!(run.hessian_products > 0 && run.factorizations == 1);
-        let estimate = run.error_estimate.unwrap();
+        let (estimate, exact) = run.error_estimate.unwrap();
+        assert!(exact);
         let after = rigid_distance(&run.positions, &reference.positions, pitch);
         assert!(estimate < 1e-6, "estimate {estimate}");
         assert!(after < 1e-6, "{after} pitches from the equilibrium");

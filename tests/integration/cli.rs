@@ -270,6 +270,26 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
         summary.contains("estimated displacement error"),
         "{summary}"
     );
+    assert!(!summary.contains("likely far more"), "{summary}");
+    // Verlet stopped early on a double-bed fabric: the exact Hessian cannot measure the error.
+    let early = knitc(
+        &[
+            "relax",
+            "examples/tiny_cable.knit",
+            "--solver",
+            "verlet",
+            "--tolerance",
+            "1e-4",
+        ],
+        None,
+    );
+    assert_eq!(early.status.code(), Some(0), "{}", text(&early.stderr));
+    assert!(
+        text(&early.stdout)
+            .contains("pitches, likely far more (the exact Hessian is not positive definite there"),
+        "{}",
+        text(&early.stdout)
+    );
 
     let json = knitc(
         &[

@@ -117,6 +117,53 @@ fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
     );
 }
 
+/// An estimate is only as good as the Hessian its Newton step solved: where the exact one is not
+/// positive definite (Verlet stopped early on a double-bed fabric, still folding) the clamped
+/// one is stiffer and the step shorter than the distance, and the run says so.
+#[test]
+fn the_error_estimate_says_whether_the_exact_hessian_measured_it() {
+    let model = example("tiny_cable.knit");
+    let reference = relax::relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: Some(1e-11),
+            max_steps: Some(2_000_000),
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(reference.stats.converged && reference.stats.error_estimate_exact);
+    let early = relax::relax(
+        &model,
+        &RelaxOptions {
+            solver: Solver::Verlet,
+            tolerance: Some(1e-4),
+            ..RelaxOptions::default()
+        },
+    );
+    let distance = rigid_distance(&early.positions, &reference.positions, 1.0);
+    assert!(!early.stats.error_estimate_exact, "{:?}", early.stats);
+    assert!(
+        distance > early.stats.error_estimate,
+        "the clamped step {} is shorter than the distance {distance}",
+        early.stats.error_estimate
+    );
+    // `auto` polishes to where the exact Hessian is positive definite.
+    let auto = relax::relax(&model, &RelaxOptions::default());
+    assert!(auto.stats.error_estimate_exact, "{:?}", auto.stats);
+    assert!(rigid_distance(&auto.positions, &reference.positions, 1.0) < 1e-5);
+    // Not estimated: no claim either way.
+    let unestimated = relax::relax(
+        &model,
+        &RelaxOptions {
+            estimate_error: false,
+            solver: Solver::Verlet,
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(unestimated.stats.error_estimate.is_nan() && !unestimated.stats.error_estimate_exact);
+}
+
 #[test]
 fn forces_do_not_depend_on_the_thread_count() {
     // Above the parallel threshold so that rayon splits the work.
