@@ -89,39 +89,12 @@ fn auto_reaches_the_converged_verlet_equilibrium_on_single_bed_and_cable_pattern
     }
 }
 
+/// The estimate of Verlet stopped early on a double-bed fabric is within a factor of 5 of the
+/// distance. It is only as good as the Hessian its Newton step solved: there the exact one is
+/// not positive definite (the fabric still folding), the clamped one is stiffer and its step
+/// shorter than the distance, and the run says so.
 #[test]
 fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
-    let model = example("tiny_cable.knit");
-    let reference = relax::relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            tolerance: Some(1e-11),
-            max_steps: Some(2_000_000),
-            ..RelaxOptions::default()
-        },
-    );
-    let early = relax::relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            tolerance: Some(1e-4),
-            ..RelaxOptions::default()
-        },
-    );
-    let distance = rigid_distance(&early.positions, &reference.positions, 1.0);
-    let estimate = early.stats.error_estimate;
-    assert!(
-        estimate > 0.2 * distance && estimate < 5.0 * distance,
-        "estimate {estimate} vs actual {distance}"
-    );
-}
-
-/// An estimate is only as good as the Hessian its Newton step solved: where the exact one is not
-/// positive definite (Verlet stopped early on a double-bed fabric, still folding) the clamped
-/// one is stiffer and the step shorter than the distance, and the run says so.
-#[test]
-fn the_error_estimate_says_whether_the_exact_hessian_measured_it() {
     let model = example("tiny_cable.knit");
     let reference = relax::relax(
         &model,
@@ -142,11 +115,15 @@ fn the_error_estimate_says_whether_the_exact_hessian_measured_it() {
         },
     );
     let distance = rigid_distance(&early.positions, &reference.positions, 1.0);
+    let estimate = early.stats.error_estimate;
+    assert!(
+        estimate > 0.2 * distance && estimate < 5.0 * distance,
+        "estimate {estimate} vs actual {distance}"
+    );
     assert!(!early.stats.error_estimate_exact, "{:?}", early.stats);
     assert!(
-        distance > early.stats.error_estimate,
-        "the clamped step {} is shorter than the distance {distance}",
-        early.stats.error_estimate
+        distance > estimate,
+        "the clamped step {estimate} is shorter than the distance {distance}"
     );
     // `auto` polishes to where the exact Hessian is positive definite.
     let auto = relax::relax(&model, &RelaxOptions::default());
