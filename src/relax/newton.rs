@@ -41,13 +41,10 @@ impl LinearCache {
         self.exact_at.is_some()
     }
 
-    /// A Newton step's length as the run's error estimate: exact if `linear` solved it with a
-    /// factor of the exact Hessian (CG solves the clamped one in Newton's steps).
-    fn estimate_of(&self, linear: &Linear, pitches: f64) -> (f64, bool) {
-        (
-            pitches,
-            matches!(linear, Linear::Direct(_)) && self.last_factor_exact(),
-        )
+    /// Whether `linear` solves Newton's steps with a factor of the exact Hessian (its CG
+    /// solves the clamped one).
+    fn solves_exactly(&self, linear: &Linear) -> bool {
+        matches!(linear, Linear::Direct(_)) && self.last_factor_exact()
     }
 
     /// Frees the Hessian's factor (keeping its symbolic analysis) while a local–global descent
@@ -284,7 +281,7 @@ fn iterate(
             // below that is more than floating point resolves (measured: 10⁵ masses stop at
             // ρ = 3.5e-13 with steps of 5.5e-9 pitches). The Newton step is the estimate.
             run.converged = true;
-            run.error_estimate = Some(run.linear.estimate_of(linear, full_step));
+            run.error_estimate = Some((full_step, run.linear.solves_exactly(linear)));
             return;
         }
         let trial = moved(&run.positions, &step);
@@ -304,7 +301,7 @@ fn iterate(
             reuse = matches!(*linear, Linear::Direct(_)) && run.residual() < 0.25 * residual;
             if run.residual() < run.tolerance && largest < run.displacement_tolerance {
                 run.converged = true;
-                run.error_estimate = Some(run.linear.estimate_of(linear, largest));
+                run.error_estimate = Some((largest, run.linear.solves_exactly(linear)));
                 return;
             }
         } else if reuse {
@@ -487,7 +484,7 @@ pub(crate) fn error_estimate(run: &mut Run) -> Estimate {
     let (step, exact) = match linear {
         Linear::Direct(_) => {
             let step = solve(run, &mut linear, &trust, forcing, false).unwrap_or_default();
-            (step, run.linear.exact_at.is_some())
+            (step, run.linear.last_factor_exact())
         }
         Linear::Iterative => solve_iteratively(run, trust.mu, forcing, false),
     };

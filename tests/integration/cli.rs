@@ -249,7 +249,7 @@ fn an_interrupted_relaxation_keeps_its_state_and_exits_130() {
     assert!(steps > 0 && steps < 100_000_000, "{steps} steps");
     let relaxed = value["relaxed"].as_array().unwrap();
     assert_eq!(relaxed.len(), value["masses"].as_array().unwrap().len());
-    // The state so far: moved from the initial positions, and finite.
+    // The state so far, finite.
     assert!(
         relaxed
             .iter()
