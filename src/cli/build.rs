@@ -76,6 +76,21 @@ pub fn summary(model: &Model) -> String {
         model.tucks_tied,
         if model.tucks_tied == 1 { "" } else { "s" }
     );
+    let h = &model.hinges;
+    let _ = writeln!(
+        out,
+        "model version {}: {} hinges (row {}, wale {}), k_bend {}, {}",
+        model.version(),
+        h.len(),
+        h.count(model::ChainKind::Row),
+        h.count(model::ChainKind::Wale),
+        model.params.k_bend,
+        if model.params.planar {
+            "planar layers"
+        } else {
+            "masses free in 3D"
+        }
+    );
     let open_tucks = m
         .kind
         .iter()

@@ -43,6 +43,10 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
             residual: relaxed.stats.residual,
             converged: relaxed.stats.converged,
             seconds: relaxed.stats.seconds,
+            inverted_wales: relaxed.stats.folds.inverted_wales,
+            row_flips: relaxed.stats.folds.row_flips,
+            layer_crossings: relaxed.stats.folds.layer_crossings,
+            zigzag_degrees: relaxed.stats.folds.zigzag_degrees,
         };
         let result = if path == "-" {
             model::json::write_json(&model, Some((&relaxed.positions, &stats)), &mut output.out)
@@ -140,7 +144,7 @@ pub fn summary(relaxed: &Relaxed) -> String {
         "did not converge"
     };
     format!(
-        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products, {factorizations} factorizations), residual {residual:.3e}, {error}; masses moved {low:.4}–{high:.4} pitches; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}\n",
+        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products, {factorizations} factorizations), residual {residual:.3e}, {error}; masses moved {low:.4}–{high:.4} pitches; {folds}; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}{collapsed}\n",
         solver = s.solver.name(),
         steps = s.steps,
         forces = s.force_evaluations,
@@ -159,6 +163,18 @@ pub fn summary(relaxed: &Relaxed) -> String {
                 "estimated displacement error {:.2e} pitches, likely far more (the exact Hessian is not positive definite there; a tighter --tolerance gets closer)",
                 s.error_estimate
             )
+        },
+        folds = format_args!(
+            "folds: {} inverted wales, {} row flips, {} layer crossings, zig-zag {:.2}°",
+            s.folds.inverted_wales,
+            s.folds.row_flips,
+            s.folds.layer_crossings,
+            s.folds.zigzag_degrees
+        ),
+        collapsed = if s.collapsed_hinges > 0 {
+            format!("; {} hinges with a collapsed edge skipped", s.collapsed_hinges)
+        } else {
+            String::new()
         },
         low = s.displacement.1,
         high = s.displacement.0,

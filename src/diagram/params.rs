@@ -12,6 +12,13 @@ pub struct Params {
     pub k_yarn: f64,
     pub k_wale: f64,
     pub k_shear: f64,
+    /// In-plane bending stiffness of the hinges, in units of k_yarn·p² (MODEL.md §3); 0: no
+    /// hinges, the paper's model.
+    pub k_bend: f64,
+    /// Every mass keeps the z of its layer and moves in x, y only (MODEL.md §4); written as
+    /// `set planar = 1` or `0`, exported as that number.
+    #[serde(serialize_with = "as_zero_or_one")]
+    pub planar: bool,
     pub mass: f64,
     pub damping: f64,
     pub dt: f64,
@@ -29,6 +36,8 @@ impl Default for Params {
             k_yarn: 1.0,
             k_wale: 1.0,
             k_shear: 0.25,
+            k_bend: 0.2,
+            planar: true,
             mass: 1.0,
             damping: 0.1,
             dt: 0.0,
@@ -50,12 +59,18 @@ pub const KEYS: &[&str] = &[
     "k_yarn",
     "k_wale",
     "k_shear",
+    "k_bend",
+    "planar",
     "mass",
     "damping",
     "dt",
     "tolerance",
     "max_steps",
 ];
+
+fn as_zero_or_one<S: serde::Serializer>(planar: &bool, serializer: S) -> Result<S::Ok, S::Error> {
+    serializer.serialize_u8(u8::from(*planar))
+}
 
 /// Why a `set` was refused, or accepted with a caveat.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,6 +84,12 @@ pub enum SetOutcome {
 }
 
 impl Params {
+    /// Version 1 of the model contract: no hinges, masses free in 3D (MODEL.md: `set k_bend =
+    /// 0` with `set planar = 0`).
+    pub fn is_version_1(&self) -> bool {
+        self.k_bend == 0.0 && !self.planar
+    }
+
     /// Applies `set key = value`, checking the value's range.
     pub fn set(&mut self, key: &str, value: f64) -> SetOutcome {
         if !KEYS.contains(&key) {
@@ -92,6 +113,20 @@ impl Params {
                 self.max_steps = value as u64;
                 return SetOutcome::Accepted;
             }
+            "planar" => {
+                if value != 0.0 && value != 1.0 {
+                    return SetOutcome::Invalid(format!(
+                        "`planar` must be 1 (masses move in their layer's plane) or 0 (in 3D), found {value}"
+                    ));
+                }
+                self.planar = value == 1.0;
+                return SetOutcome::Accepted;
+            }
+            "k_bend" if value < 0.0 => {
+                return SetOutcome::Invalid(format!(
+                    "`k_bend` must be positive, or 0 for no bending hinges, found {value}"
+                ));
+            }
             "dt" if value < 0.0 => {
                 return SetOutcome::Invalid(format!(
                     "`dt` must be positive, or 0 to choose it automatically, found {value}"
@@ -102,7 +137,7 @@ impl Params {
                     "`damping` must be positive (or 0), found {value}"
                 ));
             }
-            "dt" | "damping" => {}
+            "dt" | "damping" | "k_bend" => {}
             _ if value <= 0.0 => {
                 return SetOutcome::Invalid(format!("`{key}` must be positive, found {value}"));
             }
@@ -116,6 +151,7 @@ impl Params {
             "k_yarn" => &mut self.k_yarn,
             "k_wale" => &mut self.k_wale,
             "k_shear" => &mut self.k_shear,
+            "k_bend" => &mut self.k_bend,
             "mass" => &mut self.mass,
             "damping" => &mut self.damping,
             "dt" => &mut self.dt,
@@ -153,6 +189,12 @@ mod tests {
         assert_eq!(p.set("max_steps", 10.0), SetOutcome::Accepted);
         assert_eq!(p.max_steps, 10);
         assert_eq!(p.set("stitch", 1.0), SetOutcome::UnknownKey);
+        assert_eq!(p.set("k_bend", 0.0), SetOutcome::Accepted);
+        assert!(matches!(p.set("k_bend", -0.1), SetOutcome::Invalid(_)));
+        assert_eq!(p.set("planar", 0.0), SetOutcome::Accepted);
+        assert!(!p.planar);
+        assert!(matches!(p.set("planar", 0.5), SetOutcome::Invalid(_)));
+        assert!(matches!(p.set("planar", 2.0), SetOutcome::Invalid(_)));
         assert!(matches!(
             p.set("mass", f64::INFINITY),
             SetOutcome::Invalid(_)

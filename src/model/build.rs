@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::diagnostics::Span;
+use super::hinges::HingeBuilder;
 use crate::diagram::{Diagram, Needle, StitchKind};
 
 /// Most springs a model may have (about 12 million masses).
@@ -113,6 +114,7 @@ impl<'d> Builder<'d> {
         self.masses();
         let positions = self.positions();
         self.springs();
+        let hinges = self.hinges(&positions);
         let adjacency = Adjacency::new(self.masses.len(), &self.springs);
         let d = self.diagram;
         Model {
@@ -124,6 +126,7 @@ impl<'d> Builder<'d> {
             masses: self.masses,
             positions,
             springs: self.springs,
+            hinges,
             adjacency,
             mass_of_loop: self.mass_of_loop,
             tucks_tied: self.tucks_tied,
@@ -313,6 +316,28 @@ impl<'d> Builder<'d> {
                 self.springs.push(from, to, rest, k, SpringKind::Shear, row);
             }
         }
+    }
+
+    /// The bending hinges (MODEL.md §3, version 2): none when `k_bend` is 0.
+    fn hinges(&self, positions: &[[f64; 3]]) -> Hinges {
+        if self.params.k_bend == 0.0 {
+            return Hinges::default();
+        }
+        let d = self.diagram;
+        let mut repeatable = vec![false; self.masses.len()];
+        for (id, l) in d.loops.iter().enumerate() {
+            if l.kind == StitchKind::Tuck && l.knitted_off_by().is_some() {
+                repeatable[self.mass_of_loop[id] as usize] = true;
+            }
+        }
+        let mut builder = HingeBuilder::new(&self.params, positions);
+        for r in 0..d.rows.len() {
+            builder.row(d.row_loops(r).map(|u| self.mass_of_loop[u]), &repeatable);
+        }
+        for a in 0..self.masses.len() {
+            builder.wale(a as MassId, &self.up, NO_MASS);
+        }
+        builder.finish()
     }
 
     fn intermeshed(&self, a: MassId, b: MassId) -> bool {

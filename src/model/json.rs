@@ -1,5 +1,5 @@
 //! The exported model (MODEL.md §6): `format` and `version` first, then the parameters, the
-//! masses and the springs, streamed (no intermediate JSON tree) with floats at full precision.
+//! masses, the springs and (version 2) the hinges, streamed (no intermediate JSON tree) with floats at full precision.
 
 use std::io::Write;
 
@@ -9,7 +9,6 @@ use serde::ser::{SerializeStruct, Serializer};
 use super::*;
 
 pub const FORMAT: &str = "knitc-model";
-pub const VERSION: u32 = 1;
 
 /// Relaxation results added to the export by `knitc relax`.
 #[derive(Clone, Debug, Serialize)]
@@ -19,6 +18,10 @@ pub struct RelaxStats {
     pub residual: f64,
     pub converged: bool,
     pub seconds: f64,
+    pub inverted_wales: usize,
+    pub row_flips: usize,
+    pub layer_crossings: usize,
+    pub zigzag_degrees: f64,
 }
 
 /// Writes the model as JSON; `relaxed` adds the equilibrium positions and the run's stats.
@@ -56,6 +59,16 @@ struct MassJson<'a> {
 }
 
 #[derive(Serialize)]
+struct HingeJson {
+    a: MassId,
+    b: MassId,
+    c: MassId,
+    chain: ChainKind,
+    angle: f64,
+    k: f64,
+}
+
+#[derive(Serialize)]
 struct SpringJson {
     a: MassId,
     b: MassId,
@@ -82,9 +95,10 @@ impl Serialize for Document<'_> {
         let model = self.model;
         let m = &model.masses;
         let s = &model.springs;
-        let mut doc = serializer.serialize_struct("Model", 11)?;
+        let version = model.version();
+        let mut doc = serializer.serialize_struct("Model", 12)?;
         doc.serialize_field("format", FORMAT)?;
-        doc.serialize_field("version", &VERSION)?;
+        doc.serialize_field("version", &version)?;
         doc.serialize_field("params", &model.params)?;
         doc.serialize_field("pattern", &model.name)?;
         doc.serialize_field("gating", model.gating.name())?;
@@ -120,6 +134,20 @@ impl Serialize for Document<'_> {
             })
         });
         doc.serialize_field("springs", &springs)?;
+        if version >= 2 {
+            let h = &model.hinges;
+            let hinges = Seq(|| {
+                (0..h.len()).map(|i| HingeJson {
+                    a: h.a[i],
+                    b: h.b[i],
+                    c: h.c[i],
+                    chain: h.chain[i],
+                    angle: h.angle[i],
+                    k: h.k[i],
+                })
+            });
+            doc.serialize_field("hinges", &hinges)?;
+        }
         if let Some((positions, stats)) = self.relaxed {
             doc.serialize_field("relaxed", positions)?;
             doc.serialize_field("stats", stats)?;

@@ -8,10 +8,12 @@
 //! mass without atomics. docs/model.md describes the rules, the (R) choices and the layout.
 
 mod build;
+mod hinges;
 pub mod json;
 mod snapshot;
 
 pub use build::{MAX_SPRINGS, build, build_limited};
+pub use hinges::{ChainKind, Hinges, turning_angle};
 pub use snapshot::snapshot_text;
 
 use serde::Serialize;
@@ -177,6 +179,8 @@ pub struct Model {
     /// Initial (undeformed) positions.
     pub positions: Vec<[f64; 3]>,
     pub springs: Springs,
+    /// In-plane bending hinges (version 2; empty when `k_bend` is 0).
+    pub hinges: Hinges,
     pub adjacency: Adjacency,
     /// For every diagram loop, the mass it is (a loop), or is tied to (a tuck knitted off).
     pub mass_of_loop: Vec<MassId>,
@@ -261,6 +265,14 @@ impl Model {
             + a.other.capacity() * 4
             + a.spring.capacity() * 4
             + self.mass_of_loop.capacity() * 4
+            + self.hinges.a.capacity() * 12
+            + self.hinges.angle.capacity() * 16
+            + self.hinges.chain.capacity() * size_of::<ChainKind>()
+    }
+
+    /// The contract version the model follows (MODEL.md §6): 2 with hinges or planar layers.
+    pub fn version(&self) -> u32 {
+        if self.params.is_version_1() { 1 } else { 2 }
     }
 }
 

@@ -14,7 +14,7 @@ fn num(x: f64) -> String {
     text.to_owned()
 }
 
-/// The model as text: a header, one line per mass, one line per spring, in model order.
+/// The model as text: a header, one line per mass, per spring and per hinge, in model order.
 pub fn snapshot_text(model: &Model) -> String {
     let mut out = String::new();
     let m = &model.masses;
@@ -33,17 +33,33 @@ pub fn snapshot_text(model: &Model) -> String {
         count(SpringKind::Shear),
         model.tucks_tied
     );
+    let h = &model.hinges;
+    if !h.is_empty() {
+        let _ = writeln!(
+            out,
+            "hinges {} (row {}, wale {})",
+            h.len(),
+            h.count(ChainKind::Row),
+            h.count(ChainKind::Wale)
+        );
+    }
     let p = &model.params;
     let _ = writeln!(
         out,
-        "params p={} h={} g={} r={} k_yarn={} k_wale={} k_shear={}",
+        "params p={} h={} g={} r={} k_yarn={} k_wale={} k_shear={}{}",
         num(p.wale_pitch),
         num(p.course_height),
         num(p.bed_gap),
         num(p.yarn_radius),
         num(p.k_yarn),
         num(p.k_wale),
-        num(p.k_shear)
+        num(p.k_shear),
+        // Version 1's text is what it was before version 2 existed, so its snapshots pin it.
+        if model.version() == 1 {
+            String::new()
+        } else {
+            format!(" k_bend={} planar={}", num(p.k_bend), u8::from(p.planar))
+        }
     );
     for i in 0..m.len() {
         let [x, y, z] = model.positions[i];
@@ -74,6 +90,18 @@ pub fn snapshot_text(model: &Model) -> String {
             s.b[i],
             num(s.rest[i]),
             num(s.k[i])
+        );
+    }
+    for i in 0..h.len() {
+        let _ = writeln!(
+            out,
+            "h{i} {} m{}-m{}-m{} angle {} k {}",
+            h.chain[i].name(),
+            h.a[i],
+            h.b[i],
+            h.c[i],
+            num(h.angle[i]),
+            num(h.k[i])
         );
     }
     out

@@ -123,7 +123,7 @@ fn descend_in<const D: usize>(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
     let n = run.positions.len();
-    let mut energy = run.kernel.energy(&run.positions);
+    let mut energy = run.energy(&run.positions);
     let mut mixer = Mixer::<D>::new();
     // The plain step f = L⁻¹·F and positions g = x + f of this iteration and the last.
     let mut step = vec![[0.0; D]; n];
@@ -181,7 +181,7 @@ fn descend_in<const D: usize>(
             .take()
             .and_then(|(last_plain, last_step)| mixer.push(&plain, &step, last_plain, last_step));
         let mixed = mixer.mix(&plain, &run.positions, &mut trial) && {
-            let mixed_energy = run.kernel.energy(&trial);
+            let mixed_energy = run.energy(&trial);
             if no_higher(mixed_energy, energy) {
                 energy = mixed_energy;
                 true
@@ -192,7 +192,7 @@ fn descend_in<const D: usize>(
         };
         if !mixed {
             place(&plain, &run.positions, &mut trial);
-            let plain_energy = run.kernel.energy(&trial);
+            let plain_energy = run.energy(&trial);
             if !(plain_energy.is_finite() && no_higher(plain_energy, energy)) {
                 return Outcome::Failed;
             }
@@ -227,13 +227,13 @@ fn momentum_step<const D: usize>(
         }
     });
     place_moved(&run.positions, velocity, trial);
-    let moved = run.kernel.energy(trial);
+    let moved = run.energy(trial);
     if no_higher(moved, energy) {
         return Some(moved);
     }
     velocity.copy_from_slice(step);
     place_moved(&run.positions, step, trial);
-    let plain = run.kernel.energy(trial);
+    let plain = run.energy(trial);
     (plain.is_finite() && no_higher(plain, energy)).then_some(plain)
 }
 
@@ -371,6 +371,7 @@ impl<const D: usize> Mixer<D> {
 mod tests {
     use super::{Acceleration, Outcome, run as run_descent};
     use crate::relax::test_support::model;
+    use crate::relax::hinges::HingeKernel;
     use crate::relax::{Kernel, RelaxOptions, Run, Solver, relax, rigid_distance};
 
     fn descend(model: &crate::model::Model, steps: u64) -> crate::relax::Relaxed {
@@ -441,7 +442,8 @@ mod tests {
             max_steps: Some(steps),
             ..RelaxOptions::default()
         };
-        let mut run = Run::new(model, &kernel, &options, start);
+        let hinges = HingeKernel::new(model);
+        let mut run = Run::new(model, &kernel, &hinges, &options, start);
         let outcome = run_descent(&mut run, Acceleration::Momentum, None, &mut |_| true);
         let energy = kernel.energy(&run.positions);
         (run.positions, energy, run.steps, outcome)
@@ -482,7 +484,8 @@ mod tests {
             tolerance: Some(1e-9),
             ..RelaxOptions::default()
         };
-        let mut anderson = Run::new(&model, &kernel, &options, &verlet.positions);
+        let hinges = HingeKernel::new(&model);
+        let mut anderson = Run::new(&model, &kernel, &hinges, &options, &verlet.positions);
         assert_eq!(
             run_descent(&mut anderson, Acceleration::Anderson, None, &mut |_| true),
             Outcome::Converged

@@ -151,8 +151,9 @@ impl<'m> Kernel<'m> {
         self.residual(1.0).recip() / wale_pitch
     }
 
-    /// λ̄ = max_i Σ_j 2·k_ij, the Gershgorin bound on the stiffness matrix's largest eigenvalue.
-    pub fn gershgorin(&self) -> f64 {
+    /// Σ_j 2·k_ij for every mass i: the Gershgorin bound on the stiffness matrix's largest
+    /// eigenvalue is the largest of them.
+    pub fn stiffness_rows(&self) -> Vec<f64> {
         (0..self.masses())
             .map(|i| {
                 self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize]
@@ -160,7 +161,7 @@ impl<'m> Kernel<'m> {
                     .map(|e| 2.0 * self.kind(e).k)
                     .sum::<f64>()
             })
-            .fold(0.0, f64::max)
+            .collect()
     }
 
     /// Net spring force on every mass, written into `forces`.

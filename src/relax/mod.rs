@@ -20,6 +20,10 @@
 
 mod descent;
 mod direct;
+mod exact_newton;
+mod folds;
+mod hessian;
+mod hinges;
 mod kernel;
 mod newton;
 #[cfg(test)]
@@ -33,6 +37,8 @@ use std::time::Instant;
 
 use crate::diagnostics::{Diagnostic, Span};
 use crate::model::Model;
+pub use folds::{FoldMetrics, fold_metrics};
+use hinges::HingeKernel;
 pub use kernel::{ForceReport, Kernel, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
 
 /// The solvers, by the names `--solver` takes.
@@ -103,6 +109,50 @@ pub struct RelaxOptions {
     /// Estimate the remaining displacement error at the end (one Newton step: about as much
     /// work as a few hundred time steps). A live preview turns it off.
     pub estimate_error: bool,
+    /// Newton on the exact Hessian, the version 2 default.
+    pub newton: NewtonParams,
+}
+
+/// The numbers of Newton on the exact Hessian (`exact_newton`), the default solver on a
+/// version 2 model. Shifts are in units of k_yarn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NewtonParams {
+    /// The least shift μ of H + μ·I: it pins the rigid motions (translation and in-plane
+    /// rotation, along which H is singular) and is far below any spring's stiffness, so a step
+    /// at this shift is the exact Newton step.
+    pub shift_floor: f64,
+    /// The shift tried first when H itself is not positive definite (far from the
+    /// equilibrium, where compressed springs and bent hinges make it indefinite).
+    pub first_raised_shift: f64,
+    /// The factor by which the shift rises after a failed factorization or line search, and
+    /// falls after a full step.
+    pub shift_growth: f64,
+    /// A shift above this means no downhill step can be found: the run has stalled.
+    pub shift_ceiling: f64,
+    /// The longest step, in wale pitches, that one iteration may move a mass: far from the
+    /// equilibrium the quadratic model says little about where a mass ends, and a long step
+    /// could carry a loop through its neighbour.
+    pub longest_step: f64,
+    /// The line search's sufficient decrease: the energy must fall by this fraction of the
+    /// step's predicted first-order decrease (Armijo).
+    pub armijo: f64,
+    /// The line search halves the step down to this fraction of it before it raises the
+    /// shift instead.
+    pub smallest_fraction: f64,
+}
+
+impl Default for NewtonParams {
+    fn default() -> NewtonParams {
+        NewtonParams {
+            shift_floor: 1e-9,
+            first_raised_shift: 1e-4,
+            shift_growth: 10.0,
+            shift_ceiling: 1e8,
+            longest_step: 0.5,
+            armijo: 1e-4,
+            smallest_fraction: 1e-4,
+        }
+    }
 }
 
 impl Default for RelaxOptions {
@@ -120,6 +170,7 @@ impl Default for RelaxOptions {
             descent_distance: 5.0,
             warm: false,
             estimate_error: true,
+            newton: NewtonParams::default(),
         }
     }
 }
@@ -165,6 +216,10 @@ pub struct RelaxStats {
     pub zero_length_springs: usize,
     /// Largest and smallest displacement from the initial state, in wale pitches.
     pub displacement: (f64, f64),
+    /// Hinges skipped in the last force evaluation for an edge shorter than 1e-12·p.
+    pub collapsed_hinges: usize,
+    /// How far the relaxed state folded (MODEL.md §4): all 0 on an unfolded fabric.
+    pub folds: FoldMetrics,
 }
 
 /// A finished relaxation: the positions (never non-finite), statistics and diagnostics
@@ -191,10 +246,15 @@ pub fn relax_from(
 ) -> Relaxed {
     let clock = Instant::now();
     let kernel = Kernel::new(model);
-    let mut run = Run::new(model, &kernel, options, start);
+    let hinges = HingeKernel::new(model);
+    let mut run = Run::new(model, &kernel, &hinges, options, start);
     let mut diagnostics = Vec::new();
     let dt = run.time_step(options, &mut diagnostics);
-    if let Some(dt) = dt {
+    if let Some(dt) = dt
+        && model.version() == 2
+    {
+        well_posed(&mut run, dt, options, progress);
+    } else if let Some(dt) = dt {
         match options.solver {
             Solver::Verlet => verlet::run(&mut run, dt, progress),
             Solver::Fire => verlet::fire(&mut run, dt, progress),
@@ -216,6 +276,40 @@ pub fn relax_from(
         }
     }
     run.finish(model, options, dt.unwrap_or(0.0), clock, diagnostics)
+}
+
+/// Version 2 (one equilibrium): `auto` and `newton` run Newton on the exact Hessian from the
+/// start (the shortest route there; Verlet from where it stopped if it stalls), the others
+/// are run as they are.
+fn well_posed(
+    run: &mut Run,
+    dt: f64,
+    options: &RelaxOptions,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
+    match options.solver {
+        Solver::Verlet => verlet::run(run, dt, progress),
+        Solver::Fire => verlet::fire(run, dt, progress),
+        Solver::Anderson => {
+            let acceleration = descent::Acceleration::Anderson;
+            let outcome = descent::run(run, acceleration, Some(DESCENT_STALL), progress);
+            if outcome != descent::Outcome::Converged
+                && run.failure.is_none()
+                && !run.cancelled
+                && run.steps < run.max_steps
+            {
+                verlet::run(run, dt, progress);
+            }
+        }
+        Solver::Newton | Solver::Auto => {
+            if exact_newton::run(run, &options.newton, progress) == exact_newton::Outcome::Stalled
+                && options.solver == Solver::Auto
+            {
+                run.previous = None;
+                verlet::run(run, dt, progress);
+            }
+        }
+    }
 }
 
 /// When `auto` hands over from Verlet to Newton: when one Newton step says the state is
@@ -731,7 +825,13 @@ fn newton_then_verlet(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress
 /// The state of one run, shared by the solvers.
 #[derive(Clone)]
 pub(crate) struct Run<'a> {
+    pub model: &'a Model,
     pub kernel: &'a Kernel<'a>,
+    pub hinges: &'a HingeKernel,
+    /// Every mass keeps its layer's z (MODEL.md §4: the forces' z is dropped).
+    pub planar: bool,
+    /// Hinges skipped in the last evaluation for a collapsed edge.
+    pub collapsed_hinges: usize,
     pub positions: Vec<[f64; 3]>,
     pub forces: Vec<[f64; 3]>,
     pub report: ForceReport,
@@ -765,8 +865,9 @@ pub(crate) struct Run<'a> {
 
 impl<'a> Run<'a> {
     fn new(
-        model: &Model,
+        model: &'a Model,
         kernel: &'a Kernel<'a>,
+        hinges: &'a HingeKernel,
         options: &RelaxOptions,
         start: &[[f64; 3]],
     ) -> Run<'a> {
@@ -777,8 +878,17 @@ impl<'a> Run<'a> {
         {
             positions = model.positions.clone();
         }
+        if p.planar {
+            for (x, initial) in positions.iter_mut().zip(&model.positions) {
+                x[2] = initial[2];
+            }
+        }
         let warm = options.warm && positions != model.positions;
         let mut run = Run {
+            model,
+            hinges,
+            planar: p.planar,
+            collapsed_hinges: 0,
             warm,
             previous: None,
             kernel,
@@ -869,12 +979,51 @@ impl<'a> Run<'a> {
         then: impl Fn(usize, &[f64; 3], &[f64; 3], &mut T) + Sync,
     ) {
         let positions = &self.positions;
-        self.report = self
-            .kernel
-            .forces_then(positions, &mut self.forces, out, |i, f, o| {
-                then(i, &positions[i], f, o)
-            });
         self.force_evaluations += 1;
+        if self.hinges.is_empty() && !self.planar {
+            self.report = self
+                .kernel
+                .forces_then(positions, &mut self.forces, out, |i, f, o| {
+                    then(i, &positions[i], f, o)
+                });
+            return;
+        }
+        // Version 2: the springs' forces, the hinges', then the planar projection, before
+        // any mass is updated.
+        let springs = self.kernel.forces(positions, &mut self.forces);
+        self.collapsed_hinges = self.hinges.add_forces(positions, &mut self.forces);
+        if self.planar {
+            self.forces.iter_mut().for_each(|f| f[2] = 0.0);
+        }
+        let mut report = ForceReport {
+            zero_length: springs.zero_length,
+            ..ForceReport::default()
+        };
+        for (i, f) in self.forces.iter().enumerate() {
+            let size = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+            if size.is_nan() || size > report.max_force {
+                report.max_force = size;
+                report.worst_mass = i;
+                if size.is_nan() {
+                    break;
+                }
+            }
+        }
+        self.report = report;
+        if !out.is_empty() {
+            let forces = &self.forces;
+            kernel::for_each_mass(out, |i, o| then(i, &positions[i], &forces[i], o));
+        }
+    }
+
+    /// The energy of the springs and hinges at `positions`.
+    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+        let springs = self.kernel.energy(positions);
+        if self.hinges.is_empty() {
+            springs
+        } else {
+            springs + self.hinges.energy(positions)
+        }
     }
 
     pub fn residual(&self) -> f64 {
@@ -883,7 +1032,9 @@ impl<'a> Run<'a> {
 
     /// Δt: automatic from the Gershgorin bound, or the user's, clamped (or refused).
     fn time_step(&self, options: &RelaxOptions, diagnostics: &mut Vec<Diagnostic>) -> Option<f64> {
-        let lambda = self.kernel.gershgorin();
+        let mut rows = self.kernel.stiffness_rows();
+        self.hinges.add_stiffness_bound(&self.positions, &mut rows);
+        let lambda = rows.into_iter().fold(0.0, f64::max);
         if lambda <= 0.0 {
             return Some(1.0); // no springs: nothing moves
         }
@@ -970,8 +1121,12 @@ impl<'a> Run<'a> {
         {
             // Estimated only for converged runs: far from equilibrium one Newton step says
             // little, and on a huge model it costs as much as many time steps.
-            let estimate = newton::error_estimate(&mut self);
-            self.error_estimate = Some((estimate.largest, estimate.exact));
+            self.error_estimate = Some(if model.version() == 2 {
+                exact_newton::estimate(&mut self, &options.newton)
+            } else {
+                let estimate = newton::error_estimate(&mut self);
+                (estimate.largest, estimate.exact)
+            });
         }
         let converged = self.residual() < self.tolerance && !self.cancelled;
         if !converged && !self.cancelled && !crate::diagnostics::has_errors(&diagnostics) {
@@ -1001,7 +1156,8 @@ impl<'a> Run<'a> {
             .fold((0.0f64, f64::INFINITY), |(hi, lo), d| {
                 (hi.max(d), lo.min(d))
             });
-        let energy = self.kernel.energy(&self.positions);
+        let energy = self.energy(&self.positions);
+        let folds = fold_metrics(model, &self.positions);
         Relaxed {
             stats: RelaxStats {
                 solver: options.solver,
@@ -1023,6 +1179,8 @@ impl<'a> Run<'a> {
                 } else {
                     (0.0, 0.0)
                 },
+                collapsed_hinges: self.collapsed_hinges,
+                folds,
             },
             positions: self.positions,
             diagnostics,

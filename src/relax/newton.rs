@@ -225,7 +225,7 @@ fn iterate(
 ) {
     let exact_only = patience == Some(0);
     let mut clamped_steps = 0u32;
-    let mut energy = run.kernel.energy(&run.positions);
+    let mut energy = run.energy(&run.positions);
     let mut trust = TrustRegion::new(run);
     // Reuse the last factor while Newton converges fast (a chord step: one solve instead of
     // a factorization); a chord step that does not halve the residual is taken back. The
@@ -285,7 +285,7 @@ fn iterate(
             return;
         }
         let trial = moved(&run.positions, &step);
-        let trial_energy = run.kernel.energy(&trial);
+        let trial_energy = run.energy(&trial);
         run.steps += 1;
         if trial_energy.is_finite() && no_higher(trial_energy, energy) {
             let kept = std::mem::replace(&mut run.positions, trial);
@@ -327,7 +327,7 @@ pub(crate) fn polish_iteratively(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> bool {
     let unit = run.kernel.k_yarn(run.wale_pitch);
-    let mut energy = run.kernel.energy(&run.positions);
+    let mut energy = run.energy(&run.positions);
     for polish in 0..POLISH_STEPS {
         if run.steps >= run.max_steps || !run.tell_progress(Solver::Newton, progress) {
             return false;
@@ -351,7 +351,7 @@ pub(crate) fn polish_iteratively(
             return true;
         }
         let trial = moved(&run.positions, &step);
-        let trial_energy = run.kernel.energy(&trial);
+        let trial_energy = run.energy(&trial);
         if !(trial_energy.is_finite() && no_higher(trial_energy, energy)) {
             return false;
         }
@@ -679,21 +679,26 @@ fn norm(v: [f64; 3]) -> f64 {
 mod tests {
     use super::*;
     use crate::model::Model;
+    use crate::relax::hinges::HingeKernel;
     use crate::relax::{DESCENT_STALL, RelaxOptions, descent, rigid_distance, verlet};
 
+    /// The solvers here are version 1's.
     fn model_of(text: &[u8]) -> Model {
-        let diagram = crate::compile("t.knit", text).diagram.unwrap();
-        crate::model::build(&diagram).model.unwrap()
+        crate::relax::test_support::model(std::str::from_utf8(text).unwrap())
     }
 
     /// Verlet to ρ = 0.1, then the descent to ρ < 1e-6, as `auto` runs them on a wide flat
     /// fabric; also a run at the start (for a reference) and the time step.
-    fn verlet_then_descent<'a>(model: &Model, kernel: &'a Kernel<'a>) -> (Run<'a>, Run<'a>, f64) {
+    fn verlet_then_descent<'a>(
+        model: &'a Model,
+        kernel: &'a Kernel<'a>,
+        hinges: &'a HingeKernel,
+    ) -> (Run<'a>, Run<'a>, f64) {
         let options = RelaxOptions {
             tolerance: Some(1e-6),
             ..RelaxOptions::default()
         };
-        let mut run = Run::new(model, kernel, &options, &model.positions);
+        let mut run = Run::new(model, kernel, hinges, &options, &model.positions);
         let dt = run.time_step(&options, &mut Vec::new()).unwrap();
         let start = run.clone();
         run.tolerance = 0.1;
@@ -714,7 +719,8 @@ mod tests {
     fn the_iterative_polish_ends_within_the_displacement_tolerance() {
         let model = model_of(include_bytes!("../../examples/tuck_mesh.knit"));
         let kernel = Kernel::new(&model);
-        let (mut run, _, _) = verlet_then_descent(&model, &kernel);
+        let hinges = HingeKernel::new(&model);
+        let (mut run, _, _) = verlet_then_descent(&model, &kernel, &hinges);
         let descended = run.positions.clone();
 
         let mut reference = run.clone();
@@ -753,7 +759,8 @@ mod tests {
         let text = "wales 32\nyarn a\nyarn b\nrepeat 16 {\n  row a front \"K\" * 32\n  row b front \"KTTK\" * 8\n}\nrow a front \"K\" * 32\n";
         let model = model_of(text.as_bytes());
         let kernel = Kernel::new(&model);
-        let (mut run, mut verlet_run, dt) = verlet_then_descent(&model, &kernel);
+        let hinges = HingeKernel::new(&model);
+        let (mut run, mut verlet_run, dt) = verlet_then_descent(&model, &kernel, &hinges);
         assert!(polish_iteratively(&mut run, &mut |_| true));
         assert!(
             !is_stable_iteratively(&mut run),

@@ -2,9 +2,12 @@
 
 use crate::model::Model;
 
-/// The model of a `.knit` text that is known to be valid.
+/// The version 1 model (no hinges, masses free in 3D) of a `.knit` text that is known to be
+/// valid: the solvers written for version 1 are tested on it.
 pub(crate) fn model(text: &str) -> Model {
-    let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+    let mut diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+    diagram.params.k_bend = 0.0;
+    diagram.params.planar = false;
     crate::model::build(&diagram).model.unwrap()
 }
 
@@ -24,3 +27,17 @@ pub(crate) fn perturbed(model: &Model) -> Vec<[f64; 3]> {
         })
         .collect()
 }
+
+/// A version 2 model (hinges, planar) of a tucked two-colour fabric, and perturbed in-plane
+/// positions.
+pub(crate) fn bent_case() -> (Model, Vec<[f64; 3]>) {
+    let diagram = crate::compile("t.knit", TUCKS.as_bytes()).diagram.unwrap();
+    let model = crate::model::build(&diagram).model.unwrap();
+    let mut positions = perturbed(&model);
+    for (p, q) in positions.iter_mut().zip(&model.positions) {
+        p[2] = q[2];
+    }
+    (model, positions)
+}
+
+const TUCKS: &str = "wales 8\nyarn a\nyarn b\nrepeat 3 {\n  row a front \"KKKKKKKK\"\n  row a front \"KTKKKTKK\"\n  row b front \"KKKKKKKK\"\n}\nrow a front \"KKKKKKKK\"\n";

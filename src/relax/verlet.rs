@@ -31,7 +31,7 @@ fn steps(
     let n = run.positions.len();
     let keep = 1.0 - run.damping * dt / run.mass;
     let push = dt * dt / run.mass;
-    let start_energy = run.kernel.energy(&run.positions);
+    let start_energy = run.energy(&run.positions);
     // The next positions: from the run's forces for the first step, then from the pass that
     // computes each step's forces.
     let mut next = vec![[0.0; 3]; n];
@@ -49,7 +49,7 @@ fn steps(
             return;
         }
         if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {
-            let energy = run.kernel.energy(&run.positions);
+            let energy = run.energy(&run.positions);
             if !energy.is_finite() || energy > ENERGY_GROWTH * (start_energy + 1.0) {
                 run.fail(format!(
                     "the energy grew from {start_energy:.3e} to {energy:.3e}"

@@ -23,8 +23,29 @@ fn build(name: &str, text: &[u8]) -> Model {
 fn every_example_model_is_pinned() {
     insta::glob!("../../examples", "*.knit", |path| {
         let model = build(&crate::relative(path), &std::fs::read(path).unwrap());
+        assert_eq!(model.version(), 2);
         insta::assert_snapshot!(model::snapshot_text(&model));
     });
+}
+
+/// `set k_bend = 0` with `set planar = 0` is version 1 exactly: these snapshots were written
+/// before version 2 existed.
+#[test]
+fn every_example_version_1_model_is_pinned() {
+    insta::glob!("../../examples", "*.knit", |path| {
+        let text = std::fs::read_to_string(path).unwrap();
+        let model = build(&crate::relative(path), version_1(&text).as_bytes());
+        assert_eq!(model.version(), 1);
+        assert!(model.hinges.is_empty());
+        insta::assert_snapshot!(model::snapshot_text(&model));
+    });
+}
+
+/// The file with `set k_bend = 0` and `set planar = 0` after its `wales` line.
+pub fn version_1(text: &str) -> String {
+    let at = text.find("\nwales").expect("a wales line");
+    let end = at + 1 + text[at + 1..].find('\n').unwrap_or(text.len() - at - 1);
+    format!("{}\nset k_bend = 0\nset planar = 0{}", &text[..end], &text[end..])
 }
 
 /// The invariants of MODEL.md §2–§3 that hold for every model.

@@ -1,0 +1,150 @@
+//! Newton's method on the exact Hessian of the version 2 energy (springs and hinges), from
+//! the initial state: each step solves (H + μ·I)·δ = F by sparse Cholesky and is shortened by
+//! a backtracking line search on the energy. μ starts at a floor that only pins the rigid
+//! motions (H is singular along them) and is raised tenfold while H + μ·I is not positive
+//! definite, so every step goes downhill; it falls back towards the floor after every full
+//! step. Version 2 has one equilibrium, so the shortest route to it is the right one, and
+//! near it the steps converge quadratically, which bounds the displacement error.
+
+use super::hessian::ExactHessian;
+use super::{NewtonParams, Progress, Run, Solver, moved, no_higher};
+
+/// What one run of exact Newton ended with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Outcome {
+    Converged,
+    /// Stopped by the caller, the step budget or a failure.
+    Stopped,
+    /// No step lowered the energy, or the shift grew past its ceiling.
+    Stalled,
+}
+
+/// The number of coordinates the Hessian has per mass.
+fn dims(run: &Run) -> usize {
+    if run.planar { 2 } else { 3 }
+}
+
+/// Largest |step_i| in wale pitches.
+fn largest(step: &[[f64; 3]], wale_pitch: f64) -> f64 {
+    step.iter()
+        .map(|s| (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt())
+        .fold(0.0, f64::max)
+        / wale_pitch
+}
+
+/// Factors H + μ·I at the run's state, raising μ from `shift` until it is positive definite;
+/// the μ that worked, or None past the ceiling.
+fn factor(run: &mut Run, hessian: &mut ExactHessian, shift: f64, params: &NewtonParams) -> Option<f64> {
+    let unit = run.kernel.k_yarn(run.wale_pitch);
+    let mut shift = shift;
+    loop {
+        hessian.assemble(run.model, run.hinges, &run.positions, shift);
+        run.factorizations += 1;
+        if hessian.factor() {
+            return Some(shift);
+        }
+        shift = (shift * params.shift_growth).max(params.first_raised_shift * unit);
+        if shift > params.shift_ceiling * unit {
+            return None;
+        }
+    }
+}
+
+/// Runs Newton from the run's state until ρ is below the tolerance and the last exact step
+/// moved no mass more than the displacement tolerance.
+pub(crate) fn run(
+    run: &mut Run,
+    params: &NewtonParams,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Outcome {
+    let Some(mut hessian) = ExactHessian::new(run.model, run.hinges, dims(run)) else {
+        return Outcome::Stalled;
+    };
+    let unit = run.kernel.k_yarn(run.wale_pitch);
+    let floor = params.shift_floor * unit;
+    let mut shift = floor;
+    let mut energy = run.energy(&run.positions);
+    loop {
+        if !run.tell_progress(Solver::Newton, progress) || run.failure.is_some() {
+            return Outcome::Stopped;
+        }
+        let Some(used) = factor(run, &mut hessian, shift, params) else {
+            return Outcome::Stalled;
+        };
+        let mut step = hessian.solve(&run.forces);
+        let length = largest(&step, run.wale_pitch);
+        let exact = used <= floor;
+        if exact && run.residual() < run.tolerance && length < run.displacement_tolerance {
+            run.error_estimate = Some((length, true));
+            run.converged = true;
+            return Outcome::Converged;
+        }
+        if run.steps >= run.max_steps {
+            return Outcome::Stopped;
+        }
+        // A long step is shortened to the trust length before the line search: far from the
+        // equilibrium the quadratic model says little about where a mass ends.
+        let limit = params.longest_step;
+        if length > limit {
+            let scale = limit / length;
+            step.iter_mut().flatten().for_each(|v| *v *= scale);
+        }
+        let slope: f64 = run
+            .forces
+            .iter()
+            .zip(&step)
+            .map(|(f, s)| f[0] * s[0] + f[1] * s[1] + f[2] * s[2])
+            .sum();
+        let mut t = 1.0;
+        let accepted = loop {
+            let trial: Vec<[f64; 3]> = if t == 1.0 {
+                moved(&run.positions, &step)
+            } else {
+                let scaled: Vec<[f64; 3]> = step.iter().map(|s| s.map(|v| v * t)).collect();
+                moved(&run.positions, &scaled)
+            };
+            let trial_energy = run.energy(&trial);
+            let sufficient = trial_energy <= energy - params.armijo * t * slope;
+            // Within an energy's rounding of the minimum a full step decides by the forces.
+            if sufficient || (t == 1.0 && no_higher(trial_energy, energy)) {
+                break Some((trial, trial_energy));
+            }
+            t *= 0.5;
+            if t < params.smallest_fraction {
+                break None;
+            }
+        };
+        let Some((trial, trial_energy)) = accepted else {
+            if shift < params.shift_ceiling * unit {
+                shift = (used * params.shift_growth).max(params.first_raised_shift * unit);
+                continue;
+            }
+            return Outcome::Stalled;
+        };
+        run.positions = trial;
+        run.evaluate();
+        run.steps += 1;
+        energy = trial_energy;
+        shift = if t == 1.0 && length <= limit {
+            (used / params.shift_growth).max(floor)
+        } else {
+            used
+        };
+    }
+}
+
+/// The displacement error estimate at the run's state: the largest move of one Newton step
+/// on the exact Hessian (pitches), and whether that Hessian was positive definite there.
+pub(crate) fn estimate(run: &mut Run, params: &NewtonParams) -> (f64, bool) {
+    let Some(mut hessian) = ExactHessian::new(run.model, run.hinges, dims(run)) else {
+        return (f64::NAN, false);
+    };
+    let floor = params.shift_floor * run.kernel.k_yarn(run.wale_pitch);
+    match factor(run, &mut hessian, floor, params) {
+        Some(used) => {
+            let step = hessian.solve(&run.forces);
+            (largest(&step, run.wale_pitch), used <= floor)
+        }
+        None => (f64::NAN, false),
+    }
+}

@@ -1,0 +1,234 @@
+//! The exact Hessian of the whole energy, springs and hinges (version 2), assembled as a
+//! sparse matrix and factored by sparse Cholesky (faer, sequential: the same numbers on any
+//! number of threads).
+//!
+//! A planar model has two coordinates per mass (its z never moves), any other three. The
+//! pattern joins every pair of masses that share a spring or a hinge; its symbolic analysis
+//! is made once per run and every factorization only refills the numbers.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, MatMut, Par, Side};
+
+use super::hinges::HingeKernel;
+use crate::model::Model;
+
+pub(crate) struct ExactHessian {
+    dims: usize,
+    pattern: SymbolicSparseColMat<u32>,
+    symbolic: SymbolicCholesky<u32>,
+    /// Every mass's distinct neighbours above it, sorted: `upper[upper_start[i]..upper_start[i + 1]]`.
+    upper_start: Vec<u32>,
+    upper: Vec<u32>,
+    values: Vec<f64>,
+    factor: Vec<f64>,
+    right_side: Vec<f64>,
+    buffer: MemBuffer,
+}
+
+impl ExactHessian {
+    /// The pattern and its symbolic analysis; None if faer refuses (out of memory, or more
+    /// coordinates than u32 indexes).
+    pub fn new(model: &Model, hinges: &HingeKernel, dims: usize) -> Option<ExactHessian> {
+        let n = model.masses.len();
+        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(model.springs.len() + 3 * hinges.len());
+        let mut pair = |p: u32, q: u32| {
+            if p != q {
+                pairs.push((p.min(q), p.max(q)));
+            }
+        };
+        for (&a, &b) in model.springs.a.iter().zip(&model.springs.b) {
+            pair(a, b);
+        }
+        for &[a, b, c] in &hinges.masses {
+            pair(a, b);
+            pair(b, c);
+            pair(a, c);
+        }
+        pairs.sort_unstable();
+        pairs.dedup();
+        let mut upper_start = Vec::with_capacity(n + 1);
+        let upper: Vec<u32> = pairs.iter().map(|&(_, q)| q).collect();
+        let mut at = 0;
+        for i in 0..n as u32 {
+            upper_start.push(at as u32);
+            while at < pairs.len() && pairs[at].0 == i {
+                at += 1;
+            }
+        }
+        upper_start.push(at as u32);
+        let size = dims * n;
+        u32::try_from(size).ok()?;
+        let mut column_pointers = Vec::with_capacity(size + 1);
+        let mut rows = Vec::new();
+        column_pointers.push(0u32);
+        for i in 0..n {
+            let neighbours = &upper[upper_start[i] as usize..upper_start[i + 1] as usize];
+            for a in 0..dims {
+                rows.extend((a..dims).map(|b| (dims * i + b) as u32));
+                for &j in neighbours {
+                    rows.extend((0..dims).map(|b| (dims * j as usize + b) as u32));
+                }
+                column_pointers.push(u32::try_from(rows.len()).ok()?);
+            }
+        }
+        let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
+        let symbolic = factorize_symbolic_cholesky(
+            pattern.as_ref(),
+            Side::Lower,
+            Default::default(),
+            CholeskySymbolicParams::default(),
+        )
+        .ok()?;
+        let one_column = symbolic.solve_in_place_scratch::<f64>(1, Par::Seq);
+        let factorization =
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
+        let buffer = MemBuffer::try_new(factorization.or(one_column)).ok()?;
+        Some(ExactHessian {
+            dims,
+            values: vec![0.0; pattern.row_idx().len()],
+            pattern,
+            symbolic,
+            upper_start,
+            upper,
+            factor: Vec::new(),
+            right_side: vec![0.0; size],
+            buffer,
+        })
+    }
+
+    /// Where H[d·row + β][d·col + α] lies in `values`, for row ≥ col (masses).
+    fn slot(&self, row: usize, col: usize, beta: usize, alpha: usize) -> usize {
+        let d = self.dims;
+        let start = self.pattern.col_ptr()[d * col + alpha] as usize;
+        if row == col {
+            return start + beta - alpha;
+        }
+        let neighbours =
+            &self.upper[self.upper_start[col] as usize..self.upper_start[col + 1] as usize];
+        let rank = neighbours.partition_point(|&j| (j as usize) < row);
+        start + (d - alpha) + d * rank + beta
+    }
+
+    /// Adds the block H_pq (rows of mass p, columns of mass q; its upper-left `size` ×
+    /// `size` part) to the lower triangle.
+    fn add(&mut self, p: usize, q: usize, block: &[[f64; 3]; 3], size: usize) {
+        for (beta, row) in block.iter().enumerate().take(size) {
+            for (alpha, &v) in row.iter().enumerate().take(size) {
+                let at = match p.cmp(&q) {
+                    std::cmp::Ordering::Equal if beta < alpha => continue,
+                    std::cmp::Ordering::Less => self.slot(q, p, alpha, beta),
+                    _ => self.slot(p, q, beta, alpha),
+                };
+                self.values[at] += v;
+            }
+        }
+    }
+
+    /// Assembles H(x) + shift·I, the exact Hessian of the springs and hinges at `positions`.
+    pub fn assemble(
+        &mut self,
+        model: &Model,
+        hinges: &HingeKernel,
+        positions: &[[f64; 3]],
+        shift: f64,
+    ) {
+        self.values.iter_mut().for_each(|v| *v = 0.0);
+        let d = self.dims;
+        let tiny = 1e-12 * model.params.wale_pitch;
+        let s = &model.springs;
+        for i in 0..s.len() {
+            let (a, b) = (s.a[i] as usize, s.b[i] as usize);
+            let (pa, pb) = (positions[a], positions[b]);
+            let delta = [pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]];
+            let length = (delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]).sqrt();
+            if length < tiny {
+                continue;
+            }
+            // k·[(1 − L/l)·I + (L/l)·d̂d̂ᵀ]
+            let ratio = s.rest[i] / length;
+            let mut block = [[0.0; 3]; 3];
+            for (r, row) in block.iter_mut().enumerate() {
+                for (c, v) in row.iter_mut().enumerate() {
+                    let identity = if r == c { 1.0 - ratio } else { 0.0 };
+                    *v = s.k[i] * (identity + ratio * delta[r] * delta[c] / (length * length));
+                }
+            }
+            let negative = block.map(|r| r.map(|v| -v));
+            self.add(a, a, &block, d);
+            self.add(b, b, &block, d);
+            self.add(a.max(b), a.min(b), &negative, d);
+        }
+        for h in 0..hinges.len() {
+            let Some(blocks) = hinges.hessian(h, positions) else {
+                continue;
+            };
+            let [a, b, c] = hinges.masses[h].map(|m| m as usize);
+            let order = [(a, a), (a, b), (a, c), (b, b), (b, c), (c, c)];
+            for ((p, q), block) in order.into_iter().zip(&blocks) {
+                let mut wide = [[0.0; 3]; 3];
+                for r in 0..2 {
+                    wide[r][..2].copy_from_slice(&block[r]);
+                }
+                self.add(p, q, &wide, 2);
+            }
+        }
+        for i in 0..model.masses.len() {
+            for a in 0..d {
+                let at = self.slot(i, i, a, a);
+                self.values[at] += shift;
+            }
+        }
+    }
+
+    /// Factors the assembled matrix; false if it is not positive definite.
+    pub fn factor(&mut self) -> bool {
+        let len = self.symbolic.len_val();
+        if self.factor.len() != len {
+            if self.factor.try_reserve_exact(len).is_err() {
+                return false;
+            }
+            self.factor.resize(len, 0.0);
+        }
+        let matrix = SparseColMatRef::new(self.pattern.as_ref(), &self.values);
+        let result = self.symbolic.factorize_numeric_llt::<f64>(
+            &mut self.factor,
+            matrix,
+            Side::Lower,
+            LltRegularization::default(),
+            Par::Seq,
+            MemStack::new(&mut self.buffer),
+            Default::default(),
+        );
+        result.is_ok() && self.factor.iter().all(|v| v.is_finite())
+    }
+
+    /// Solves the last factored system for `rhs` (forces), returning the step; z stays 0 on a
+    /// planar model.
+    pub fn solve(&mut self, rhs: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        let d = self.dims;
+        for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs) {
+            chunk.copy_from_slice(&r[..d]);
+        }
+        let rows = self.right_side.len();
+        let column = MatMut::from_column_major_slice_mut(&mut self.right_side, rows, 1);
+        LltRef::<'_, u32, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
+            Conj::No,
+            column,
+            Par::Seq,
+            MemStack::new(&mut self.buffer),
+        );
+        self.right_side
+            .chunks_exact(d)
+            .map(|c| {
+                let mut step = [0.0; 3];
+                step[..d].copy_from_slice(c);
+                step
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,281 @@
+//! The bending hinges' energy, forces and Hessian (MODEL.md §3–4, version 2).
+//!
+//! A hinge (a, b, c) has the energy k·(1 − cos φ), φ = θ − θ₀, θ the signed in-plane turning
+//! angle from e₁ = x_b − x_a to e₂ = x_c − x_b. cos φ and sin φ come from the edges' dot and
+//! cross products and the stored cos θ₀, sin θ₀, so no trigonometric function is evaluated.
+//! With perp(e) = (−e_y, e_x), ∂θ/∂x_a = perp(e₁)/|e₁|², ∂θ/∂x_c = perp(e₂)/|e₂|² and
+//! ∂θ/∂x_b = −(∂θ/∂x_a + ∂θ/∂x_c); the force is −k·sin φ·∇θ and the Hessian
+//! k·cos φ·∇θ∇θᵀ + k·sin φ·∇²θ. Hinges act on x and y only.
+
+use rayon::prelude::*;
+
+use crate::model::Model;
+
+/// Hinges evaluated per chunk on rayon's threads above this many; the sums into the masses
+/// are made in hinge order either way, so the numbers do not depend on the thread count.
+const PARALLEL_HINGES: usize = 20_000;
+const CHUNK: usize = 4096;
+
+/// One hinge's in-plane gradient and its terms at some positions.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct HingeState {
+    /// ∂θ/∂x_a and ∂θ/∂x_c (∂θ/∂x_b is minus their sum).
+    pub grad_a: [f64; 2],
+    pub grad_c: [f64; 2],
+    pub sin: f64,
+    pub cos: f64,
+    pub e1: [f64; 2],
+    pub e2: [f64; 2],
+}
+
+pub(crate) struct HingeKernel {
+    pub(crate) masses: Vec<[u32; 3]>,
+    k: Vec<f64>,
+    /// cos θ₀ and sin θ₀.
+    rest: Vec<[f64; 2]>,
+    /// Edges shorter than this leave the hinge without force (MODEL.md §4: 1e-12·p).
+    tiny: f64,
+    /// Per hinge, scratch for the forces' first pass: k·sin φ times the gradient.
+    scratch: std::sync::Mutex<Vec<[[f64; 2]; 2]>>,
+}
+
+impl HingeKernel {
+    pub fn new(model: &Model) -> HingeKernel {
+        let h = &model.hinges;
+        HingeKernel {
+            masses: (0..h.len()).map(|i| [h.a[i], h.b[i], h.c[i]]).collect(),
+            k: h.k.clone(),
+            rest: h.angle.iter().map(|&t| [t.cos(), t.sin()]).collect(),
+            tiny: 1e-12 * model.params.wale_pitch,
+            scratch: std::sync::Mutex::new(Vec::new()),
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.masses.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.masses.is_empty()
+    }
+
+    /// Hinge `h`'s state at `positions`; None when an edge is shorter than 1e-12·p (the
+    /// angle is undefined: no force, no stiffness that step).
+    pub fn state(&self, h: usize, positions: &[[f64; 3]]) -> Option<HingeState> {
+        let [a, b, c] = self.masses[h].map(|m| positions[m as usize]);
+        let e1 = [b[0] - a[0], b[1] - a[1]];
+        let e2 = [c[0] - b[0], c[1] - b[1]];
+        let l1 = e1[0] * e1[0] + e1[1] * e1[1];
+        let l2 = e2[0] * e2[0] + e2[1] * e2[1];
+        let tiny2 = self.tiny * self.tiny;
+        if !(l1 >= tiny2 && l2 >= tiny2) {
+            return None;
+        }
+        let norm = (l1 * l2).sqrt();
+        let (cos_t, sin_t) = (
+            (e1[0] * e2[0] + e1[1] * e2[1]) / norm,
+            (e1[0] * e2[1] - e1[1] * e2[0]) / norm,
+        );
+        let [c0, s0] = self.rest[h];
+        Some(HingeState {
+            grad_a: [-e1[1] / l1, e1[0] / l1],
+            grad_c: [-e2[1] / l2, e2[0] / l2],
+            sin: sin_t * c0 - cos_t * s0,
+            cos: cos_t * c0 + sin_t * s0,
+            e1,
+            e2,
+        })
+    }
+
+    /// k·(1 − cos φ), computed as k·sin²φ/(1 + cos φ) where cos φ > 0 so that a nearly
+    /// straight hinge's energy keeps its digits.
+    fn energy_of(&self, h: usize, positions: &[[f64; 3]]) -> f64 {
+        self.state(h, positions).map_or(0.0, |s| {
+            let one_minus_cos = if s.cos > 0.0 {
+                s.sin * s.sin / (1.0 + s.cos)
+            } else {
+                1.0 - s.cos
+            };
+            self.k[h] * one_minus_cos
+        })
+    }
+
+    /// The hinges' energy, summed in hinge order.
+    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+        (0..self.len()).map(|h| self.energy_of(h, positions)).sum()
+    }
+
+    /// Adds every hinge's force to `forces` (x and y), in hinge order; returns the hinges
+    /// skipped for a collapsed edge.
+    pub fn add_forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> usize {
+        let mut scratch = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
+        scratch.resize(self.len(), [[0.0; 2]; 2]);
+        let fill = |(chunk, out): (usize, &mut [[[f64; 2]; 2]])| {
+            let mut skipped = 0;
+            for (k, o) in out.iter_mut().enumerate() {
+                let h = chunk * CHUNK + k;
+                *o = match self.state(h, positions) {
+                    Some(s) => {
+                        let t = self.k[h] * s.sin;
+                        [
+                            [t * s.grad_a[0], t * s.grad_a[1]],
+                            [t * s.grad_c[0], t * s.grad_c[1]],
+                        ]
+                    }
+                    None => {
+                        skipped += 1;
+                        [[0.0; 2]; 2]
+                    }
+                };
+            }
+            skipped
+        };
+        let skipped: usize = if self.len() < PARALLEL_HINGES {
+            scratch.chunks_mut(CHUNK).enumerate().map(fill).sum()
+        } else {
+            scratch.par_chunks_mut(CHUNK).enumerate().map(fill).sum()
+        };
+        for (masses, [ga, gc]) in self.masses.iter().zip(scratch.iter()) {
+            let [a, b, c] = masses.map(|m| m as usize);
+            for d in 0..2 {
+                forces[a][d] -= ga[d];
+                forces[c][d] -= gc[d];
+                forces[b][d] += ga[d] + gc[d];
+            }
+        }
+        skipped
+    }
+
+    /// Hinge `h`'s Hessian as 2 × 2 blocks [aa, ab, ac, bb, bc, cc] (row mass first); None
+    /// for a collapsed edge.
+    pub fn hessian(&self, h: usize, positions: &[[f64; 3]]) -> Option<[[[f64; 2]; 2]; 6]> {
+        let s = self.state(h, positions)?;
+        let k = self.k[h];
+        let ga = s.grad_a;
+        let gc = s.grad_c;
+        let gb = [-ga[0] - gc[0], -ga[1] - gc[1]];
+        let angle_hessian = |e: [f64; 2]| {
+            let r2 = e[0] * e[0] + e[1] * e[1];
+            let r4 = r2 * r2;
+            let (xy, diff) = (2.0 * e[0] * e[1] / r4, (e[1] * e[1] - e[0] * e[0]) / r4);
+            [[xy, diff], [diff, -xy]]
+        };
+        let a1 = angle_hessian(s.e1);
+        let a2 = angle_hessian(s.e2);
+        let outer = |u: [f64; 2], v: [f64; 2]| [[u[0] * v[0], u[0] * v[1]], [u[1] * v[0], u[1] * v[1]]];
+        // ∇²θ: aa = −A₁, ab = A₁, ac = 0, bb = A₂ − A₁, bc = −A₂, cc = A₂.
+        let second = [
+            a1.map(|r| r.map(|v| -v)),
+            a1,
+            [[0.0; 2]; 2],
+            [
+                [a2[0][0] - a1[0][0], a2[0][1] - a1[0][1]],
+                [a2[1][0] - a1[1][0], a2[1][1] - a1[1][1]],
+            ],
+            a2.map(|r| r.map(|v| -v)),
+            a2,
+        ];
+        let pairs = [(ga, ga), (ga, gb), (ga, gc), (gb, gb), (gb, gc), (gc, gc)];
+        let mut blocks = [[[0.0; 2]; 2]; 6];
+        for (block, ((u, v), second)) in blocks.iter_mut().zip(pairs.iter().zip(&second)) {
+            let g = outer(*u, *v);
+            for r in 0..2 {
+                for c in 0..2 {
+                    block[r][c] = k * (s.cos * g[r][c] + s.sin * second[r][c]);
+                }
+            }
+        }
+        Some(blocks)
+    }
+
+    /// Adds to `bound[m]` a bound on the hinges' share of row m of the stiffness matrix, for
+    /// the stable Δt: each hinge's Hessian scale k·(1/|e₁| + 1/|e₂|)², counted as if both
+    /// edges had shortened to a quarter of their initial length (16×; MODEL.md §4), and
+    /// twice, as the springs' 2·k.
+    pub fn add_stiffness_bound(&self, positions: &[[f64; 3]], bound: &mut [f64]) {
+        for (h, masses) in self.masses.iter().enumerate() {
+            let Some(s) = self.state(h, positions) else {
+                continue;
+            };
+            let inverse = s.e1[0].hypot(s.e1[1]).recip() + s.e2[0].hypot(s.e2[1]).recip();
+            let scale = 2.0 * 16.0 * self.k[h] * inverse * inverse;
+            for &m in masses {
+                bound[m as usize] += scale;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::relax::test_support;
+
+    /// Central differences of the energy and of the forces against the kernel's forces and
+    /// Hessian, at a perturbed state of a tucked fabric with hinges.
+    #[test]
+    fn forces_and_hessian_are_the_energys_derivatives() {
+        let (model, positions) = test_support::bent_case();
+        let kernel = HingeKernel::new(&model);
+        assert!(kernel.len() > 20);
+        let mut forces = vec![[0.0; 3]; positions.len()];
+        kernel.add_forces(&positions, &mut forces);
+        let step = 1e-6;
+        for h in (0..kernel.len()).step_by(7) {
+            let blocks = kernel.hessian(h, &positions).unwrap();
+            let masses = kernel.masses[h];
+            for (col, &m) in masses.iter().enumerate() {
+                for d in 0..2 {
+                    let mut plus = positions.clone();
+                    let mut minus = positions.clone();
+                    plus[m as usize][d] += step;
+                    minus[m as usize][d] -= step;
+                    let slope =
+                        (kernel.energy_of(h, &plus) - kernel.energy_of(h, &minus)) / (2.0 * step);
+                    let mut fp = vec![[0.0; 3]; 3];
+                    let mut fm = vec![[0.0; 3]; 3];
+                    let local = |p: &[[f64; 3]]| masses.map(|x| p[x as usize]).to_vec();
+                    let single = HingeKernel {
+                        masses: vec![[0, 1, 2]],
+                        k: vec![kernel.k[h]],
+                        rest: vec![kernel.rest[h]],
+                        tiny: kernel.tiny,
+                        scratch: Default::default(),
+                    };
+                    single.add_forces(&local(&plus), &mut fp);
+                    single.add_forces(&local(&minus), &mut fm);
+                    let mut own = vec![[0.0; 3]; 3];
+                    single.add_forces(&local(&positions), &mut own);
+                    assert!((own[col][d] + slope).abs() < 1e-6, "force of hinge {h}");
+                    for (row, _) in masses.iter().enumerate() {
+                        for e in 0..2 {
+                            let numeric = -(fp[row][e] - fm[row][e]) / (2.0 * step);
+                            let (r, c) = (row.min(col), row.max(col));
+                            let index = [[0, 1, 2], [1, 3, 4], [2, 4, 5]][r][c];
+                            let analytic = if row <= col {
+                                blocks[index][e][d]
+                            } else {
+                                blocks[index][d][e]
+                            };
+                            assert!(
+                                (numeric - analytic).abs() < 1e-5 * (1.0 + analytic.abs()),
+                                "hinge {h} block ({row},{col}) [{e}][{d}]: {numeric} vs {analytic}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        let _ = forces;
+    }
+
+    #[test]
+    fn a_hinge_at_its_rest_angle_has_no_energy_or_force() {
+        let (model, _) = test_support::bent_case();
+        let kernel = HingeKernel::new(&model);
+        assert!(kernel.energy(&model.positions).abs() < 1e-12);
+        let mut forces = vec![[0.0; 3]; model.positions.len()];
+        kernel.add_forces(&model.positions, &mut forces);
+        assert!(forces.iter().flatten().all(|f| f.abs() < 1e-12));
+    }
+}
