@@ -82,11 +82,14 @@ pub(crate) fn run(
         if run.steps >= run.max_steps {
             return Outcome::Stopped;
         }
-        // A long step is shortened to the trust length before the line search: far from the
-        // equilibrium the quadratic model says little about where a mass ends.
+        // A step that moves a spring's ends far relative to each other is shortened before
+        // the line search: far from the equilibrium the quadratic model says little about
+        // where a loop ends, and a long step could carry it through its neighbour. Moves of
+        // the whole fabric (a wide fabric's contraction) are not limited.
         let limit = params.longest_step;
-        if length > limit {
-            let scale = limit / length;
+        let strain = run.kernel.largest_relative_move(&step) / run.wale_pitch;
+        if strain > limit {
+            let scale = limit / strain;
             step.iter_mut().flatten().for_each(|v| *v *= scale);
         }
         let slope: f64 = run
@@ -125,7 +128,7 @@ pub(crate) fn run(
         run.evaluate();
         run.steps += 1;
         energy = trial_energy;
-        shift = if t == 1.0 && length <= limit {
+        shift = if t == 1.0 && strain <= limit {
             (used / params.shift_growth).max(floor)
         } else {
             used

@@ -101,30 +101,42 @@ impl ExactHessian {
         })
     }
 
-    /// Where H[d·row + β][d·col + α] lies in `values`, for row ≥ col (masses).
-    fn slot(&self, row: usize, col: usize, beta: usize, alpha: usize) -> usize {
+    /// Where column d·col + α's entries for mass `row` (≥ col) start in `values`, for α in
+    /// 0..d: its diagonal block's lower part, or the d rows of a neighbour above.
+    fn columns(&self, row: usize, col: usize) -> [usize; 3] {
         let d = self.dims;
-        let start = self.pattern.col_ptr()[d * col + alpha] as usize;
+        let pointers = self.pattern.col_ptr();
+        let mut starts = [0; 3];
         if row == col {
-            return start + beta - alpha;
+            for (alpha, start) in starts.iter_mut().enumerate().take(d) {
+                *start = pointers[d * col + alpha] as usize;
+            }
+            return starts;
         }
         let neighbours =
             &self.upper[self.upper_start[col] as usize..self.upper_start[col + 1] as usize];
         let rank = neighbours.partition_point(|&j| (j as usize) < row);
-        start + (d - alpha) + d * rank + beta
+        for (alpha, start) in starts.iter_mut().enumerate().take(d) {
+            *start = pointers[d * col + alpha] as usize + (d - alpha) + d * rank;
+        }
+        starts
     }
 
     /// Adds the block H_pq (rows of mass p, columns of mass q; its upper-left `size` ×
     /// `size` part) to the lower triangle.
     fn add(&mut self, p: usize, q: usize, block: &[[f64; 3]; 3], size: usize) {
+        let starts = self.columns(p.max(q), p.min(q));
         for (beta, row) in block.iter().enumerate().take(size) {
             for (alpha, &v) in row.iter().enumerate().take(size) {
-                let at = match p.cmp(&q) {
-                    std::cmp::Ordering::Equal if beta < alpha => continue,
-                    std::cmp::Ordering::Less => self.slot(q, p, alpha, beta),
-                    _ => self.slot(p, q, beta, alpha),
-                };
-                self.values[at] += v;
+                // H[d·p + β][d·q + α]; above the diagonal it is stored as its mirror.
+                let (r, c) = if p < q { (alpha, beta) } else { (beta, alpha) };
+                if p == q {
+                    if r >= c {
+                        self.values[starts[c] + r - c] += v;
+                    }
+                } else {
+                    self.values[starts[c] + r] += v;
+                }
             }
         }
     }
@@ -178,9 +190,9 @@ impl ExactHessian {
             }
         }
         for i in 0..model.masses.len() {
-            for a in 0..d {
-                let at = self.slot(i, i, a, a);
-                self.values[at] += shift;
+            let starts = self.columns(i, i);
+            for start in &starts[..d] {
+                self.values[*start] += shift;
             }
         }
     }

@@ -129,9 +129,9 @@ pub struct NewtonParams {
     pub shift_growth: f64,
     /// A shift above this means no downhill step can be found: the run has stalled.
     pub shift_ceiling: f64,
-    /// The longest step, in wale pitches, that one iteration may move a mass: far from the
-    /// equilibrium the quadratic model says little about where a mass ends, and a long step
-    /// could carry a loop through its neighbour.
+    /// The largest move, in wale pitches, of any spring's two ends relative to each other in
+    /// one iteration: far from the equilibrium the quadratic model says little about where a
+    /// loop ends, and a longer step could carry it through its neighbour.
     pub longest_step: f64,
     /// The line search's sufficient decrease: the energy must fall by this fraction of the
     /// step's predicted first-order decrease (Armijo).

@@ -463,7 +463,8 @@ mod tests {
         let finished = process(&job(text, 1), None, &mut |_| false);
         let stats = finished.stats.unwrap();
         assert!(stats.cancelled && !stats.converged, "{stats:?}");
-        assert!(stats.steps > 0 && stats.steps <= 128, "{}", stats.steps);
+        // Newton reports before each step, Verlet every 128 steps.
+        assert!(stats.steps <= 128, "{}", stats.steps);
     }
 
     #[test]

@@ -271,17 +271,16 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
         "{summary}"
     );
     assert!(!summary.contains("likely far more"), "{summary}");
-    // Verlet stopped early on a double-bed fabric: the exact Hessian cannot measure the error.
+    assert!(
+        summary.contains("folds: 0 inverted wales, 0 row flips, 0 layer crossings, zig-zag"),
+        "{summary}"
+    );
+    // Version 1 (from stdin): Verlet stopped early on a double-bed fabric, where the exact
+    // Hessian is not positive definite and cannot measure the error.
+    let version_1 = crate::model::version_1(include_str!("../../examples/tiny_cable.knit"));
     let early = knitc(
-        &[
-            "relax",
-            "examples/tiny_cable.knit",
-            "--solver",
-            "verlet",
-            "--tolerance",
-            "1e-4",
-        ],
-        None,
+        &["relax", "-", "--solver", "verlet", "--tolerance", "1e-4"],
+        Some(version_1.as_bytes()),
     );
     assert_eq!(early.status.code(), Some(0), "{}", text(&early.stderr));
     assert!(
@@ -311,6 +310,11 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
     assert_eq!(value["stats"]["solver"], "auto");
     assert_eq!(value["stats"]["converged"], true);
     assert!(value["stats"]["residual"].as_f64().unwrap() < 1e-9);
+    assert_eq!(value["version"], 2);
+    for key in ["inverted_wales", "row_flips", "layer_crossings"] {
+        assert_eq!(value["stats"][key], 0, "{key}");
+    }
+    assert!(value["stats"]["zigzag_degrees"].as_f64().unwrap() < 5.0);
     assert!(
         text(&json.stderr).contains("auto: converged"),
         "summary goes to stderr with -o -"
@@ -366,21 +370,20 @@ fn distance_from_verlet(solver: &str, extra: &[&str]) -> (f64, String) {
     (distance, line)
 }
 
-/// tuck_mesh has several equilibria: `auto` follows Verlet's path into Verlet's, plain Newton
-/// and the descent from the initial state settle in another 1.24 pitches away
-/// (docs/performance.md, work-precision), and `--against-verlet` says so.
+/// Version 2 has one equilibrium: every solver ends within its tolerance's reach of the
+/// paper's Verlet run to ρ < 1e-10 from the same start, and `--against-verlet` says how far.
 #[test]
 fn relax_against_verlet_says_how_far_each_solver_ended_from_verlets_equilibrium() {
     let (auto, line) = distance_from_verlet("auto", &[]);
     assert!(auto < 1e-6, "{line}");
     assert!(line.contains("from its equilibrium"), "{line}");
-    for solver in ["newton", "anderson"] {
+    for solver in ["newton", "anderson", "fire"] {
         let (distance, line) = distance_from_verlet(solver, &[]);
-        assert!((1.0..1.5).contains(&distance), "{solver}: {line}");
+        assert!(distance < 1e-3, "{solver}: {line}");
     }
-    // Verlet itself at ρ < 1e-6 is close to where it is heading on this single-bed fabric.
+    // Verlet itself at ρ < 1e-6 is close to where it is heading.
     let (verlet, line) = distance_from_verlet("verlet", &[]);
-    assert!(verlet > 1e-9 && verlet < 1e-5, "{line}");
+    assert!(verlet > 1e-12 && verlet < 1e-3, "{line}");
     // A step budget too small for the comparison's Verlet: the distance is to its last state.
     let (_, line) = distance_from_verlet("auto", &["--max-steps", "500"]);
     assert!(

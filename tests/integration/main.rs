@@ -12,6 +12,7 @@ mod model;
 mod properties;
 mod relax;
 mod tui;
+mod well_posed;
 
 use std::path::Path;
 

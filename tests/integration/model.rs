@@ -43,9 +43,17 @@ fn every_example_version_1_model_is_pinned() {
 
 /// The file with `set k_bend = 0` and `set planar = 0` after its `wales` line.
 pub fn version_1(text: &str) -> String {
-    let at = text.find("\nwales").expect("a wales line");
-    let end = at + 1 + text[at + 1..].find('\n').unwrap_or(text.len() - at - 1);
-    format!("{}\nset k_bend = 0\nset planar = 0{}", &text[..end], &text[end..])
+    let at = if text.starts_with("wales") {
+        0
+    } else {
+        text.find("\nwales").expect("a wales line") + 1
+    };
+    let end = at + text[at..].find('\n').unwrap_or(text.len() - at);
+    format!(
+        "{}\nset k_bend = 0\nset planar = 0{}",
+        &text[..end],
+        &text[end..]
+    )
 }
 
 /// The invariants of MODEL.md §2–§3 that hold for every model.
@@ -166,7 +174,7 @@ fn the_json_export_has_the_fields_of_model_md_section_6() {
     model::json::write_json(&model, None, &mut bytes).unwrap();
     let text = String::from_utf8(bytes).unwrap();
     assert!(
-        text.starts_with("{\"format\":\"knitc-model\",\"version\":1,"),
+        text.starts_with("{\"format\":\"knitc-model\",\"version\":2,"),
         "{}",
         &text[..60]
     );
@@ -179,6 +187,8 @@ fn the_json_export_has_the_fields_of_model_md_section_6() {
         "k_yarn",
         "k_wale",
         "k_shear",
+        "k_bend",
+        "planar",
         "mass",
         "damping",
         "dt",
@@ -207,6 +217,66 @@ fn the_json_export_has_the_fields_of_model_md_section_6() {
         // Full precision: the number read back is the same float.
         assert_eq!(spring["rest"].as_f64().unwrap(), model.springs.rest[i]);
         assert_eq!(spring["k"].as_f64().unwrap(), model.springs.k[i]);
+    }
+    let hinges = json["hinges"].as_array().unwrap();
+    let h = &model.hinges;
+    assert!(!hinges.is_empty());
+    assert_eq!(hinges.len(), h.len());
+    for (i, hinge) in hinges.iter().enumerate() {
+        assert_eq!(hinge["a"], h.a[i]);
+        assert_eq!(hinge["b"], h.b[i]);
+        assert_eq!(hinge["c"], h.c[i]);
+        assert_eq!(hinge["chain"], h.chain[i].name());
+        assert_eq!(hinge["angle"].as_f64().unwrap(), h.angle[i]);
+        assert_eq!(hinge["k"].as_f64().unwrap(), h.k[i]);
+    }
+    // Version 1 has no hinges and says so.
+    let v1 = build("tiny_cable.knit", version_1(&std::fs::read_to_string(path).unwrap()).as_bytes());
+    let mut bytes = Vec::new();
+    model::json::write_json(&v1, None, &mut bytes).unwrap();
+    let json: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
+    assert_eq!(json["version"], 1);
+    assert!(json.get("hinges").is_none());
+    assert_eq!(json["params"]["planar"], 0);
+}
+
+/// MODEL.md §3: every hinge is a row chain of three consecutive masses of one row's yarn or
+/// a wale chain (a loop, its knitter, that one's knitter), pairwise distinct, with an initial
+/// in-plane edge of at least p/4, its angle the initial turning angle, and each chain once.
+#[test]
+fn hinges_follow_the_chains_of_model_md() {
+    for name in ["tuck_mesh.knit", "cable2x2.knit", "birdseye_jacquard.knit", "interlock.knit"] {
+        let path = format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"));
+        let model = build(name, &std::fs::read(path).unwrap());
+        let h = &model.hinges;
+        let s = &model.springs;
+        let joined = |kind: SpringKind, a: u32, b: u32| {
+            (0..s.len()).any(|i| {
+                s.kind[i] == kind && ((s.a[i] == a && s.b[i] == b) || (s.a[i] == b && s.b[i] == a))
+            })
+        };
+        let up = |a: u32, b: u32| {
+            (0..s.len()).any(|i| s.kind[i] == SpringKind::Intermesh && s.a[i] == a && s.b[i] == b)
+        };
+        let mut seen = HashSet::new();
+        for i in 0..h.len() {
+            let (a, b, c) = (h.a[i], h.b[i], h.c[i]);
+            assert!(a != b && b != c && a != c, "{name} hinge {i}");
+            assert!(seen.insert((h.chain[i], b, a.min(c), a.max(c))), "{name}: hinge {i} twice");
+            match h.chain[i] {
+                model::ChainKind::Row => {
+                    assert!(joined(SpringKind::Yarn, a, b) && joined(SpringKind::Yarn, b, c))
+                }
+                model::ChainKind::Wale => assert!(up(a, b) && up(b, c), "{name} hinge {i}"),
+            }
+            let p = &model.positions;
+            let (angle, shorter) =
+                model::turning_angle(p[a as usize], p[b as usize], p[c as usize]);
+            assert_eq!(angle, h.angle[i]);
+            assert!(shorter >= model.params.wale_pitch / 4.0);
+            assert_eq!(h.k[i], model.params.k_bend * model.params.k_yarn);
+        }
+        assert!(h.count(model::ChainKind::Wale) > 0, "{name}");
     }
 }
 

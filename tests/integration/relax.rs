@@ -1,12 +1,14 @@
-//! The relaxation: convergence, agreement with the paper's Verlet, determinism across thread
-//! counts, and stability under hostile parameters (each run converges or stops with a clear
-//! error, never a non-finite number).
+//! The relaxation of version 1 models (`set k_bend = 0`, `set planar = 0`): convergence,
+//! agreement with the paper's Verlet, determinism across thread counts, and stability under
+//! hostile parameters (each run converges or stops with a clear error, never a non-finite
+//! number). Version 2 is tested in `well_posed.rs`.
 
 use knitc::diagnostics::has_errors;
 use knitc::model::{self, Model};
 use knitc::relax::{self, RelaxOptions, Solver, rigid_distance};
 
 fn model_of(text: &str) -> Model {
+    let text = crate::model::version_1(text);
     let compiled = knitc::compile("relax.knit", text.as_bytes());
     assert!(
         !has_errors(&compiled.diagnostics),

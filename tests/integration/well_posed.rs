@@ -1,0 +1,304 @@
+//! Version 2 of the model (MODEL.md): one equilibrium that every solver reaches, fold-free,
+//! on every example and on generated fabrics of every family the language can write.
+
+use knitc::diagnostics::has_errors;
+use knitc::model::{self, Model};
+use knitc::relax::{self, RelaxOptions, Relaxed, Solver, rigid_distance};
+
+pub fn model_of(name: &str, text: &str) -> Model {
+    let compiled = knitc::compile(name, text.as_bytes());
+    assert!(
+        !has_errors(&compiled.diagnostics),
+        "{name}: {:#?}\n{text}",
+        compiled.diagnostics
+    );
+    model::build(&compiled.diagram.unwrap()).model.unwrap()
+}
+
+pub fn example(name: &str) -> Model {
+    let path = format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"));
+    model_of(name, &std::fs::read_to_string(path).unwrap())
+}
+
+/// A small deterministic generator (the patterns must not change between runs).
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> u64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        self.0 >> 33
+    }
+
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+
+    fn chance(&mut self, percent: u64) -> bool {
+        self.below(100) < percent
+    }
+}
+
+/// A chart of `wales` symbols where each needle gets `mark` with the given chance, never
+/// on a needle that `previous` marked (no stitch held for more than two rows) nor next to
+/// another mark.
+fn sprinkled(random: &mut Lcg, wales: usize, mark: char, percent: u64, previous: &str) -> String {
+    let previous: Vec<char> = previous.chars().collect();
+    let mut chart: Vec<char> = vec!['K'; wales];
+    for i in 0..wales {
+        let free = previous.get(i) != Some(&mark) && (i == 0 || chart[i - 1] != mark);
+        if free && random.chance(percent) {
+            chart[i] = mark;
+        }
+    }
+    chart.into_iter().collect()
+}
+
+/// The families of generated fabrics: single-bed tucks, floats and single-bed jacquard,
+/// rib with tucks, interlock with tucks, cables, eyelets (a transfer to the neighbour and a
+/// loop on the emptied needle), and uneven courses (a birdseye back: three rows per course).
+pub const FAMILIES: [&str; 8] = [
+    "tucks",
+    "floats",
+    "single-bed jacquard",
+    "rib with tucks",
+    "interlock with tucks",
+    "cables",
+    "eyelets",
+    "uneven courses",
+];
+
+/// Generated fabric number `seed`: its family is `FAMILIES[seed % 8]`.
+pub fn generated(seed: u64) -> String {
+    let mut random = Lcg(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ 0x5eed);
+    let family = (seed % FAMILIES.len() as u64) as usize;
+    let wales = 6 + random.below(9) as usize;
+    let rows = 6 + random.below(7) as usize;
+    let mut text = format!("pattern \"generated {seed}\"\n");
+    let plain = "K".repeat(wales);
+    match family {
+        0..=2 => {
+            text.push_str(&format!("wales {wales}\nyarn a\nyarn b\n"));
+            let mut previous = String::new();
+            for r in 0..rows {
+                let yarn = if (r / 2) % 2 == 0 { "a" } else { "b" };
+                let edge = r < 2 || r + 2 >= rows;
+                if edge {
+                    text.push_str(&format!("row {yarn} front \"{plain}\"\n"));
+                    previous.clear();
+                    continue;
+                }
+                match family {
+                    0 => previous = sprinkled(&mut random, wales, 'T', 25, &previous),
+                    1 => previous = sprinkled(&mut random, wales, '-', 25, &previous),
+                    _ => {
+                        let first = sprinkled(&mut random, wales, '-', 40, "");
+                        let second: String = first
+                            .chars()
+                            .map(|c| if c == 'K' { '-' } else { 'K' })
+                            .collect();
+                        text.push_str(&format!(
+                            "course {{\n  row a front \"{first}\"\n  row b front \"{second}\"\n}}\n"
+                        ));
+                        continue;
+                    }
+                }
+                text.push_str(&format!("row {yarn} front \"{previous}\"\n"));
+            }
+        }
+        3 => {
+            text.push_str(&format!("gating rib\nwales {wales}\nyarn a\n"));
+            let back = "-K".repeat(wales / 2) + if wales % 2 == 1 { "-" } else { "" };
+            let front_plain: String = (0..wales).map(|i| if i % 2 == 0 { 'K' } else { '-' }).collect();
+            let mut previous = String::new();
+            for r in 0..rows {
+                let front: String = if r < 2 || r + 2 >= rows {
+                    front_plain.clone()
+                } else {
+                    let tucks = sprinkled(&mut random, wales, 'T', 30, &previous);
+                    previous = tucks.clone();
+                    front_plain
+                        .chars()
+                        .zip(tucks.chars())
+                        .map(|(f, t)| if f == 'K' && t == 'T' { 'T' } else { f })
+                        .collect()
+                };
+                text.push_str(&format!("row a front \"{front}\" back \"{back}\"\n"));
+            }
+        }
+        4 => {
+            text.push_str(&format!("gating interlock\nwales {wales}\nyarn a\n"));
+            let half = |first: bool| -> String {
+                (0..wales)
+                    .map(|i| if (i % 2 == 0) == first { 'K' } else { '-' })
+                    .collect()
+            };
+            let mut previous = String::new();
+            for r in 0..rows {
+                let mut front = half(true);
+                if r >= 2 && r + 2 < rows {
+                    let tucks = sprinkled(&mut random, wales, 'T', 30, &previous);
+                    front = front
+                        .chars()
+                        .zip(tucks.chars())
+                        .map(|(f, t)| if f == 'K' && t == 'T' { 'T' } else { f })
+                        .collect();
+                    previous = tucks;
+                }
+                text.push_str(&format!(
+                    "course {{\n  row a front \"{front}\" back \"{}\"\n  row a front \"{}\" back \"{}\"\n}}\n",
+                    half(false),
+                    half(false),
+                    half(true)
+                ));
+            }
+        }
+        5 => {
+            let panels = 1 + random.below(3) as usize;
+            let size = 1 + random.below(2) as usize; // 1×1 or 2×2 crosses
+            let unit = 2 * size + 2;
+            let wales = panels * unit;
+            let front: String = "-".to_owned() + &"K".repeat(2 * size) + "-";
+            let back: String = "K".to_owned() + &"-".repeat(2 * size) + "K";
+            text.push_str(&format!("gating interlock\nwales {wales}\nyarn a\n"));
+            let row = format!(
+                "row a front \"{}\" back \"{}\"\n",
+                front.repeat(panels),
+                back.repeat(panels)
+            );
+            for r in 0..rows {
+                text.push_str(&row);
+                if r >= 2 && r + 3 < rows && random.chance(35) {
+                    let needles = |from: usize, to: usize| -> Vec<usize> {
+                        (0..panels).flat_map(|p| (from..to).map(move |k| p * unit + k)).collect()
+                    };
+                    let names = |bed: char, list: &[usize]| -> String {
+                        list.iter().map(|n| format!("{bed}{n}")).collect::<Vec<_>>().join(" ")
+                    };
+                    let left = needles(2, 2 + size);
+                    let right = needles(2 + size, 2 + 2 * size);
+                    let all: Vec<usize> = left.iter().chain(&right).copied().collect();
+                    text.push_str(&format!(
+                        "xfer {} -> back\nrack {size}\nxfer {} -> front\nrack -{size}\nxfer {} -> front\nrack 0\n",
+                        names('f', &all),
+                        names('b', &left),
+                        names('b', &right)
+                    ));
+                }
+            }
+        }
+        6 => {
+            text.push_str(&format!("wales {wales}\nyarn a\n"));
+            for r in 0..rows {
+                text.push_str(&format!("row a front \"{plain}\"\n"));
+                if r >= 1 && r + 2 < rows && random.chance(50) {
+                    let needle = 2 + random.below(wales as u64 - 2) as usize;
+                    let rack = if random.chance(50) { 1 } else { -1 };
+                    let target = needle as i64 + rack;
+                    if (1..=wales as i64).contains(&target) {
+                        text.push_str(&format!(
+                            "xfer f{needle} -> back\nrack {rack}\nxfer b{needle} -> front\nrack 0\n"
+                        ));
+                    }
+                }
+            }
+        }
+        _ => {
+            let wales = 2 * (wales / 2);
+            text.push_str(&format!("gating interlock\nwales {wales}\nyarn a\nyarn b\nyarn c\n"));
+            let birds = |first: bool| -> String {
+                (0..wales)
+                    .map(|i| if (i % 2 == 0) == first { 'K' } else { '-' })
+                    .collect()
+            };
+            for r in 0..rows {
+                let split = sprinkled(&mut random, wales, '-', 45, "");
+                let other: String = split
+                    .chars()
+                    .map(|c| if c == 'K' { '-' } else { 'K' })
+                    .collect();
+                let flip = r % 2 == 0;
+                text.push_str(&format!(
+                    "course {{\n  row a front \"{split}\" back \"{}\"\n  row b front \"{other}\" back \"{}\"\n  row c back \"{}\"\n}}\n",
+                    birds(flip),
+                    birds(!flip),
+                    birds(flip)
+                ));
+            }
+        }
+    }
+    text
+}
+
+/// The paper's Verlet run to ρ < 1e-10 (its displacement error is then below 1e-7 pitches
+/// on these fabrics), Newton on the exact Hessian, and the default.
+pub fn three_routes(model: &Model) -> [Relaxed; 3] {
+    let run = |solver, tolerance: Option<f64>| {
+        relax::relax(
+            model,
+            &RelaxOptions {
+                solver,
+                tolerance,
+                max_steps: Some(400_000),
+                ..RelaxOptions::default()
+            },
+        )
+    };
+    [
+        run(Solver::Verlet, Some(relax::VERLET_REFERENCE_TOLERANCE)),
+        run(Solver::Newton, None),
+        run(Solver::Auto, None),
+    ]
+}
+
+/// The same equilibrium from every route, unfolded.
+fn assert_one_unfolded_equilibrium(name: &str, model: &Model) {
+    let p = model.params.wale_pitch;
+    let routes = three_routes(model);
+    for r in &routes {
+        assert!(r.stats.converged, "{name}: {:?} {:#?}", r.stats, r.diagnostics);
+        let folds = r.stats.folds;
+        assert!(
+            folds.unfolded() && folds.zigzag_degrees <= 5.0,
+            "{name} {}: {folds:?}",
+            r.stats.solver.name()
+        );
+    }
+    let [verlet, newton, auto] = &routes;
+    for (what, a, b) in [
+        ("verlet–newton", verlet, newton),
+        ("verlet–auto", verlet, auto),
+        ("newton–auto", newton, auto),
+    ] {
+        let distance = rigid_distance(&a.positions, &b.positions, p);
+        assert!(distance < 1e-6, "{name}: {what} {distance:.3e} pitches apart");
+    }
+}
+
+#[test]
+fn every_example_but_the_three_by_three_cable_has_one_unfolded_equilibrium() {
+    for name in [
+        "tuck_mesh.knit",
+        "tiny_tuck.knit",
+        "tiny_cable.knit",
+        "cable2x2.knit",
+        "birdseye_jacquard.knit",
+        "transfer_jacquard.knit",
+        "jersey.knit",
+        "rib1x1.knit",
+        "interlock.knit",
+    ] {
+        assert_one_unfolded_equilibrium(name, &example(name));
+    }
+}
+
+#[test]
+fn generated_fabrics_of_every_family_have_one_unfolded_equilibrium() {
+    for seed in 0..48 {
+        let text = generated(seed);
+        let name = format!("generated {seed} ({})", FAMILIES[seed as usize % 8]);
+        assert_one_unfolded_equilibrium(&name, &model_of(&name, &text));
+    }
+}
