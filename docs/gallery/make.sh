@@ -26,3 +26,7 @@ render birdseye_jacquard 1-16,1-24 900
 render cable2x2 1-13,1-24 720
 render cable3x3 1-17,1-30 720
 render transfer_jacquard 1-17,1-40 820
+render half_milano 1-12,1-24 760
+render full_cardigan 1-12,1-33 760
+render eyelet_lace , 800
+render fully_fashioned , 800

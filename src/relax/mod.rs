@@ -1158,6 +1158,24 @@ impl<'a> Run<'a> {
             });
         let energy = self.energy(&self.positions);
         let folds = fold_metrics(model, &self.positions);
+        if model.version() == 2 && converged && !folds.unfolded() {
+            // Version 2 is built to have one unfolded equilibrium; a folded one means this
+            // pattern has several (MODEL.md §4), and the one returned should be named.
+            diagnostics.push(
+                Diagnostic::warning(
+                    "knit::folded",
+                    format!(
+                        "the relaxed fabric is folded ({} inverted wales, {} row flips, {} layer crossings): this pattern has more than one equilibrium, and this one has energy {energy:.6e}",
+                        folds.inverted_wales, folds.row_flips, folds.layer_crossings
+                    ),
+                    Span::new(0, 0),
+                )
+                .with_label("one of several equilibria")
+                .with_help(
+                    "loops carried three or more needles from their knitters (a 3 × 3 cable) can settle on either side of each other; the paper's Verlet may end in another of the equilibria",
+                ),
+            );
+        }
         Relaxed {
             stats: RelaxStats {
                 solver: options.solver,

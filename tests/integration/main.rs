@@ -3,6 +3,7 @@
 
 mod bad;
 mod cli;
+mod effects;
 mod contract;
 mod examples;
 mod generate;

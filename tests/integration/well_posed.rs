@@ -253,18 +253,23 @@ pub fn three_routes(model: &Model) -> [Relaxed; 3] {
     ]
 }
 
-/// The same equilibrium from every route, unfolded.
-fn assert_one_unfolded_equilibrium(name: &str, model: &Model) {
+/// What is wrong with the three routes' results, if anything: every route converged, to the
+/// same equilibrium (rigid motion removed), unfolded. `flat_valley`: the equilibrium is known
+/// to be a flat valley (tucked interlock: docs/model.md), where the routes must end at the same
+/// energy but may stop at different points of it.
+fn one_unfolded_equilibrium(name: &str, model: &Model, flat_valley: bool) -> Vec<String> {
     let p = model.params.wale_pitch;
     let routes = three_routes(model);
+    let mut problems = Vec::new();
     for r in &routes {
-        assert!(r.stats.converged, "{name}: {:?} {:#?}", r.stats, r.diagnostics);
+        let solver = r.stats.solver.name();
+        if !r.stats.converged {
+            problems.push(format!("{name}: {solver} did not converge: {:?}", r.stats));
+        }
         let folds = r.stats.folds;
-        assert!(
-            folds.unfolded() && folds.zigzag_degrees <= 5.0,
-            "{name} {}: {folds:?}",
-            r.stats.solver.name()
-        );
+        if !folds.unfolded() || folds.zigzag_degrees > 5.0 {
+            problems.push(format!("{name}: {solver} folded: {folds:?}"));
+        }
     }
     let [verlet, newton, auto] = &routes;
     for (what, a, b) in [
@@ -273,13 +278,27 @@ fn assert_one_unfolded_equilibrium(name: &str, model: &Model) {
         ("newton–auto", newton, auto),
     ] {
         let distance = rigid_distance(&a.positions, &b.positions, p);
-        assert!(distance < 1e-6, "{name}: {what} {distance:.3e} pitches apart");
+        let (ea, eb) = (a.stats.energy, b.stats.energy);
+        if flat_valley {
+            if (ea - eb).abs() > 1e-8 * ea.abs().max(1.0) || distance > 0.25 {
+                problems.push(format!(
+                    "{name}: {what} energies {ea:.10e} and {eb:.10e}, {distance:.3e} pitches apart"
+                ));
+            }
+        } else if distance >= 1e-6 {
+            problems.push(format!("{name}: {what} {distance:.3e} pitches apart"));
+        }
     }
+    problems
 }
 
 #[test]
 fn every_example_but_the_three_by_three_cable_has_one_unfolded_equilibrium() {
     for name in [
+        "half_milano.knit",
+        "full_cardigan.knit",
+        "eyelet_lace.knit",
+        "fully_fashioned.knit",
         "tuck_mesh.knit",
         "tiny_tuck.knit",
         "tiny_cable.knit",
@@ -290,15 +309,23 @@ fn every_example_but_the_three_by_three_cable_has_one_unfolded_equilibrium() {
         "rib1x1.knit",
         "interlock.knit",
     ] {
-        assert_one_unfolded_equilibrium(name, &example(name));
+        let problems = one_unfolded_equilibrium(name, &example(name), false);
+        assert!(problems.is_empty(), "{problems:#?}");
     }
 }
 
 #[test]
 fn generated_fabrics_of_every_family_have_one_unfolded_equilibrium() {
+    let mut problems = Vec::new();
     for seed in 0..48 {
         let text = generated(seed);
         let name = format!("generated {seed} ({})", FAMILIES[seed as usize % 8]);
-        assert_one_unfolded_equilibrium(&name, &model_of(&name, &text));
+        let flat_valley = FAMILIES[seed as usize % 8] == "interlock with tucks";
+        let found = one_unfolded_equilibrium(&name, &model_of(&name, &text), flat_valley);
+        if !found.is_empty() {
+            problems.extend(found);
+            problems.push(text);
+        }
     }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
