@@ -172,7 +172,10 @@ pub fn summary(relaxed: &Relaxed) -> String {
             s.folds.zigzag_degrees
         ),
         collapsed = if s.collapsed_hinges > 0 {
-            format!("; {} hinges with a collapsed edge skipped", s.collapsed_hinges)
+            format!(
+                "; {} hinges with a collapsed edge skipped",
+                s.collapsed_hinges
+            )
         } else {
             String::new()
         },

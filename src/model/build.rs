@@ -1,9 +1,9 @@
 //! Building the model from the diagram: masses, initial positions, then the yarn, intermesh
 //! and shear springs, then the adjacency.
 
+use super::hinges::HingeBuilder;
 use super::*;
 use crate::diagnostics::Span;
-use super::hinges::HingeBuilder;
 use crate::diagram::{Diagram, Needle, StitchKind};
 
 /// Most springs a model may have (about 12 million masses).

@@ -370,8 +370,8 @@ impl<const D: usize> Mixer<D> {
 #[cfg(test)]
 mod tests {
     use super::{Acceleration, Outcome, run as run_descent};
-    use crate::relax::test_support::model;
     use crate::relax::hinges::HingeKernel;
+    use crate::relax::test_support::model;
     use crate::relax::{Kernel, RelaxOptions, Run, Solver, relax, rigid_distance};
 
     fn descend(model: &crate::model::Model, steps: u64) -> crate::relax::Relaxed {

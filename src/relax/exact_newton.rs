@@ -34,7 +34,12 @@ fn largest(step: &[[f64; 3]], wale_pitch: f64) -> f64 {
 
 /// Factors H + μ·I at the run's state, raising μ from `shift` until it is positive definite;
 /// the μ that worked, or None past the ceiling.
-fn factor(run: &mut Run, hessian: &mut ExactHessian, shift: f64, params: &NewtonParams) -> Option<f64> {
+fn factor(
+    run: &mut Run,
+    hessian: &mut ExactHessian,
+    shift: f64,
+    params: &NewtonParams,
+) -> Option<f64> {
     let unit = run.kernel.k_yarn(run.wale_pitch);
     let mut shift = shift;
     loop {

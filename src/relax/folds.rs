@@ -97,7 +97,11 @@ mod tests {
     #[test]
     fn a_mirrored_fabric_counts_every_row_flip_and_an_upside_down_one_every_wale() {
         let (model, _) = test_support::bent_case();
-        let mirrored: Vec<_> = model.positions.iter().map(|p| [-p[0], p[1], p[2]]).collect();
+        let mirrored: Vec<_> = model
+            .positions
+            .iter()
+            .map(|p| [-p[0], p[1], p[2]])
+            .collect();
         let metrics = fold_metrics(&model, &mirrored);
         let yarn = (0..model.springs.len())
             .filter(|&i| model.springs.kind[i] == SpringKind::Yarn)
@@ -108,8 +112,19 @@ mod tests {
             .count();
         assert_eq!(metrics.row_flips, yarn);
         assert_eq!(metrics.inverted_wales, 0);
-        let upside_down: Vec<_> = model.positions.iter().map(|p| [p[0], -p[1], p[2]]).collect();
-        let intermesh = model.springs.kind.iter().filter(|&&k| k == SpringKind::Intermesh);
-        assert_eq!(fold_metrics(&model, &upside_down).inverted_wales, intermesh.count());
+        let upside_down: Vec<_> = model
+            .positions
+            .iter()
+            .map(|p| [p[0], -p[1], p[2]])
+            .collect();
+        let intermesh = model
+            .springs
+            .kind
+            .iter()
+            .filter(|&&k| k == SpringKind::Intermesh);
+        assert_eq!(
+            fold_metrics(&model, &upside_down).inverted_wales,
+            intermesh.count()
+        );
     }
 }

@@ -162,7 +162,8 @@ impl HingeKernel {
         };
         let a1 = angle_hessian(s.e1);
         let a2 = angle_hessian(s.e2);
-        let outer = |u: [f64; 2], v: [f64; 2]| [[u[0] * v[0], u[0] * v[1]], [u[1] * v[0], u[1] * v[1]]];
+        let outer =
+            |u: [f64; 2], v: [f64; 2]| [[u[0] * v[0], u[0] * v[1]], [u[1] * v[0], u[1] * v[1]]];
         // ∇²θ: aa = −A₁, ab = A₁, ac = 0, bb = A₂ − A₁, bc = −A₂, cc = A₂.
         let second = [
             a1.map(|r| r.map(|v| -v)),

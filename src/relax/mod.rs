@@ -259,19 +259,7 @@ pub fn relax_from(
             Solver::Verlet => verlet::run(&mut run, dt, progress),
             Solver::Fire => verlet::fire(&mut run, dt, progress),
             Solver::Newton => newton::run(&mut run, None, progress),
-            Solver::Anderson => {
-                let acceleration = descent::Acceleration::Anderson;
-                let outcome = descent::run(&mut run, acceleration, Some(DESCENT_STALL), progress);
-                if outcome != descent::Outcome::Converged
-                    && run.failure.is_none()
-                    && !run.cancelled
-                    && run.steps < run.max_steps
-                {
-                    // Stalled (a fabric that buckles slowly, every double-bed example), or
-                    // outside what the descent assumes: Verlet finishes from rest.
-                    verlet::run(&mut run, dt, progress);
-                }
-            }
+            Solver::Anderson => descent_then_verlet(&mut run, dt, progress),
             Solver::Auto => auto(&mut run, dt, options, progress),
         }
     }
@@ -290,16 +278,11 @@ fn well_posed(
     match options.solver {
         Solver::Verlet => verlet::run(run, dt, progress),
         Solver::Fire => verlet::fire(run, dt, progress),
-        Solver::Anderson => {
-            let acceleration = descent::Acceleration::Anderson;
-            let outcome = descent::run(run, acceleration, Some(DESCENT_STALL), progress);
-            if outcome != descent::Outcome::Converged
-                && run.failure.is_none()
-                && !run.cancelled
-                && run.steps < run.max_steps
-            {
-                verlet::run(run, dt, progress);
-            }
+        Solver::Anderson => descent_then_verlet(run, dt, progress),
+        // Too large to factor the Hessian: the local–global descent (its spring Laplacian
+        // factored once; the forces and energy with the hinges).
+        Solver::Newton | Solver::Auto if run.positions.len() > direct::MAX_DIRECT_MASSES => {
+            descent_then_verlet(run, dt, progress)
         }
         Solver::Newton | Solver::Auto => {
             if exact_newton::run(run, &options.newton, progress) == exact_newton::Outcome::Stalled
@@ -309,6 +292,24 @@ fn well_posed(
                 verlet::run(run, dt, progress);
             }
         }
+    }
+}
+
+/// The Anderson descent; if it stalls (a fabric that buckles slowly, every version 1
+/// double-bed example) or meets what it does not assume, Verlet finishes from rest.
+fn descent_then_verlet(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
+    let outcome = descent::run(
+        run,
+        descent::Acceleration::Anderson,
+        Some(DESCENT_STALL),
+        progress,
+    );
+    if outcome != descent::Outcome::Converged
+        && run.failure.is_none()
+        && !run.cancelled
+        && run.steps < run.max_steps
+    {
+        verlet::run(run, dt, progress);
     }
 }
 
@@ -1121,12 +1122,14 @@ impl<'a> Run<'a> {
         {
             // Estimated only for converged runs: far from equilibrium one Newton step says
             // little, and on a huge model it costs as much as many time steps.
-            self.error_estimate = Some(if model.version() == 2 {
-                exact_newton::estimate(&mut self, &options.newton)
+            self.error_estimate = if model.version() == 2 {
+                // Above the direct solver's limit the factor would not fit: not estimated.
+                (model.masses.len() <= direct::MAX_DIRECT_MASSES)
+                    .then(|| exact_newton::estimate(&mut self, &options.newton))
             } else {
                 let estimate = newton::error_estimate(&mut self);
-                (estimate.largest, estimate.exact)
-            });
+                Some((estimate.largest, estimate.exact))
+            };
         }
         let converged = self.residual() < self.tolerance && !self.cancelled;
         if !converged && !self.cancelled && !crate::diagnostics::has_errors(&diagnostics) {

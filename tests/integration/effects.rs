@@ -16,7 +16,9 @@ fn relaxed(model: &Model) -> Vec<[f64; 3]> {
 fn height(positions: &[[f64; 3]]) -> f64 {
     let (lo, hi) = positions
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p[1]), hi.max(p[1]))
+        });
     hi - lo
 }
 
@@ -38,7 +40,11 @@ fn amplitude(values: &[f64], period: f64) -> f64 {
         .enumerate()
         .map(|(i, y)| (i as f64 - mx) * (y - my))
         .sum::<f64>()
-        / values.iter().enumerate().map(|(i, _)| (i as f64 - mx).powi(2)).sum::<f64>();
+        / values
+            .iter()
+            .enumerate()
+            .map(|(i, _)| (i as f64 - mx).powi(2))
+            .sum::<f64>();
     let (mut c, mut s) = (0.0, 0.0);
     for (i, y) in values.iter().enumerate() {
         let detrended = y - my - slope * (i as f64 - mx);
@@ -71,7 +77,10 @@ fn the_tuck_mesh_contracts_and_its_colour_boundary_waves_at_the_tuck_period() {
         row.sort_by_key(|&(n, _)| n);
         row.into_iter().map(|(_, y)| y).collect()
     };
-    assert!(amplitude(&boundary(&model.positions), 4.0) < 1e-12, "straight before");
+    assert!(
+        amplitude(&boundary(&model.positions), 4.0) < 1e-12,
+        "straight before"
+    );
     let wave = boundary(&after);
     let tuck_period = amplitude(&wave, 4.0);
     let others = [3.0, 5.0, 6.0, 8.0, 12.0].map(|p| amplitude(&wave, p));
@@ -107,12 +116,17 @@ fn cable_loops_stay_crossed_and_inclined() {
     }
     let mean = angles.iter().sum::<f64>() / angles.len() as f64;
     let steepest = angles.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    eprintln!("cable: {crossed} crossed, {kept} kept, mean angle {mean:.2}, steepest {steepest:.2}");
+    eprintln!(
+        "cable: {crossed} crossed, {kept} kept, mean angle {mean:.2}, steepest {steepest:.2}"
+    );
     // Measured: all 100 crossed loops keep their lean, 12.2° above the horizontal on average
     // (78° from the vertical), the steepest 15.6°.
     assert_eq!(crossed, 100);
     assert_eq!(kept, crossed, "crossed loops that uncrossed");
-    assert!(steepest < 45.0 && mean > 0.0, "mean {mean:.2}°, steepest {steepest:.2}°");
+    assert!(
+        steepest < 45.0 && mean > 0.0,
+        "mean {mean:.2}°, steepest {steepest:.2}°"
+    );
 }
 
 /// Birdseye jacquard (Figure 7(a)): front loops end taller than back loops.
@@ -123,7 +137,8 @@ fn birdseye_front_loops_end_taller_than_back_loops() {
     let h = model.params.course_height;
     let (mut front, mut back) = (Vec::new(), Vec::new());
     for (a, b) in wales(&model) {
-        let length = ((after[b][0] - after[a][0]).powi(2) + (after[b][1] - after[a][1]).powi(2)).sqrt() / h;
+        let length =
+            ((after[b][0] - after[a][0]).powi(2) + (after[b][1] - after[a][1]).powi(2)).sqrt() / h;
         match model.masses.bed[a] {
             Bed::Front => front.push(length),
             Bed::Back => back.push(length),
@@ -133,7 +148,10 @@ fn birdseye_front_loops_end_taller_than_back_loops() {
     let (front, back) = (mean(&front), mean(&back));
     eprintln!("birdseye front {front:.4} h back {back:.4} h");
     // Measured: 1.168 h against 0.809 h (ratio 1.44); both start at 1 h.
-    assert!(front > 1.1 && back < 0.9, "front {front:.4} h, back {back:.4} h");
+    assert!(
+        front > 1.1 && back < 0.9,
+        "front {front:.4} h, back {back:.4} h"
+    );
     assert!(front / back > 1.3, "front {front:.4} h, back {back:.4} h");
 }
 

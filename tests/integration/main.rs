@@ -3,8 +3,8 @@
 
 mod bad;
 mod cli;
-mod effects;
 mod contract;
+mod effects;
 mod examples;
 mod generate;
 mod geometry;

@@ -231,7 +231,10 @@ fn the_json_export_has_the_fields_of_model_md_section_6() {
         assert_eq!(hinge["k"].as_f64().unwrap(), h.k[i]);
     }
     // Version 1 has no hinges and says so.
-    let v1 = build("tiny_cable.knit", version_1(&std::fs::read_to_string(path).unwrap()).as_bytes());
+    let v1 = build(
+        "tiny_cable.knit",
+        version_1(&std::fs::read_to_string(path).unwrap()).as_bytes(),
+    );
     let mut bytes = Vec::new();
     model::json::write_json(&v1, None, &mut bytes).unwrap();
     let json: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
@@ -245,7 +248,12 @@ fn the_json_export_has_the_fields_of_model_md_section_6() {
 /// in-plane edge of at least p/4, its angle the initial turning angle, and each chain once.
 #[test]
 fn hinges_follow_the_chains_of_model_md() {
-    for name in ["tuck_mesh.knit", "cable2x2.knit", "birdseye_jacquard.knit", "interlock.knit"] {
+    for name in [
+        "tuck_mesh.knit",
+        "cable2x2.knit",
+        "birdseye_jacquard.knit",
+        "interlock.knit",
+    ] {
         let path = format!("{}/examples/{name}", env!("CARGO_MANIFEST_DIR"));
         let model = build(name, &std::fs::read(path).unwrap());
         let h = &model.hinges;
@@ -262,7 +270,10 @@ fn hinges_follow_the_chains_of_model_md() {
         for i in 0..h.len() {
             let (a, b, c) = (h.a[i], h.b[i], h.c[i]);
             assert!(a != b && b != c && a != c, "{name} hinge {i}");
-            assert!(seen.insert((h.chain[i], b, a.min(c), a.max(c))), "{name}: hinge {i} twice");
+            assert!(
+                seen.insert((h.chain[i], b, a.min(c), a.max(c))),
+                "{name}: hinge {i} twice"
+            );
             match h.chain[i] {
                 model::ChainKind::Row => {
                     assert!(joined(SpringKind::Yarn, a, b) && joined(SpringKind::Yarn, b, c))

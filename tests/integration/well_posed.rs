@@ -111,7 +111,9 @@ pub fn generated(seed: u64) -> String {
         3 => {
             text.push_str(&format!("gating rib\nwales {wales}\nyarn a\n"));
             let back = "-K".repeat(wales / 2) + if wales % 2 == 1 { "-" } else { "" };
-            let front_plain: String = (0..wales).map(|i| if i % 2 == 0 { 'K' } else { '-' }).collect();
+            let front_plain: String = (0..wales)
+                .map(|i| if i % 2 == 0 { 'K' } else { '-' })
+                .collect();
             let mut previous = String::new();
             for r in 0..rows {
                 let front: String = if r < 2 || r + 2 >= rows {
@@ -172,10 +174,15 @@ pub fn generated(seed: u64) -> String {
                 text.push_str(&row);
                 if r >= 2 && r + 3 < rows && random.chance(35) {
                     let needles = |from: usize, to: usize| -> Vec<usize> {
-                        (0..panels).flat_map(|p| (from..to).map(move |k| p * unit + k)).collect()
+                        (0..panels)
+                            .flat_map(|p| (from..to).map(move |k| p * unit + k))
+                            .collect()
                     };
                     let names = |bed: char, list: &[usize]| -> String {
-                        list.iter().map(|n| format!("{bed}{n}")).collect::<Vec<_>>().join(" ")
+                        list.iter()
+                            .map(|n| format!("{bed}{n}"))
+                            .collect::<Vec<_>>()
+                            .join(" ")
                     };
                     let left = needles(2, 2 + size);
                     let right = needles(2 + size, 2 + 2 * size);
@@ -207,7 +214,9 @@ pub fn generated(seed: u64) -> String {
         }
         _ => {
             let wales = 2 * (wales / 2);
-            text.push_str(&format!("gating interlock\nwales {wales}\nyarn a\nyarn b\nyarn c\n"));
+            text.push_str(&format!(
+                "gating interlock\nwales {wales}\nyarn a\nyarn b\nyarn c\n"
+            ));
             let birds = |first: bool| -> String {
                 (0..wales)
                     .map(|i| if (i % 2 == 0) == first { 'K' } else { '-' })
@@ -328,4 +337,55 @@ fn generated_fabrics_of_every_family_have_one_unfolded_equilibrium() {
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+/// The 3 × 3 cable has two minima (docs/model.md): both routes converge, and the default says
+/// that the state it returned is folded, with its energy.
+#[test]
+fn the_three_by_three_cable_is_reported_as_one_of_several_equilibria() {
+    let model = example("cable3x3.knit");
+    let [verlet, _, auto] = three_routes(&model);
+    assert!(verlet.stats.converged && auto.stats.converged);
+    assert!(!auto.stats.folds.unfolded(), "{:?}", auto.stats.folds);
+    let folded: Vec<_> = auto
+        .diagnostics
+        .iter()
+        .filter(|d| d.code == "knit::folded")
+        .collect();
+    assert_eq!(folded.len(), 1, "{:#?}", auto.diagnostics);
+    assert!(
+        folded[0]
+            .message
+            .contains(&format!("{:.6e}", auto.stats.energy))
+    );
+    assert!(rigid_distance(&verlet.positions, &auto.positions, 1.0) > 0.1);
+}
+
+/// The hinges' forces are summed in hinge order whatever the thread count: a fabric with
+/// more hinges than the kernel's parallel threshold relaxes to the same bits on one thread and
+/// on two (Verlet's first 40 steps, then the default).
+#[test]
+fn a_bent_fabric_relaxes_to_the_same_bits_on_one_and_two_threads() {
+    let text = "wales 160\nyarn a\nyarn b\nrepeat 40 {\n  row a front \"K\" * 160\n  row b front \"KKKT\" * 40\n}\nrow a front \"K\" * 160\n";
+    let model = model_of("wide.knit", text);
+    assert!(model.hinges.len() > 20_000);
+    let runs = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            [Solver::Verlet, Solver::Auto].map(|solver| {
+                let options = RelaxOptions {
+                    solver,
+                    max_steps: (solver == Solver::Verlet).then_some(40),
+                    estimate_error: false,
+                    ..RelaxOptions::default()
+                };
+                let r = relax::relax(&model, &options);
+                (r.positions, r.stats.steps)
+            })
+        })
+    };
+    assert_eq!(runs(1), runs(2));
 }
