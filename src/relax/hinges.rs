@@ -219,8 +219,6 @@ mod tests {
         let (model, positions) = test_support::bent_case();
         let kernel = HingeKernel::new(&model);
         assert!(kernel.len() > 20);
-        let mut forces = vec![[0.0; 3]; positions.len()];
-        kernel.add_forces(&positions, &mut forces);
         let step = 1e-6;
         for h in (0..kernel.len()).step_by(7) {
             let blocks = kernel.hessian(h, &positions).unwrap();
@@ -267,7 +265,6 @@ mod tests {
                 }
             }
         }
-        let _ = forces;
     }
 
     #[test]
