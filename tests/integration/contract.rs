@@ -1,5 +1,9 @@
 //! The language contract: the complete files written in LANGUAGE.md and the README compile.
 
+/// The core contract, copied into the repository so that a clone checks it (a missing file is a
+/// build error, not a skip).
+const LANGUAGE_MD: &str = include_str!("../../docs/contract/LANGUAGE.md");
+
 fn fenced_blocks(markdown: &str) -> Vec<String> {
     let mut blocks = Vec::new();
     let mut current: Option<String> = None;
@@ -19,12 +23,7 @@ fn fenced_blocks(markdown: &str) -> Vec<String> {
 
 #[test]
 fn the_complete_file_in_language_md_checks_clean() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/LANGUAGE.md");
-    let Ok(markdown) = std::fs::read_to_string(path) else {
-        eprintln!("LANGUAGE.md not found beside the project; skipped");
-        return;
-    };
-    let complete = fenced_blocks(&markdown)
+    let complete = fenced_blocks(LANGUAGE_MD)
         .into_iter()
         .find(|b| b.contains("wales") && b.contains("yarn"))
         .expect("LANGUAGE.md has a complete file");
@@ -42,11 +41,7 @@ fn the_complete_file_in_language_md_checks_clean() {
 
 #[test]
 fn the_fragments_of_language_md_parse() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/LANGUAGE.md");
-    let Ok(markdown) = std::fs::read_to_string(path) else {
-        return;
-    };
-    for block in fenced_blocks(&markdown) {
+    for block in fenced_blocks(LANGUAGE_MD) {
         // The grammar-shape lines (`row YARN [->|<-] ...`) are notation, not code.
         if block.contains("[->|<-]") {
             continue;

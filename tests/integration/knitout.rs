@@ -1,6 +1,7 @@
-//! knitout interop: the outside corpus (programs written for knitout-interpreter) is imported
-//! or refused with a located reason; every example survives `.knit` → knitout → `.knit`; the
-//! exported programs run in an independent knitout implementation.
+//! knitout interop: the outside corpus (programs written for knitout-interpreter, copied with
+//! their licence into `tests/corpus/knitout/`) is imported or refused with a located reason;
+//! every example survives `.knit` → knitout → `.knit`; the exported programs run in an
+//! independent knitout implementation.
 
 use std::path::Path;
 use std::process::Command;
@@ -12,7 +13,7 @@ use proptest::prelude::*;
 
 use crate::generate::valid_file;
 
-const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/corpus/knitout");
+const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/corpus/knitout");
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
 
 fn file_name(path: &Path) -> String {
@@ -40,7 +41,7 @@ fn compile_example(path: &Path) -> Diagram {
 
 #[test]
 fn every_corpus_program_is_imported_checked_and_relaxed_or_refused_with_a_located_reason() {
-    insta::glob!("../../../shared/corpus/knitout", "*.k", |path| {
+    insta::glob!("../corpus/knitout", "*.k", |path| {
         let name = file_name(path);
         let text = std::fs::read_to_string(path).unwrap();
         let (source, diagnostics) = knitc::knitout::import(&text);
