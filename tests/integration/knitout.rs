@@ -203,13 +203,14 @@ fn the_tiny_cable_program_is_pinned() {
 }
 
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
-/// a Python that has it; .ci/run sets that up in `target/kovenv`.
+/// a Python that has it; .ci/run sets that up in `target/kovenv`. Without it: a note, or a
+/// failure under `CI=true`.
 #[test]
 fn exported_examples_run_in_knitout_interpreter() {
     let Some(python) = std::env::var_os("KNITOUT_PYTHON") else {
-        println!(
-            "note: KNITOUT_PYTHON is not set, so exported programs are not run through \
-             knitout-interpreter (.ci/run installs it)"
+        crate::missing_tool(
+            "knitout-interpreter (KNITOUT_PYTHON is not set)",
+            "exported knitout",
         );
         return;
     };

@@ -13,6 +13,7 @@ mod properties;
 mod relax;
 mod tui;
 
+use std::io::Write;
 use std::path::Path;
 
 /// A path relative to the crate root, with `/` separators, for stable snapshot text.
@@ -22,4 +23,21 @@ pub fn relative(path: &Path) -> String {
         .unwrap_or(path)
         .to_string_lossy()
         .replace('\\', "/")
+}
+
+/// For a test that cannot run because an outside tool is missing: under CI (`CI` set and not
+/// `false` or `0`, as insta reads it; .ci/run sets `CI=true` and installs every tool) the test
+/// fails, so that a lost tool is not a silent pass; elsewhere it passes with a note written
+/// straight to stderr, past the harness's capture of `eprintln!`, so that `cargo test` shows
+/// what it did not check.
+#[track_caller]
+pub fn missing_tool(tool: &str, unchecked: &str) {
+    if std::env::var("CI").is_ok_and(|v| !matches!(v.as_str(), "" | "0" | "false")) {
+        panic!("{tool} is missing, so {unchecked} is not checked (CI requires it)");
+    }
+    // A note that cannot be written is no reason to fail the test.
+    let _ = writeln!(
+        std::io::stderr(),
+        "note: {tool} is missing, so {unchecked} is not checked (.ci/run installs it)"
+    );
 }

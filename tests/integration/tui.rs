@@ -361,14 +361,14 @@ fn export_and_render_commands_write_the_relaxed_state() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// tmux, or a note that the test is skipped.
+/// tmux, or a note that the test is skipped (a failure under `CI=true`).
 fn tmux_available() -> bool {
     let available = Command::new("tmux")
         .arg("-V")
         .output()
         .is_ok_and(|o| o.status.success());
     if !available {
-        eprintln!("note: tmux is not installed; the end-to-end editor test is skipped");
+        crate::missing_tool("tmux", "the real editor in a terminal");
     }
     available
 }
