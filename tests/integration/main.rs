@@ -9,6 +9,7 @@ mod generate;
 mod geometry;
 mod knitout;
 mod model;
+mod paths;
 mod properties;
 mod relax;
 mod tui;
