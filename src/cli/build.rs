@@ -17,11 +17,11 @@ pub fn run<O: Write, E: Write>(args: &BuildArgs, output: &mut Output<O, E>) -> u
         Ok(model) => model,
         Err(code) => return code,
     };
-    if let Some(path) = &args.output {
-        if let Err(error) = write_model(&model, path, output) {
-            let _ = writeln!(output.err, "error: cannot write {path}: {error}");
-            return EXIT_ERRORS;
-        }
+    if let Some(path) = &args.output
+        && let Err(error) = write_model(&model, path, output)
+    {
+        let _ = writeln!(output.err, "error: cannot write {path}: {error}");
+        return EXIT_ERRORS;
     }
     if args.snapshot {
         let _ = output

@@ -479,10 +479,10 @@ fn loops_below_top(diagram: &Diagram, model: &Model) -> HashMap<LoopId, MassId> 
         if l.kind != StitchKind::Loop {
             continue;
         }
-        if let Some(by) = l.knitted_off_by() {
-            if diagram.loops[by as usize].knitted_off_by().is_none() {
-                below.insert(by, model.mass_of_loop[id]);
-            }
+        if let Some(by) = l.knitted_off_by()
+            && diagram.loops[by as usize].knitted_off_by().is_none()
+        {
+            below.insert(by, model.mass_of_loop[id]);
         }
     }
     below

@@ -79,10 +79,10 @@ impl Linear {
     }
 
     fn for_run(run: &Run) -> Linear {
-        if run.positions.len() <= MAX_DIRECT_MASSES {
-            if let Some(direct) = DirectSolver::new(run.kernel, &run.positions) {
-                return Linear::Direct(Box::new(direct));
-            }
+        if run.positions.len() <= MAX_DIRECT_MASSES
+            && let Some(direct) = DirectSolver::new(run.kernel, &run.positions)
+        {
+            return Linear::Direct(Box::new(direct));
         }
         Linear::Iterative
     }

@@ -690,10 +690,10 @@ fn pest_error(text: &str, offset: usize, error: pest::error::Error<Rule>) -> Dia
         for &rule in positives {
             if is_statement_start(rule) {
                 statement = true;
-            } else if let Some(text) = describe(rule) {
-                if !expected.contains(&text) {
-                    expected.push(text);
-                }
+            } else if let Some(text) = describe(rule)
+                && !expected.contains(&text)
+            {
+                expected.push(text);
             }
         }
     }

@@ -770,17 +770,17 @@ impl App {
                         RelaxState::Done
                     };
                 }
-                if let (Some(model), Some(stats)) = (finished.model, finished.stats) {
-                    if current || !stats.cancelled {
-                        self.preview = Some(Preview {
-                            generation: finished.generation,
-                            diagram: finished.diagram,
-                            model,
-                            positions: Arc::new(finished.positions),
-                            stats,
-                            warm_masses: finished.warm_masses,
-                        });
-                    }
+                if let (Some(model), Some(stats)) = (finished.model, finished.stats)
+                    && (current || !stats.cancelled)
+                {
+                    self.preview = Some(Preview {
+                        generation: finished.generation,
+                        diagram: finished.diagram,
+                        model,
+                        positions: Arc::new(finished.positions),
+                        stats,
+                        warm_masses: finished.warm_masses,
+                    });
                 }
             }
             Report::Crashed(message) => {

@@ -235,10 +235,10 @@ fn draw_events(
         (u64::from(start) + dx < u64::from(inner.right())).then(|| start + dx as u16)
     };
     let mut put = |x: Option<u16>, symbol: char, over: bool| {
-        if let Some(cell) = x.and_then(|x| buffer.cell_mut((x, y))) {
-            if over || cell.symbol() == " " {
-                cell.set_char(symbol).set_style(style);
-            }
+        if let Some(cell) = x.and_then(|x| buffer.cell_mut((x, y)))
+            && (over || cell.symbol() == " ")
+        {
+            cell.set_char(symbol).set_style(style);
         }
     };
     for event in events {

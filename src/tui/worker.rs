@@ -400,10 +400,10 @@ fn work(jobs: &Receiver<Job>, reports: &Sender<Report>, latest: &AtomicU64) {
 
 /// Keeps a finished relaxation's state for the next warm start, unless it failed.
 fn keep_equilibrium(equilibrium: &mut Option<Equilibrium>, finished: &Finished) {
-    if let (Some(model), Some(_)) = (&finished.model, &finished.stats) {
-        if !has_errors(&finished.diagnostics) {
-            *equilibrium = Some(Equilibrium::new(model, &finished.positions));
-        }
+    if let (Some(model), Some(_)) = (&finished.model, &finished.stats)
+        && !has_errors(&finished.diagnostics)
+    {
+        *equilibrium = Some(Equilibrium::new(model, &finished.positions));
     }
 }
 
