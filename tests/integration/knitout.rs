@@ -1,6 +1,7 @@
-//! knitout interop: the outside corpus (programs written for knitout-interpreter) is imported
-//! or refused with a located reason; every example survives `.knit` → knitout → `.knit`; the
-//! exported programs run in an independent knitout implementation.
+//! knitout interop: the outside corpus (programs written for knitout-interpreter, copied with
+//! their licence into `tests/corpus/knitout/`) is imported or refused with a located reason;
+//! every example survives `.knit` → knitout → `.knit`; the exported programs run in an
+//! independent knitout implementation.
 
 use std::path::Path;
 use std::process::Command;
@@ -12,7 +13,7 @@ use proptest::prelude::*;
 
 use crate::generate::valid_file;
 
-const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/corpus/knitout");
+const CORPUS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/corpus/knitout");
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
 
 fn file_name(path: &Path) -> String {
@@ -40,7 +41,7 @@ fn compile_example(path: &Path) -> Diagram {
 
 #[test]
 fn every_corpus_program_is_imported_checked_and_relaxed_or_refused_with_a_located_reason() {
-    insta::glob!("../../../shared/corpus/knitout", "*.k", |path| {
+    insta::glob!("../corpus/knitout", "*.k", |path| {
         let name = file_name(path);
         let text = std::fs::read_to_string(path).unwrap();
         let (source, diagnostics) = knitc::knitout::import(&text);
@@ -202,13 +203,14 @@ fn the_tiny_cable_program_is_pinned() {
 }
 
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
-/// a Python that has it; .ci/run sets that up in `target/kovenv`.
+/// a Python that has it; .ci/run sets that up in `target/kovenv`. Without it: a note, or a
+/// failure under `CI=true`.
 #[test]
 fn exported_examples_run_in_knitout_interpreter() {
     let Some(python) = std::env::var_os("KNITOUT_PYTHON") else {
-        println!(
-            "note: KNITOUT_PYTHON is not set, so exported programs are not run through \
-             knitout-interpreter (.ci/run installs it)"
+        crate::missing_tool(
+            "knitout-interpreter (KNITOUT_PYTHON is not set)",
+            "exported knitout",
         );
         return;
     };
