@@ -2,6 +2,7 @@
 //! the CLI and the editor decide how to show them (fancy, plain or JSON).
 
 use std::fmt;
+use std::ops::Range;
 use std::sync::Arc;
 
 use miette::{GraphicalReportHandler, GraphicalTheme, LabeledSpan, NamedSource, SourceCode};
@@ -63,6 +64,64 @@ pub struct Diagnostic {
     pub help: Option<String>,
     /// Further places that explain the first one (where a block was opened, the first row...).
     pub related: Vec<(Span, String)>,
+    /// A change of the text that resolves it, when one is certain.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fix: Option<Fix>,
+}
+
+/// A change of the text that resolves a diagnostic: the editor applies it with one key, the
+/// rendered help shows the text it writes, and JSON gives both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Fix {
+    /// Wrap the statements at this span, consecutive statements of one block, in `course { }`.
+    WrapInCourse(Span),
+}
+
+impl Fix {
+    /// What the fix does to `text`: the byte range it replaces and the text it writes there;
+    /// `None` when the span is not in the text (the text changed since it was checked).
+    pub fn edit(&self, text: &str) -> Option<(Range<usize>, String)> {
+        let Fix::WrapInCourse(span) = *self;
+        let (start, end) = (span.start as usize, span.end as usize);
+        text.get(start..end)?;
+        let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = text[end..].find('\n').map_or(text.len(), |i| end + i);
+        let before = &text[line_start..start];
+        let after = text[end..line_end].trim_start();
+        let own_lines = before.chars().all(|c| c == ' ' || c == '\t')
+            && (after.is_empty() || after.starts_with('#'));
+        if !own_lines {
+            return Some((start..end, format!("course {{ {} }}", &text[start..end])));
+        }
+        let mut out = format!("{before}course {{\n");
+        for line in text[line_start..line_end].split('\n') {
+            if !line.trim().is_empty() {
+                out.push_str("  ");
+                out.push_str(line);
+            }
+            out.push('\n');
+        }
+        out.push_str(before);
+        out.push('}');
+        Some((line_start..line_end, out))
+    }
+
+    /// The text the fix writes, without its common indentation, as the help shows it.
+    fn suggestion(&self, text: &str) -> Option<String> {
+        let (_, replacement) = self.edit(text)?;
+        let indent = replacement
+            .lines()
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| l.len() - l.trim_start().len())
+            .min()
+            .unwrap_or(0);
+        let lines: Vec<&str> = replacement
+            .lines()
+            .map(|l| l.get(indent..).unwrap_or(""))
+            .collect();
+        Some(lines.join("\n"))
+    }
 }
 
 impl Diagnostic {
@@ -75,6 +134,7 @@ impl Diagnostic {
             label: String::new(),
             help: None,
             related: Vec::new(),
+            fix: None,
         }
     }
 
@@ -97,6 +157,11 @@ impl Diagnostic {
 
     pub fn with_related(mut self, span: Span, label: impl Into<String>) -> Diagnostic {
         self.related.push((span, label.into()));
+        self
+    }
+
+    pub fn with_fix(mut self, fix: Fix) -> Diagnostic {
+        self.fix = Some(fix);
         self
     }
 
@@ -176,8 +241,14 @@ pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], style: Style, width
     let source = NamedSource::new(file.name.clone(), file.text.clone());
     let mut out = String::new();
     for diagnostic in diagnostics {
+        let suggestion = diagnostic.fix.and_then(|fix| fix.suggestion(&file.text));
+        let help = match (&diagnostic.help, suggestion) {
+            (Some(help), Some(suggestion)) => Some(format!("{help}:\n{suggestion}")),
+            (help, suggestion) => help.clone().or(suggestion),
+        };
         let report = Located {
             diagnostic,
+            help,
             source: &source,
             file,
         };
@@ -205,6 +276,16 @@ pub struct JsonDiagnostic<'a> {
     pub label: &'a str,
     pub help: Option<&'a str>,
     pub related: Vec<JsonRelated<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fix: Option<JsonFix>,
+}
+
+/// A fix as an edit: replace `length` bytes at `offset` by `replacement`.
+#[derive(Serialize)]
+pub struct JsonFix {
+    pub offset: usize,
+    pub length: usize,
+    pub replacement: String,
 }
 
 #[derive(Serialize)]
@@ -246,12 +327,22 @@ pub fn to_json<'a>(file: &'a SourceFile, diagnostic: &'a Diagnostic) -> JsonDiag
                 }
             })
             .collect(),
+        fix: diagnostic
+            .fix
+            .and_then(|fix| fix.edit(&file.text))
+            .map(|(range, replacement)| JsonFix {
+                offset: range.start,
+                length: range.len(),
+                replacement,
+            }),
     }
 }
 
 /// A diagnostic together with its file, in the shape miette renders.
 struct Located<'a> {
     diagnostic: &'a Diagnostic,
+    /// The help, followed by the text of the fix when there is one.
+    help: Option<String>,
     source: &'a NamedSource<Arc<str>>,
     file: &'a SourceFile,
 }
@@ -288,8 +379,7 @@ impl miette::Diagnostic for Located<'_> {
     }
 
     fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
-        self.diagnostic
-            .help
+        self.help
             .as_ref()
             .map(|h| Box::new(h) as Box<dyn fmt::Display>)
     }
@@ -345,5 +435,32 @@ mod tests {
         assert!(text.contains("3 needles"), "{text}");
         assert!(text.contains("add 1 symbol"), "{text}");
         assert!(!text.contains('\u{1b}'), "plain output has no escape codes");
+    }
+
+    #[test]
+    fn wrapping_in_a_course_indents_whole_lines_and_keeps_their_comments() {
+        let text = "wales 2\nrepeat 2 {\n  row a front \"K-\"  # odd\n\n  row a front \"-K\"\n}\n";
+        let start = text.find("row").unwrap();
+        let end = text.rfind('"').unwrap() + 1;
+        let fix = Fix::WrapInCourse(Span::new(start, end));
+        let (range, with) = fix.edit(text).unwrap();
+        let mut fixed = text.to_owned();
+        fixed.replace_range(range, &with);
+        assert_eq!(
+            fixed,
+            "wales 2\nrepeat 2 {\n  course {\n    row a front \"K-\"  # odd\n\n    row a front \"-K\"\n  }\n}\n"
+        );
+        assert_eq!(
+            fix.suggestion(text).unwrap(),
+            "course {\n  row a front \"K-\"  # odd\n\n  row a front \"-K\"\n}"
+        );
+        // Text beside the rows on their lines: wrapped where they stand.
+        let inline = "repeat 2 { row a front \"K\" row b front \"K\" }";
+        let fix = Fix::WrapInCourse(Span::new(11, 42));
+        let (range, with) = fix.edit(inline).unwrap();
+        assert_eq!(range, 11..42);
+        assert_eq!(with, "course { row a front \"K\" row b front \"K\" }");
+        // A span the text no longer has.
+        assert_eq!(Fix::WrapInCourse(Span::new(40, 90)).edit("short"), None);
     }
 }

@@ -1,7 +1,8 @@
 //! Lowering: header checks, static checks of every statement, then the machine run.
 
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 
+use super::courses::{self, CourseFinder, ONE_COURSE};
 use super::params::{KEYS, SetOutcome};
 use super::*;
 use crate::diagnostics::{Diagnostic, Span, has_errors};
@@ -53,6 +54,7 @@ pub fn lower(file: &ast::File, default_name: &str) -> Lowered {
     let diagram = match header.wales {
         Some(wales) if within_limits => {
             let mut machine = Machine::new(&header, wales, default_name);
+            machine.row_places = courses::row_places(&file.statements);
             machine.reserve(cost);
             machine.run(&file.statements);
             machine.finish(&mut diagnostics)
@@ -882,6 +884,10 @@ struct Machine {
     /// The course of the `course` block being run, once it has a row.
     block_course: Option<Option<u32>>,
     next_direction: Vec<Direction>,
+    /// Rows outside course blocks that a machine knits into one course.
+    courses: CourseFinder,
+    /// Where each row statement stands, for the fix of [`ONE_COURSE`].
+    row_places: HashMap<Span, (u32, u32)>,
     diagram: Diagram,
     diagnostics: Vec<Diagnostic>,
     reported: HashSet<(&'static str, Span)>,
@@ -900,6 +906,8 @@ impl Machine {
             next_course: 0,
             block_course: None,
             next_direction: vec![Direction::Right; header.yarns.len()],
+            courses: CourseFinder::new(wales as usize),
+            row_places: HashMap::new(),
             diagram: Diagram {
                 name: header
                     .name
@@ -996,6 +1004,8 @@ impl Machine {
     }
 
     fn event(&mut self, span: Span, kind: EventKind) {
+        let closed = self.courses.interrupt();
+        self.one_course(closed);
         self.diagram.events.push(Event {
             before_row: self.diagram.rows.len() as u32,
             span,
@@ -1192,6 +1202,14 @@ impl Machine {
             span,
             first_loop: self.diagram.loops.len() as u32,
         });
+        let closed = if self.block_course.is_some() {
+            self.courses.interrupt()
+        } else {
+            let units = &self.diagram.units[start..start + 2 * w];
+            self.courses
+                .row(row_index as usize, &units[..w], &units[w..])
+        };
+        self.one_course(closed);
         let mut last_engaged: Option<u32> = None;
         let mut long_float: Option<(u32, u32)> = None;
         for index in 1..=self.wales {
@@ -1249,7 +1267,23 @@ impl Machine {
         }
     }
 
+    /// Warns of a group of rows that form one course, once per group of statements.
+    fn one_course(&mut self, group: Option<std::ops::Range<usize>>) {
+        let Some(group) = group else { return };
+        let rows = &self.diagram.rows[group];
+        if self
+            .reported
+            .contains(&(ONE_COURSE, courses::group_span(rows)))
+        {
+            return;
+        }
+        let warning = courses::warning(rows, &self.row_places);
+        self.report(warning);
+    }
+
     fn finish(mut self, diagnostics: &mut Vec<Diagnostic>) -> Option<Diagram> {
+        let closed = self.courses.interrupt();
+        self.one_course(closed);
         // Loops still on the needles: record where they ended.
         for bed in [Bed::Front, Bed::Back] {
             for (i, stack) in self.stacks[bed as usize].iter().enumerate() {

@@ -7,6 +7,7 @@
 //! between rows. Later stages read only this.
 
 mod chart_text;
+pub mod courses;
 mod lower;
 pub mod params;
 
