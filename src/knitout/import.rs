@@ -10,6 +10,7 @@ use super::export::META;
 use super::knit_text::{self, Item, KnitFile, YarnDecl};
 use super::{NeedleMap, facing, position, racking_text};
 use crate::diagnostics::{Diagnostic, Span, has_errors};
+use crate::diagram::courses::machine_courses;
 use crate::diagram::params::SetOutcome;
 use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op, Params};
 
@@ -1292,11 +1293,18 @@ fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Item> {
             flat.push((Item::Rack(last), None));
         }
     }
-    group_courses(flat)
+    group_courses(flat, w)
 }
 
-/// Rows tagged with one course, and what stands between them, become a `course { }` block.
-fn group_courses(flat: Vec<(Item, Option<u32>)>) -> Vec<Item> {
+/// Rows tagged with one course, and what stands between them, become a `course { }` block; so
+/// do untagged rows that a machine knits into one course (the diagram's rule, which `knitc
+/// check` warns of in a hand-written file).
+fn group_courses(flat: Vec<(Item, Option<u32>)>, wales: usize) -> Vec<Item> {
+    let untagged = flat.iter().map(|(item, tag)| match (item, tag) {
+        (Item::Row { front, back, .. }, None) => Some((front.as_slice(), back.as_slice())),
+        _ => None,
+    });
+    let mut machine = machine_courses(untagged, wales).into_iter().peekable();
     let mut groups: Vec<(usize, usize)> = Vec::new();
     let mut i = 0;
     while i < flat.len() {
@@ -1315,6 +1323,8 @@ fn group_courses(flat: Vec<(Item, Option<u32>)>) -> Vec<Item> {
             if rows < 2 {
                 end = i + 1;
             }
+        } else if let Some(group) = machine.next_if(|g| g.start == i) {
+            end = group.end;
         }
         groups.push((i, end));
         i = end;
@@ -1393,17 +1403,44 @@ mod tests {
         let text = program(
             "in 1\nknit + f1 1\nknit + f3 1\nknit + f2 1\nrack 0.25\nrack 0\nknit + f3 1\n",
         );
+        // The first two passes knit no needle twice: one course (the third knits f3 again).
         assert_eq!(
             &body(&text)[2..],
             [
-                "row c1 front \"K-K\"",
-                "row c1 -> front \"-K-\"",
+                "course {",
+                "  row c1 front \"K-K\"",
+                "  row c1 -> front \"-K-\"",
+                "}",
                 "row c1 -> front \"--K\""
             ]
         );
         // A racking set to what it already is changes nothing.
         let merged = program("in 1\nknit + f1 1\nrack 0\nknit + f2 1\n");
         assert_eq!(&body(&merged)[2..], ["row c1 front \"K\" * 2"]);
+    }
+
+    #[test]
+    fn passes_that_knit_no_needle_twice_are_one_course_unless_knitc_said_otherwise() {
+        let interlock = "in 1\nknit + f1 1\nknit + b2 1\nknit - f2 1\nknit - b1 1\n";
+        assert_eq!(
+            &body(&program(interlock))[2..],
+            [
+                "course {",
+                "  row c1 front \"K-\" back \"-K\"",
+                "  row c1 front \"-K\" back \"K-\"",
+                "}"
+            ]
+        );
+        // knitc's own export says which course each row is: two courses stay two.
+        let tagged = "in 1\n;knitc course 0\nknit + f1 1\nknit + b2 1\n\
+                      ;knitc course 1\nknit - f2 1\nknit - b1 1\n";
+        assert_eq!(
+            &body(&program(tagged))[2..],
+            [
+                "row c1 front \"K-\" back \"-K\"",
+                "row c1 front \"-K\" back \"K-\""
+            ]
+        );
     }
 
     #[test]

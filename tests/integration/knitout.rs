@@ -201,6 +201,59 @@ fn the_tiny_cable_program_is_pinned() {
     insta::assert_snapshot!(knitc::knitout::export(&diagram));
 }
 
+/// An interlock as a knitout program from another tool writes it (the CMU textiles lab's
+/// examples knit it so): two passes of one carrier per course, odd front and even back needles
+/// leftwards, then the others rightwards, and no `;knitc course` comments.
+fn interlock_program(needles: u32, courses: u32) -> String {
+    let mut k =
+        String::from(";!knitout-2\n;;Machine: SWGN2\n;;Gauge: 15\n;;Carriers: 1 2 3\ninhook 3\n");
+    for course in 0..courses {
+        for n in (1..=needles).rev() {
+            let bed = if n % 2 == 1 { 'f' } else { 'b' };
+            k.push_str(&format!("knit - {bed}{n} 3\n"));
+        }
+        if course == 0 {
+            k.push_str("releasehook 3\n");
+        }
+        for n in 1..=needles {
+            let bed = if n % 2 == 0 { 'f' } else { 'b' };
+            k.push_str(&format!("knit + {bed}{n} 3\n"));
+        }
+    }
+    k.push_str("outhook 3\n");
+    k
+}
+
+#[test]
+fn an_interlock_from_another_tool_imports_in_courses_and_is_at_rest() {
+    let (source, diagnostics) = knitc::knitout::import(&interlock_program(12, 10));
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    let source = source.unwrap();
+    assert!(
+        source.contains(
+            "repeat 9 {\n  course {\n    row c3 front \"K-\" * 6 back \"-K\" * 6\n    \
+             row c3 front \"-K\" * 6 back \"K-\" * 6\n  }\n}\n"
+        ),
+        "{source}"
+    );
+    let compiled = knitc::compile("interlock.knit", source.as_bytes());
+    assert!(
+        compiled.diagnostics.is_empty(),
+        "{source}\n{:#?}",
+        compiled.diagnostics
+    );
+    let diagram = compiled.diagram.unwrap();
+    assert_eq!((diagram.rows.len(), diagram.courses), (20, 10));
+    let model = knitc::model::build(&diagram).model.unwrap();
+    let relaxed = relax(&model, &RelaxOptions::default());
+    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
+    assert_eq!(
+        relaxed.stats.steps, 0,
+        "at rest from the start: {:?}",
+        relaxed.stats
+    );
+}
+
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
 /// a Python that has it; .ci/run sets that up in `target/kovenv`.
 #[test]
