@@ -438,7 +438,7 @@ impl App {
             KeyCode::Char('q') => self.request_quit(),
             _ => match self.focus {
                 Pane::Grid => self.grid_key(key, now),
-                Pane::Diagnostics => self.diagnostics_key(key),
+                Pane::Diagnostics => self.diagnostics_key(key, now),
                 Pane::Preview => {
                     if key.code == KeyCode::Char('m') {
                         self.preview_mode = match self.preview_mode {
@@ -1120,7 +1120,7 @@ impl App {
         self.edited(false, now);
     }
 
-    fn diagnostics_key(&mut self, key: KeyEvent) {
+    fn diagnostics_key(&mut self, key: KeyEvent, now: Instant) {
         let count = self.diagnostic_count();
         if count == 0 {
             return;
@@ -1135,8 +1135,46 @@ impl App {
             KeyCode::Home | KeyCode::Char('g') => *selected = 0,
             KeyCode::End | KeyCode::Char('G') => *selected = count - 1,
             KeyCode::Enter => self.jump_to_diagnostic(),
+            KeyCode::Char('f') => self.apply_fix(now),
             _ => {}
         }
+    }
+
+    /// Applies the selected diagnostic's fix to the text, as one undoable edit.
+    fn apply_fix(&mut self, now: Instant) {
+        if self.check.generation != self.generation {
+            self.run_check();
+        }
+        let fix = self
+            .check
+            .diagnostics
+            .get(self.selected_diagnostic)
+            .and_then(|d| d.fix);
+        let Some((range, text)) = fix.and_then(|fix| fix.edit(self.buffer.text())) else {
+            self.say(
+                MessageKind::Info,
+                "this diagnostic has no fix to apply (those that have one are marked [f])"
+                    .to_owned(),
+            );
+            return;
+        };
+        let first = self.buffer.position(range.start).0 + 1;
+        let last = self.buffer.position(range.end).0 + 1;
+        self.buffer
+            .replace(range.clone(), &text, ChangeKind::Single, None);
+        self.source_cursor = range.start;
+        self.goal_column = None;
+        self.source_view.follow = Follow::Cursor;
+        let lines = if first == last {
+            format!("line {first}")
+        } else {
+            format!("lines {first}-{last}")
+        };
+        self.say(
+            MessageKind::Info,
+            format!("wrapped {lines} in `course {{ }}` (u undoes)"),
+        );
+        self.edited(true, now);
     }
 
     /// Puts the text cursor at the selected diagnostic's place and focuses the source.
@@ -1147,6 +1185,7 @@ impl App {
         let located = self.selected_diagnostic < self.check.diagnostics.len();
         let offset = diagnostic.span.start as usize;
         let help = diagnostic.help.clone();
+        let fixable = diagnostic.fix.is_some();
         if located && self.check.generation == self.generation {
             let text = self.buffer.text();
             let mut offset = offset.min(text.len());
@@ -1158,7 +1197,12 @@ impl App {
             self.focus(Pane::Source);
         }
         if let Some(help) = help {
-            self.say(MessageKind::Info, format!("help: {help}"));
+            let key = match (fixable, self.focus) {
+                (false, _) => "",
+                (true, Pane::Diagnostics) => " (f applies the fix)",
+                (true, _) => " (Tab back, then f applies the fix)",
+            };
+            self.say(MessageKind::Info, format!("help: {help}{key}"));
         }
     }
 

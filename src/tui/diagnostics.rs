@@ -1,5 +1,6 @@
 //! The diagnostics pane: one line per problem of the file (with its line and column), then the
-//! relaxation's; the selected one is jumped to with Enter or a click.
+//! relaxation's; the selected one is jumped to with Enter or a click, and one marked `[f]` is
+//! fixed with `f`.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -65,7 +66,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         } else {
             "relax".to_owned()
         };
-        let text = format!("{mark:<7} {place:>7}  {}", diagnostic.message);
+        let fix = if diagnostic.fix.is_some() { "[f] " } else { "" };
+        let text = format!("{mark:<7} {place:>7}  {fix}{}", diagnostic.message);
         let mut style = Style::new().fg(color);
         if i == selected && focused {
             style = style.add_modifier(Modifier::REVERSED);

@@ -44,6 +44,7 @@ const RIGHT: &[Entry] = &[
     ("↑ ↓ k j PgUp PgDn", "select"),
     ("g G Home End", "first / last"),
     ("Enter", "jump to its place"),
+    ("f", "apply the fix of one marked [f]"),
     ("", "Preview"),
     ("m", "masses / displacement heat map"),
     ("", "Commands (after :)"),

@@ -336,6 +336,58 @@ fn a_file_that_does_not_exist_starts_from_a_clean_template() {
 }
 
 #[test]
+fn rows_that_form_one_course_are_wrapped_in_a_course_block_with_one_key() {
+    let path = "tests/bad/warn_one_course_interlock.knit";
+    let original = std::fs::read_to_string(path).unwrap();
+    let rows =
+        "  row a front \"K-\" * 4 back \"-K\" * 4\n  row a front \"-K\" * 4 back \"K-\" * 4\n";
+    let wrapped = "  course {\n    row a front \"K-\" * 4 back \"-K\" * 4\n    \
+                   row a front \"-K\" * 4 back \"K-\" * 4\n  }\n";
+    assert!(original.contains(rows), "{original}");
+    let mut app = open(path);
+    assert_eq!(
+        app.check.diagnostics.len(),
+        1,
+        "{:?}",
+        app.check.diagnostics
+    );
+    assert_eq!(app.check.diagnostics[0].code, "knit::one_course");
+    press(&mut app, KeyCode::Tab);
+    press(&mut app, KeyCode::Tab);
+    let shown = screen(&mut app);
+    assert!(
+        shown.contains("warning     7:3  [f] these 2 rows knit no needle twice"),
+        "{shown}"
+    );
+    keys(&mut app, "f");
+    assert_eq!(app.buffer.text(), original.replace(rows, wrapped));
+    assert!(
+        app.check.diagnostics.is_empty(),
+        "{:?}",
+        app.check.diagnostics
+    );
+    assert_eq!(
+        app.message.as_ref().unwrap().text,
+        "wrapped lines 7-8 in `course { }` (u undoes)"
+    );
+    // Nothing is left to fix, and u undoes the wrap in one step.
+    let fixed = app.buffer.text().to_owned();
+    keys(&mut app, "f");
+    assert_eq!(app.buffer.text(), fixed);
+    keys(&mut app, "u");
+    assert_eq!(app.buffer.text(), original);
+    assert_eq!(app.check.diagnostics.len(), 1);
+    // A warning without a fix says so and changes nothing.
+    let mut apart = open("tests/bad/warn_one_course_across_repeat.knit");
+    let before = apart.buffer.text().to_owned();
+    press(&mut apart, KeyCode::Tab);
+    press(&mut apart, KeyCode::Tab);
+    keys(&mut apart, "f");
+    assert_eq!(apart.buffer.text(), before);
+    assert!(apart.message.as_ref().unwrap().text.contains("no fix"));
+}
+
+#[test]
 fn export_and_render_commands_write_the_relaxed_state() {
     let dir = scratch("export");
     let mut app = open("examples/tiny_tuck.knit");
