@@ -28,10 +28,10 @@ pub const ONE_COURSE: &str = "knit::one_course";
 
 /// Finds the groups row by row, so the machine run needs no second pass over its rows.
 pub struct CourseFinder {
-    /// The group that last knitted each unit (front needles, then back needles).
-    knitted_by: Vec<u32>,
-    /// The open group's number (0 stands for none: `knitted_by` starts at 0).
-    group: u32,
+    /// The units the open group has knitted, one bit each: front needles, then back needles.
+    knitted: Vec<u64>,
+    /// The units of the row being offered (kept to reuse its allocation).
+    row: Vec<u64>,
     start: usize,
     last: usize,
     rows: usize,
@@ -39,9 +39,10 @@ pub struct CourseFinder {
 
 impl CourseFinder {
     pub fn new(wales: usize) -> CourseFinder {
+        let words = 2 * wales.div_ceil(64);
         CourseFinder {
-            knitted_by: vec![0; 2 * wales],
-            group: 0,
+            knitted: vec![0; words],
+            row: vec![0; words],
             start: 0,
             last: 0,
             rows: 0,
@@ -51,29 +52,26 @@ impl CourseFinder {
     /// Offers row `index`, written outside a course block; returns the group it closes, if
     /// that group has two rows or more. Indices of one group must be consecutive.
     pub fn row(&mut self, index: usize, front: &[Op], back: &[Op]) -> Option<Range<usize>> {
-        let knits = || {
-            front
-                .iter()
-                .chain(back)
-                .enumerate()
-                .filter(|(_, op)| **op == Op::Knit)
-                .map(|(unit, _)| unit)
-        };
-        if knits().next().is_none() {
+        // Branch-free bits, 64 needles to a word: this runs on every row of the file.
+        let (front_bits, back_bits) = self.row.split_at_mut(self.knitted.len() / 2);
+        for (bits, ops) in [(front_bits, front), (back_bits, back)] {
+            for (word, chunk) in bits.iter_mut().zip(ops.chunks(64)) {
+                *word = chunk
+                    .iter()
+                    .enumerate()
+                    .fold(0, |w, (i, &op)| w | (u64::from(op == Op::Knit) << i));
+            }
+        }
+        if self.row.iter().all(|&w| w == 0) {
             return self.interrupt();
         }
-        let group = self.group;
-        let closed = if self.rows > 0 && knits().any(|u| self.knitted_by[u] == group) {
-            self.interrupt()
-        } else {
-            None
-        };
+        let again = self.knitted.iter().zip(&self.row).any(|(g, r)| g & r != 0);
+        let closed = if again { self.interrupt() } else { None };
         if self.rows == 0 {
-            self.group += 1;
             self.start = index;
         }
-        for unit in knits() {
-            self.knitted_by[unit] = self.group;
+        for (g, r) in self.knitted.iter_mut().zip(&self.row) {
+            *g |= r;
         }
         self.last = index;
         self.rows += 1;
@@ -83,6 +81,7 @@ impl CourseFinder {
     /// Something that ends the open group: a row of a course block, a transfer, a rack, the
     /// end of the file. Returns the group when it has two rows or more.
     pub fn interrupt(&mut self) -> Option<Range<usize>> {
+        self.knitted.fill(0);
         let rows = std::mem::take(&mut self.rows);
         (rows >= 2).then_some(self.start..self.last + 1)
     }

@@ -53,8 +53,8 @@ pub fn lower(file: &ast::File, default_name: &str) -> Lowered {
     // that errors only the run can find (racking, transfer targets) are reported too.
     let diagram = match header.wales {
         Some(wales) if within_limits => {
-            let mut machine = Machine::new(&header, wales, default_name);
-            machine.row_places = courses::row_places(&file.statements);
+            let places = courses::row_places(&file.statements);
+            let mut machine = Machine::new(&header, wales, default_name, places);
             machine.reserve(cost);
             machine.run(&file.statements);
             machine.finish(&mut diagnostics)
@@ -894,7 +894,12 @@ struct Machine {
 }
 
 impl Machine {
-    fn new(header: &Header, wales: u32, default_name: &str) -> Machine {
+    fn new(
+        header: &Header,
+        wales: u32,
+        default_name: &str,
+        row_places: HashMap<Span, (u32, u32)>,
+    ) -> Machine {
         Machine {
             wales,
             racking: 0,
@@ -907,7 +912,7 @@ impl Machine {
             block_course: None,
             next_direction: vec![Direction::Right; header.yarns.len()],
             courses: CourseFinder::new(wales as usize),
-            row_places: HashMap::new(),
+            row_places,
             diagram: Diagram {
                 name: header
                     .name
