@@ -255,6 +255,35 @@ fn an_interlock_from_another_tool_imports_in_courses_and_is_at_rest() {
     );
 }
 
+/// The CMU textiles lab's own interlock (tests/corpus/knitout-examples/): its 40 passes import
+/// as 20 courses of two rows, and the fabric is at rest from the start.
+#[test]
+fn the_cmu_interlock_imports_in_courses_and_is_at_rest() {
+    let program = include_str!("../corpus/knitout-examples/interlock.knitout");
+    let (source, diagnostics) = knitc::knitout::import(program);
+    assert!(
+        diagnostics.iter().all(|d| !d.is_error()),
+        "{diagnostics:#?}"
+    );
+    let source = source.unwrap();
+    let compiled = knitc::compile("interlock.knit", source.as_bytes());
+    assert!(
+        !knitc::diagnostics::has_errors(&compiled.diagnostics),
+        "{source}\n{:#?}",
+        compiled.diagnostics
+    );
+    let diagram = compiled.diagram.unwrap();
+    assert_eq!((diagram.rows.len(), diagram.courses), (40, 20), "{source}");
+    let model = knitc::model::build(&diagram).model.unwrap();
+    let relaxed = relax(&model, &RelaxOptions::default());
+    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
+    assert_eq!(
+        relaxed.stats.steps, 0,
+        "at rest from the start: {:?}",
+        relaxed.stats
+    );
+}
+
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
 /// a Python that has it; .ci/run sets that up in `target/kovenv`. Without it: a note, or a
 /// failure under `CI=true`.
