@@ -18,7 +18,7 @@ use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
     factorize_symbolic_cholesky,
 };
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::traits::ComplexField;
 use faer::{Conj, MatMut, Par, Side};
 
@@ -159,27 +159,13 @@ impl DirectSolver {
     /// Factors the assembled `values`; false if they are not positive definite (or there is no
     /// memory for the factor).
     fn factor_values(&mut self) -> bool {
-        if self.factor.len() != self.symbolic.len_val() {
-            if self
-                .factor
-                .try_reserve_exact(self.symbolic.len_val())
-                .is_err()
-            {
-                return false;
-            }
-            self.factor.resize(self.symbolic.len_val(), 0.0);
-        }
-        let matrix = SparseColMatRef::new(self.pattern.as_ref(), &self.values);
-        let result = self.symbolic.factorize_numeric_llt::<f64>(
+        factor_llt(
+            &self.symbolic,
+            self.pattern.as_ref(),
+            &self.values,
             &mut self.factor,
-            matrix,
-            Side::Lower,
-            LltRegularization::default(),
-            Par::Seq,
-            MemStack::new(&mut self.buffer),
-            Default::default(),
-        );
-        result.is_ok() && self.factor.iter().all(|v| v.is_finite())
+            &mut self.buffer,
+        )
     }
 
     /// Factors the assembled values and hands the factor over (the solver keeps none).
@@ -283,6 +269,36 @@ impl DirectSolver {
             }
         }
     }
+}
+
+/// Factors the lower triangle `values` (on `pattern`) into `factor`, sequentially so that the
+/// numbers do not depend on the thread count; false if it is not positive definite, the factor
+/// is not finite, or there is no memory for it.
+pub(crate) fn factor_llt(
+    symbolic: &SymbolicCholesky<u32>,
+    pattern: SymbolicSparseColMatRef<'_, u32>,
+    values: &[f64],
+    factor: &mut Vec<f64>,
+    buffer: &mut MemBuffer,
+) -> bool {
+    let len = symbolic.len_val();
+    if factor.len() != len {
+        if factor.try_reserve_exact(len).is_err() {
+            return false;
+        }
+        factor.resize(len, 0.0);
+    }
+    let matrix = SparseColMatRef::new(pattern, values);
+    let result = symbolic.factorize_numeric_llt::<f64>(
+        factor,
+        matrix,
+        Side::Lower,
+        LltRegularization::default(),
+        Par::Seq,
+        MemStack::new(buffer),
+        Default::default(),
+    );
+    result.is_ok() && factor.iter().all(|v| v.is_finite())
 }
 
 /// Scratch for faer's factorization and for solving one column, in `T`.

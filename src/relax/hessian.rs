@@ -7,13 +7,13 @@
 //! is made once per run and every factorization only refills the numbers.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::cholesky::llt::factor::LltRegularization;
+use faer::sparse::SymbolicSparseColMat;
 use faer::sparse::linalg::cholesky::{
     CholeskySymbolicParams, LltRef, SymbolicCholesky, factorize_symbolic_cholesky,
 };
-use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
+use super::direct::factor_llt;
 use super::hinges::HingeKernel;
 use crate::model::Model;
 
@@ -199,24 +199,13 @@ impl ExactHessian {
 
     /// Factors the assembled matrix; false if it is not positive definite.
     pub fn factor(&mut self) -> bool {
-        let len = self.symbolic.len_val();
-        if self.factor.len() != len {
-            if self.factor.try_reserve_exact(len).is_err() {
-                return false;
-            }
-            self.factor.resize(len, 0.0);
-        }
-        let matrix = SparseColMatRef::new(self.pattern.as_ref(), &self.values);
-        let result = self.symbolic.factorize_numeric_llt::<f64>(
+        factor_llt(
+            &self.symbolic,
+            self.pattern.as_ref(),
+            &self.values,
             &mut self.factor,
-            matrix,
-            Side::Lower,
-            LltRegularization::default(),
-            Par::Seq,
-            MemStack::new(&mut self.buffer),
-            Default::default(),
-        );
-        result.is_ok() && self.factor.iter().all(|v| v.is_finite())
+            &mut self.buffer,
+        )
     }
 
     /// Solves the last factored system for `rhs` (forces), returning the step; z stays 0 on a

@@ -237,14 +237,25 @@ fn an_interlock_from_another_tool_imports_in_courses_and_is_at_rest() {
         ),
         "{source}"
     );
+    assert_at_rest(&source, 20, 10, true);
+}
+
+/// The imported `.knit` compiles (clean, or with warnings only), has `rows` rows in `courses`
+/// courses, and its fabric is at rest from the start.
+fn assert_at_rest(source: &str, rows: usize, courses: u32, clean: bool) {
     let compiled = knitc::compile("interlock.knit", source.as_bytes());
-    assert!(
-        compiled.diagnostics.is_empty(),
-        "{source}\n{:#?}",
-        compiled.diagnostics
-    );
+    let accepted = if clean {
+        compiled.diagnostics.is_empty()
+    } else {
+        !knitc::diagnostics::has_errors(&compiled.diagnostics)
+    };
+    assert!(accepted, "{source}\n{:#?}", compiled.diagnostics);
     let diagram = compiled.diagram.unwrap();
-    assert_eq!((diagram.rows.len(), diagram.courses), (20, 10));
+    assert_eq!(
+        (diagram.rows.len(), diagram.courses),
+        (rows, courses),
+        "{source}"
+    );
     let model = knitc::model::build(&diagram).model.unwrap();
     let relaxed = relax(&model, &RelaxOptions::default());
     assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
@@ -265,23 +276,7 @@ fn the_cmu_interlock_imports_in_courses_and_is_at_rest() {
         diagnostics.iter().all(|d| !d.is_error()),
         "{diagnostics:#?}"
     );
-    let source = source.unwrap();
-    let compiled = knitc::compile("interlock.knit", source.as_bytes());
-    assert!(
-        !knitc::diagnostics::has_errors(&compiled.diagnostics),
-        "{source}\n{:#?}",
-        compiled.diagnostics
-    );
-    let diagram = compiled.diagram.unwrap();
-    assert_eq!((diagram.rows.len(), diagram.courses), (40, 20), "{source}");
-    let model = knitc::model::build(&diagram).model.unwrap();
-    let relaxed = relax(&model, &RelaxOptions::default());
-    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
-    assert_eq!(
-        relaxed.stats.steps, 0,
-        "at rest from the start: {:?}",
-        relaxed.stats
-    );
+    assert_at_rest(&source.unwrap(), 40, 20, false);
 }
 
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
