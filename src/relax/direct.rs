@@ -216,13 +216,11 @@ impl DirectSolver {
         for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs.iter()) {
             chunk.copy_from_slice(&r[..d]);
         }
-        let rows = self.right_side.len();
-        let column = MatMut::from_column_major_slice_mut(&mut self.right_side, rows, 1);
-        LltRef::<'_, u32, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
-            Conj::No,
-            column,
-            Par::Seq,
-            MemStack::new(&mut self.buffer),
+        solve_llt(
+            &self.symbolic,
+            &self.factor,
+            &mut self.right_side,
+            &mut self.buffer,
         );
         for (chunk, r) in self.right_side.chunks_exact(d).zip(rhs.iter_mut()) {
             r[..d].copy_from_slice(chunk);
@@ -299,6 +297,23 @@ pub(crate) fn factor_llt(
         Default::default(),
     );
     result.is_ok() && factor.iter().all(|v| v.is_finite())
+}
+
+/// Solves L·Lᵀ·x = `column` in place with a factor made by `factor_llt`.
+pub(crate) fn solve_llt(
+    symbolic: &SymbolicCholesky<u32>,
+    factor: &[f64],
+    column: &mut [f64],
+    buffer: &mut MemBuffer,
+) {
+    let rows = column.len();
+    let column = MatMut::from_column_major_slice_mut(column, rows, 1);
+    LltRef::<'_, u32, f64>::new(symbolic, factor).solve_in_place_with_conj(
+        Conj::No,
+        column,
+        Par::Seq,
+        MemStack::new(buffer),
+    );
 }
 
 /// Scratch for faer's factorization and for solving one column, in `T`.

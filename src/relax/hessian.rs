@@ -6,14 +6,14 @@
 //! pattern joins every pair of masses that share a spring or a hinge; its symbolic analysis
 //! is made once per run and every factorization only refills the numbers.
 
-use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::dyn_stack::MemBuffer;
 use faer::sparse::SymbolicSparseColMat;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, LltRef, SymbolicCholesky, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, SymbolicCholesky, factorize_symbolic_cholesky,
 };
-use faer::{Conj, MatMut, Par, Side};
+use faer::{Par, Side};
 
-use super::direct::factor_llt;
+use super::direct::{factor_llt, solve_llt};
 use super::hinges::HingeKernel;
 use crate::model::Model;
 
@@ -215,13 +215,11 @@ impl ExactHessian {
         for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs) {
             chunk.copy_from_slice(&r[..d]);
         }
-        let rows = self.right_side.len();
-        let column = MatMut::from_column_major_slice_mut(&mut self.right_side, rows, 1);
-        LltRef::<'_, u32, f64>::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
-            Conj::No,
-            column,
-            Par::Seq,
-            MemStack::new(&mut self.buffer),
+        solve_llt(
+            &self.symbolic,
+            &self.factor,
+            &mut self.right_side,
+            &mut self.buffer,
         );
         self.right_side
             .chunks_exact(d)
