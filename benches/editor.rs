@@ -108,12 +108,11 @@ fn relaxation_after_an_edit(c: &mut Criterion) {
     for (name, run) in [("cold", &cold), ("warm", &warm)] {
         let stats = run.stats.as_ref().unwrap();
         eprintln!(
-            "{name}: {} masses, {} warm, {} steps, {} factorizations, {} Hessian products, residual {:.2e}, converged {}",
+            "{name}: {} masses, {} warm, {} steps, {} factorizations, residual {:.2e}, converged {}",
             run.model.as_ref().unwrap().masses.len(),
             run.warm_masses,
             stats.steps,
             stats.factorizations,
-            stats.hessian_products,
             stats.residual,
             stats.converged
         );

@@ -1,5 +1,5 @@
 //! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
-//! threads, the energy and the Hessian product on one thread, and time to a residual of 1e-6
+//! threads, the energy on one thread, and time to a residual of 1e-6
 //! for Verlet and auto on a 100 × 100 tuck pattern, and for auto on a 96 × 96 refolding
 //! ("KT") pattern.
 //! Results: docs/performance.md.
@@ -40,8 +40,8 @@ fn kernel(c: &mut Criterion) {
     group.finish();
 }
 
-/// The energy and the Hessian product (CG's and the descent's other per-step kernels), on one
-/// thread, per spring end.
+/// The energy (the line searches' and the descent's other per-step kernel), on one thread,
+/// per spring end.
 fn other_kernels(c: &mut Criterion) {
     let mut group = c.benchmark_group("other_kernels");
     group.sample_size(20);
@@ -54,16 +54,9 @@ fn other_kernels(c: &mut Criterion) {
         let model = tuck_pattern(side, side);
         let kernel = Kernel::new(&model);
         let n = model.masses.len();
-        let v: Vec<[f64; 3]> = (0..n).map(|i| [(i as f64).sin(), 0.5, 0.0]).collect();
-        let mut out = vec![[0.0; 3]; n];
         group.throughput(Throughput::Elements(kernel.ends() as u64));
         group.bench_function(BenchmarkId::new("energy", n), |b| {
             pool.install(|| b.iter(|| black_box(kernel.energy(black_box(&model.positions)))))
-        });
-        group.bench_function(BenchmarkId::new("hessian_times", n), |b| {
-            pool.install(|| {
-                b.iter(|| kernel.hessian_times(black_box(&model.positions), &v, &mut out, false))
-            })
         });
     }
     group.finish();

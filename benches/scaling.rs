@@ -73,7 +73,7 @@ fn main() {
     }
 
     println!(
-        "| masses | solver | converged | steps | force evals | Hessian products | factorizations | time | µs per mass | model B/mass | relax peak B/mass | total B/mass |"
+        "| masses | solver | converged | steps | force evals | factorizations | time | µs per mass | model B/mass | relax peak B/mass | total B/mass |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     let mut rows = Vec::new();
@@ -108,12 +108,11 @@ fn main() {
             let s = &row.stats;
             let (model_b, relax_b) = row.bytes_per_mass();
             println!(
-                "| {masses} | {} | {} | {} | {} | {} | {} | {:.3} s | {:.2} | {model_b} | {relax_b} | {} |",
+                "| {masses} | {} | {} | {} | {} | {} | {:.3} s | {:.2} | {model_b} | {relax_b} | {} |",
                 label(solver),
                 if row.capped() { "no (capped)" } else { "yes" },
                 s.steps,
                 s.force_evaluations,
-                s.hessian_products,
                 s.factorizations,
                 s.seconds,
                 s.seconds * 1e6 / masses as f64,

@@ -3,8 +3,7 @@
 //! tolerances, on three examples and on generated single-bed tuck patterns of 10^4 and 10^5
 //! masses. A run's precision is its displacement error: the largest distance of a mass from a
 //! reference equilibrium (converged to ρ < 1e-12) after removing rigid motion
-//! (`rigid_distance`), in wale pitches. Its work: wall time, and force evaluations plus
-//! Hessian-vector products.
+//! (`rigid_distance`), in wale pitches. Its work: wall time, and force evaluations.
 //!
 //! `cargo bench --bench work_precision` prints a markdown table and writes
 //! target/work_precision.csv, docs/perf/work_precision_time.svg and
@@ -73,7 +72,7 @@ impl Point {
     }
 
     fn work(&self) -> u64 {
-        self.stats.force_evaluations + self.stats.hessian_products
+        self.stats.force_evaluations
     }
 }
 
@@ -97,10 +96,10 @@ fn main() {
 
     let clock = Instant::now();
     let mut csv = String::from(
-        "pattern,masses,series,tolerance,status,steps,force_evaluations,hessian_products,factorizations,seconds,residual,error_pitches,reference\n",
+        "pattern,masses,series,tolerance,status,steps,force_evaluations,factorizations,seconds,residual,error_pitches,reference\n",
     );
     println!(
-        "| pattern (masses) | series | tolerance | status | steps | force evals | Hessian products | factorizations | time | residual | error (pitches) |"
+        "| pattern (masses) | series | tolerance | status | steps | force evals | factorizations | time | residual | error (pitches) |"
     );
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut measured = Vec::new();
@@ -111,13 +110,12 @@ fn main() {
             let s = &p.stats;
             let label = &m.series[p.series].label;
             println!(
-                "| {} ({masses}) | {label} | {:.0e} | {} | {} | {} | {} | {} | {:.3} s | {:.1e} | {:.2e} |",
+                "| {} ({masses}) | {label} | {:.0e} | {} | {} | {} | {} | {:.3} s | {:.1e} | {:.2e} |",
                 m.case.name,
                 p.tolerance,
                 p.status(),
                 s.steps,
                 s.force_evaluations,
-                s.hessian_products,
                 s.factorizations,
                 s.seconds,
                 s.residual,
@@ -125,13 +123,12 @@ fn main() {
             );
             writeln!(
                 csv,
-                "{},{masses},{label},{:e},{},{},{},{},{},{:.6},{:e},{:e},\"{}\"",
+                "{},{masses},{label},{:e},{},{},{},{},{:.6},{:e},{:e},\"{}\"",
                 m.case.name,
                 p.tolerance,
                 p.status(),
                 s.steps,
                 s.force_evaluations,
-                s.hessian_products,
                 s.factorizations,
                 s.seconds,
                 s.residual,
@@ -149,10 +146,7 @@ fn main() {
     println!("\ntotal {:.0} s", clock.elapsed().as_secs_f64());
 
     let time = plot(&measured, "wall time (s)", |p| p.stats.seconds).expect("plot renders");
-    let work = plot(&measured, "force evaluations + Hessian products", |p| {
-        p.work() as f64
-    })
-    .expect("plot renders");
+    let work = plot(&measured, "force evaluations", |p| p.work() as f64).expect("plot renders");
     if full {
         std::fs::create_dir_all(format!("{OUT}/target")).expect("target/ can be created");
         let table = format!("{OUT}/target/work_precision.csv");
@@ -365,9 +359,8 @@ fn reference(case: &Case) -> (Vec<[f64; 3]>, String) {
     );
     let p = &polish.stats;
     let described = format!(
-        "{first}, then auto: {} steps, {} Hessian products, {} factorizations, ρ = {:.1e} ({:.1} s){}",
+        "{first}, then auto: {} steps, {} factorizations, ρ = {:.1e} ({:.1} s){}",
         p.steps,
-        p.hessian_products,
         p.factorizations,
         p.residual,
         p.seconds,

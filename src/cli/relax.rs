@@ -144,11 +144,10 @@ pub fn summary(relaxed: &Relaxed) -> String {
         "did not converge"
     };
     format!(
-        "{solver}: {state} after {steps} steps ({forces} force evaluations, {products} Hessian products, {factorizations} factorizations), residual {residual:.3e}, {error}; masses moved {low:.4}–{high:.4} pitches; {folds}; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}{collapsed}\n",
+        "{solver}: {state} after {steps} steps ({forces} force evaluations, {factorizations} factorizations), residual {residual:.3e}, {error}; masses moved {low:.4}–{high:.4} pitches; {folds}; energy {energy:.6e}; dt {dt:.4}; {seconds:.3} s{zero}{collapsed}\n",
         solver = s.solver.name(),
         steps = s.steps,
         forces = s.force_evaluations,
-        products = s.hessian_products,
         factorizations = s.factorizations,
         residual = s.residual,
         error = if s.error_estimate.is_nan() {

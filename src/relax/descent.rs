@@ -1,5 +1,5 @@
-//! Local–global descent, accelerated by Anderson mixing (`--solver anderson`, and `auto`'s
-//! middle phase on flat fabrics) and, where that stalls, by heavy-ball momentum (`auto`).
+//! Local–global descent, accelerated by Anderson mixing: the `anderson` solver, and `auto`'s
+//! route above the direct solver's size limit.
 //!
 //! The local–global step of Liu et al. ("Fast simulation of mass-spring systems", 2013) for the
 //! energy Σ ½·k·(|x_j − x_i| − L)²: fix every spring's direction, give it its rest length, and
@@ -11,30 +11,14 @@
 //! where Verlet needs thousands of steps. Anderson acceleration (Walker & Ni 2011; Peng et al.
 //! 2018 for this use) mixes the last few steps, and a mixed step that would raise the energy
 //! is replaced by the plain one, so the energy still never rises.
-//!
-//! Where the fabric buckles as it contracts (floats), the Laplacian's full stiffness across
-//! every spring makes the plain step crawl out of each nearly unstable state, and Anderson's
-//! short history does not help (measured: 10 or 20 remembered steps creep the same). Momentum
-//! does: v ← β·v + L⁻¹·F(x), x ← x + v, restarted from the plain step whenever the energy
-//! would rise, so the energy never rises either (the restart of O'Donoghue & Candès 2015; their
-//! other restart, on the force turning against v, halts the escapes and was slower).
 
 use std::collections::VecDeque;
 
 use super::direct::{Laplacian, NARROW_LAPLACIAN_MASSES, is_flat};
+use super::dots::{DotPair, dots};
 use super::kernel::for_each_mass;
-use super::newton::{DotPair, dots};
-use super::{Kernel, Progress, Run, Solver, no_higher};
+use super::{DescentParams, Kernel, Progress, Run, Solver, no_higher};
 
-/// Steps the Anderson mixing remembers. Measured on the generated tuck patterns
-/// (docs/performance.md): 3 to 6 take them from ρ = 0.1 to 1e-6 in about a third of the steps
-/// that plain local–global needs (100²: 252 and 258 steps in all; 200²: 240 and 238; 340²:
-/// 238 and 239; 1076²: 227 and 231); each remembered step costs 32 bytes per mass, at 10⁶
-/// masses the descent's peak of memory.
-const HISTORY: usize = 3;
-/// The Laplacian's shift, in units of k_y: a free fabric's Laplacian is singular (rigid
-/// translations), and the forces have no net part, so the shift changes nothing else.
-const LAPLACIAN_SHIFT: f64 = 1e-8;
 /// Steps between progress reports.
 const REPORT_EVERY: u64 = 16;
 
@@ -47,7 +31,7 @@ type Pair<const D: usize> = (Vec<[f64; D]>, Vec<[f64; D]>);
 pub(crate) enum Outcome {
     /// ρ below the run's tolerance.
     Converged,
-    /// Out of steps, stalled, given up (momentum's residual above its start), or stopped by
+    /// Out of steps, stalled, or stopped by
     /// the caller: the state is where it stopped.
     Stopped,
     /// The Laplacian could not be factored, or a plain step raised the energy (which the
@@ -55,60 +39,34 @@ pub(crate) enum Outcome {
     Failed,
 }
 
-/// How the descent moves from its plain step.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Acceleration {
-    /// Anderson mixing of the last `HISTORY` steps.
-    Anderson,
-    /// Heavy-ball momentum (`MOMENTUM`), restarted where the energy would rise; it also gives
-    /// up as soon as the residual rises above the one it started from. `auto` starts it where
-    /// Verlet has picked its equilibrium, and a fabric refolding as much as it did under
-    /// Verlet's first leg settles where the descent's path takes it. Measured
-    /// (docs/performance.md): with `K-` rows momentum rose to ρ = 0.55 from 0.1 and settled in
-    /// folds of 20 % less energy than Verlet's; with `K-KK` rows it stayed below ρ = 0.043 and
-    /// landed on Verlet's equilibrium.
-    Momentum,
-}
-
-/// Local–global descent from the run's state until ρ < tolerance. With `stall = Some(n)` it
-/// stops when n steps in a row have not halved the least residual yet seen: with Anderson
-/// mixing it creeps where the fabric buckles slowly (the Laplacian knows nothing of a spring's
+/// Local–global descent from the run's state until ρ < tolerance, or until
+/// `params.stall` steps in a row have not halved the least residual yet seen: Anderson
+/// mixing creeps where the fabric buckles slowly (the Laplacian knows nothing of a spring's
 /// lack of transverse stiffness).
 pub(crate) fn run(
     run: &mut Run,
-    acceleration: Acceleration,
-    stall: Option<u64>,
+    params: &DescentParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
-    if !factor_laplacian(run) {
-        return Outcome::Failed;
-    }
-    let mut laplacian = run.linear.laplacian.take().expect("factored just now");
-    // A flat fabric's forces lie in its plane: its z coordinates never move.
-    let outcome = if is_flat(&run.positions) {
-        descend_in::<2>(run, &mut laplacian, acceleration, stall, progress)
-    } else {
-        descend_in::<3>(run, &mut laplacian, acceleration, stall, progress)
-    };
-    run.linear.laplacian = Some(laplacian);
-    outcome
-}
-
-/// Factors the run's spring Laplacian unless it has it; false if it cannot be factored.
-pub(crate) fn factor_laplacian(run: &mut Run) -> bool {
-    if run.linear.laplacian.is_none() {
+    let Some(mut laplacian) = spring_laplacian(run.kernel, run.wale_pitch, params) else {
         run.factorizations += 1;
-        run.linear.laplacian = spring_laplacian(run.kernel, run.wale_pitch);
+        return Outcome::Failed;
+    };
+    run.factorizations += 1;
+    // A flat fabric's forces lie in its plane: its z coordinates never move.
+    if is_flat(&run.positions) {
+        descend_in::<2>(run, &mut laplacian, params, progress)
+    } else {
+        descend_in::<3>(run, &mut laplacian, params, progress)
     }
-    run.linear.laplacian.is_some()
 }
 
 /// The factored spring Laplacian of the descent (in f32 above `NARROW_LAPLACIAN_MASSES`); it
 /// depends on the springs only, not on the positions.
-pub(crate) fn spring_laplacian(kernel: &Kernel, wale_pitch: f64) -> Option<Box<Laplacian>> {
+fn spring_laplacian(kernel: &Kernel, wale_pitch: f64, params: &DescentParams) -> Option<Laplacian> {
     let unit = kernel.k_yarn(wale_pitch);
     let narrow = kernel.masses() > NARROW_LAPLACIAN_MASSES;
-    Laplacian::new(kernel, LAPLACIAN_SHIFT * unit, narrow).map(Box::new)
+    Laplacian::new(kernel, params.laplacian_shift * unit, narrow)
 }
 
 /// The descent on the first `D` coordinates. Outside the Laplacian's solve a step is passes
@@ -118,24 +76,18 @@ pub(crate) fn spring_laplacian(kernel: &Kernel, wale_pitch: f64) -> Option<Box<L
 fn descend_in<const D: usize>(
     run: &mut Run,
     laplacian: &mut Laplacian,
-    acceleration: Acceleration,
-    stall: Option<u64>,
+    params: &DescentParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
     let n = run.positions.len();
     let mut energy = run.energy(&run.positions);
-    let mut mixer = Mixer::<D>::new();
+    let mut mixer = Mixer::<D>::new(params.history);
     // The plain step f = L⁻¹·F and positions g = x + f of this iteration and the last.
     let mut step = vec![[0.0; D]; n];
-    let mut plain = match acceleration {
-        Acceleration::Anderson => vec![[0.0; D]; n],
-        Acceleration::Momentum => Vec::new(),
-    };
+    let mut plain = vec![[0.0; D]; n];
     let mut last: Option<Pair<D>> = None;
     let mut trial = run.positions.clone();
     let (mut least, mut least_at) = (run.residual(), run.steps);
-    let start = least;
-    let mut velocity = (acceleration == Acceleration::Momentum).then(|| vec![[0.0; D]; n]);
     loop {
         let residual = run.residual();
         if !residual.is_finite() {
@@ -145,9 +97,7 @@ fn descend_in<const D: usize>(
         if residual < 0.5 * least {
             (least, least_at) = (residual, run.steps);
         }
-        if stall.is_some_and(|n| run.steps - least_at >= n)
-            || (velocity.is_some() && residual > start)
-        {
+        if run.steps - least_at >= params.stall {
             return Outcome::Stopped;
         }
         if residual < run.tolerance {
@@ -162,16 +112,6 @@ fn descend_in<const D: usize>(
             return Outcome::Stopped;
         }
         laplacian.solve_into::<D>(&run.forces, &mut step);
-        if let Some(velocity) = &mut velocity {
-            let Some(lower) = momentum_step(run, &step, velocity, energy, &mut trial) else {
-                return Outcome::Failed;
-            };
-            energy = lower;
-            std::mem::swap(&mut run.positions, &mut trial);
-            run.steps += 1;
-            run.evaluate();
-            continue;
-        }
         for ((g, x), f) in plain.iter_mut().zip(&run.positions).zip(&step) {
             for c in 0..D {
                 g[c] = x[c] + f[c];
@@ -206,47 +146,6 @@ fn descend_in<const D: usize>(
     }
 }
 
-/// Momentum's β. Measured on the 200 × 200 float pattern (`K-KK` rows) from Verlet's state at
-/// ρ = 0.1, steps to ρ < 1e-6 in all: 365 with 0.95, 361 with 0.98, 324 with 0.99; on the
-/// 176 × 176 `KKKT` tuck pattern 236 and 232 with 0.95 and 0.98 (Anderson: 230).
-const MOMENTUM: f64 = 0.98;
-
-/// One momentum step from the run's state with the plain step `step` = L⁻¹·F into `trial`:
-/// x + v with v ← β·v + step, or, if that would raise the energy, the plain step x + step with
-/// v ← step (a restart). The new energy, or None if even the plain step raises it.
-fn momentum_step<const D: usize>(
-    run: &Run,
-    step: &[[f64; D]],
-    velocity: &mut [[f64; D]],
-    energy: f64,
-    trial: &mut [[f64; 3]],
-) -> Option<f64> {
-    for_each_mass(velocity, |i, v| {
-        for c in 0..D {
-            v[c] = MOMENTUM * v[c] + step[i][c];
-        }
-    });
-    place_moved(&run.positions, velocity, trial);
-    let moved = run.energy(trial);
-    if no_higher(moved, energy) {
-        return Some(moved);
-    }
-    velocity.copy_from_slice(step);
-    place_moved(&run.positions, step, trial);
-    let plain = run.energy(trial);
-    (plain.is_finite() && no_higher(plain, energy)).then_some(plain)
-}
-
-/// `positions` moved by `by` in their first `D` coordinates, into `out`.
-fn place_moved<const D: usize>(positions: &[[f64; 3]], by: &[[f64; D]], out: &mut [[f64; 3]]) {
-    for_each_mass(out, |i, o| {
-        *o = positions[i];
-        for c in 0..D {
-            o[c] += by[i][c];
-        }
-    });
-}
-
 /// Positions with their first `D` coordinates from `first`, the rest from `positions`.
 fn place<const D: usize>(first: &[[f64; D]], positions: &[[f64; 3]], out: &mut [[f64; 3]]) {
     for ((o, g), x) in out.iter_mut().zip(first).zip(positions) {
@@ -258,6 +157,8 @@ fn place<const D: usize>(first: &[[f64; D]], positions: &[[f64; 3]], out: &mut [
 /// The last few differences of plain positions g and steps f between iterations, and the
 /// Gram matrix of the step differences, kept up to date one row per iteration.
 struct Mixer<const D: usize> {
+    /// How many (Δg, Δf) it keeps.
+    capacity: usize,
     /// (Δg, Δf), oldest first.
     history: VecDeque<Pair<D>>,
     /// ΔfₐᵀΔf_b, in the order of `history`.
@@ -267,8 +168,9 @@ struct Mixer<const D: usize> {
 }
 
 impl<const D: usize> Mixer<D> {
-    fn new() -> Mixer<D> {
+    fn new(capacity: usize) -> Mixer<D> {
         Mixer {
+            capacity,
             history: VecDeque::new(),
             gram: VecDeque::new(),
             right: Vec::new(),
@@ -291,7 +193,7 @@ impl<const D: usize> Mixer<D> {
         mut last_step: Vec<[f64; D]>,
     ) -> Option<Pair<D>> {
         let mut forgotten = None;
-        if self.history.len() >= HISTORY {
+        if self.history.len() >= self.capacity {
             forgotten = self.history.pop_front();
             self.gram.pop_front();
             for row in &mut self.gram {
@@ -369,10 +271,8 @@ impl<const D: usize> Mixer<D> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Acceleration, Outcome, run as run_descent};
-    use crate::relax::hinges::HingeKernel;
     use crate::relax::test_support::model;
-    use crate::relax::{Kernel, RelaxOptions, Run, Solver, relax, rigid_distance};
+    use crate::relax::{DescentParams, RelaxOptions, Solver, relax};
 
     fn descend(model: &crate::model::Model, steps: u64) -> crate::relax::Relaxed {
         let options = RelaxOptions {
@@ -429,72 +329,6 @@ mod tests {
         );
     }
 
-    /// A descent of tuck_mesh with momentum from `start` to ρ < `tolerance` or `steps` steps.
-    fn with_momentum(
-        model: &crate::model::Model,
-        start: &[[f64; 3]],
-        steps: u64,
-        tolerance: f64,
-    ) -> (Vec<[f64; 3]>, f64, u64, Outcome) {
-        let kernel = Kernel::new(model);
-        let options = RelaxOptions {
-            tolerance: Some(tolerance),
-            max_steps: Some(steps),
-            ..RelaxOptions::default()
-        };
-        let hinges = HingeKernel::new(model);
-        let mut run = Run::new(model, &kernel, &hinges, &options, start);
-        let outcome = run_descent(&mut run, Acceleration::Momentum, None, &mut |_| true);
-        let energy = kernel.energy(&run.positions);
-        (run.positions, energy, run.steps, outcome)
-    }
-
-    #[test]
-    fn no_momentum_step_raises_the_energy() {
-        let model = model(include_str!("../../examples/tuck_mesh.knit"));
-        let energies: Vec<f64> = (0..40)
-            .map(|steps| {
-                let (_, energy, taken, _) = with_momentum(&model, &model.positions, steps, 1e-6);
-                // Not given up before the cut.
-                assert_eq!(taken, steps);
-                energy
-            })
-            .collect();
-        never_rises_and_halves(&energies);
-    }
-
-    /// From Verlet's state at ρ = 0.1, where `auto` hands over, momentum and Anderson descend
-    /// to the same equilibrium.
-    #[test]
-    fn momentum_lands_where_anderson_does() {
-        let model = model(include_str!("../../examples/tuck_mesh.knit"));
-        let verlet = relax(
-            &model,
-            &RelaxOptions {
-                solver: Solver::Verlet,
-                tolerance: Some(0.1),
-                estimate_error: false,
-                ..RelaxOptions::default()
-            },
-        );
-        let (momentum, _, _, outcome) = with_momentum(&model, &verlet.positions, 100_000, 1e-9);
-        assert_eq!(outcome, Outcome::Converged);
-        let kernel = Kernel::new(&model);
-        let options = RelaxOptions {
-            tolerance: Some(1e-9),
-            ..RelaxOptions::default()
-        };
-        let hinges = HingeKernel::new(&model);
-        let mut anderson = Run::new(&model, &kernel, &hinges, &options, &verlet.positions);
-        assert_eq!(
-            run_descent(&mut anderson, Acceleration::Anderson, None, &mut |_| true),
-            Outcome::Converged
-        );
-        let pitch = model.params.wale_pitch;
-        let distance = rigid_distance(&momentum, &anderson.positions, pitch);
-        assert!(distance < 1e-6, "{distance} pitches apart");
-    }
-
     #[test]
     fn a_stalled_descent_is_finished_by_verlet() {
         // A double-bed fabric: the Laplacian knows nothing of its folds and the descent
@@ -502,6 +336,6 @@ mod tests {
         let model = model(include_str!("../../examples/tiny_cable.knit"));
         let relaxed = descend(&model, 100_000);
         assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
-        assert!(relaxed.stats.steps > super::HISTORY as u64);
+        assert!(relaxed.stats.steps > DescentParams::default().history as u64);
     }
 }

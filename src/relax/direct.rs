@@ -1,15 +1,9 @@
-//! The spring Hessian assembled as a sparse matrix and factored by sparse Cholesky (faer,
-//! supernodal, sequential so the result is the same on any number of threads).
-//!
-//! Why not CG: without bending springs a fabric's Hessian has eigenvalues spread over many
-//! decades (stiff yarn, soft folds), so preconditioned CG needs hundreds of thousands of
-//! products on double-bed patterns; a direct factorization costs the same whatever the
-//! conditioning. The sparsity pattern is the model's adjacency, so the symbolic analysis
-//! (fill-reducing ordering, supernodes) is done once per run and every later factorization
-//! only refills numbers. A flat (single-bed) fabric stays in its plane — every force lies in
-//! it — so its z coordinates decouple and only the in-plane 2 × 2 blocks are factored, at
-//! (2/3)³ of the cost. The spring Laplacian of the local–global descent is factored here too,
-//! and solved by `triangular` (every coordinate in one pass over its factor).
+//! Sparse Cholesky factorizations (faer, supernodal, sequential so the result is the same on
+//! any number of threads): the LLᵀ factorization and solve that the exact Hessian uses
+//! (`hessian.rs`), and the spring Laplacian of the local–global descent, solved by
+//! `triangular` (every coordinate in one pass over its factor). A sparsity pattern depends
+//! on the springs (and hinges) only, so its symbolic analysis (fill-reducing ordering,
+//! supernodes) is done once per run and every later factorization only refills numbers.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::cholesky::llt::factor::LltRegularization;
@@ -25,9 +19,9 @@ use faer::{Conj, MatMut, Par, Side};
 use super::Kernel;
 use super::triangular::{self, Factor, Layout, Split};
 
-/// Largest model (masses) the direct solver factors; above it the factor would take gigabytes
-/// (about 1 KiB per mass at 10⁵ masses, growing as log n), Newton falls back to CG and `auto`
-/// is Verlet.
+/// Largest model (masses) whose Hessian is factored; above it the factor would take gigabytes
+/// (about 1 KiB per mass at 10⁵ masses, growing as log n), and `auto` and `newton` take the
+/// local–global descent.
 pub const MAX_DIRECT_MASSES: usize = 300_000;
 
 /// A fabric lying in one plane z = const (a single-bed fabric): every spring force lies in
@@ -36,14 +30,12 @@ pub(crate) fn is_flat(positions: &[[f64; 3]]) -> bool {
     positions.iter().all(|p| p[2] == positions[0][2])
 }
 
-/// The lower triangle of the Hessian, column by column, with `dims` coordinates per mass
-/// (3, or 2 for a flat fabric): column d·i+a holds the rows d·i+a..d·i+d of its diagonal
-/// block, then d rows for every neighbour j > i, ascending.
-pub(crate) struct DirectSolver {
-    dims: usize,
+/// The spring Laplacian's lower triangle, column by column: column i holds its diagonal, then
+/// a row for every neighbour j > i, ascending.
+struct LaplacianMatrix {
     pattern: SymbolicSparseColMat<u32>,
     symbolic: SymbolicCholesky<u32>,
-    /// Where column d·i's entries start, for every mass (columns d·i+1.. follow).
+    /// Where column i's entries start, for every mass.
     column_start: Vec<usize>,
     /// For every spring end (kernel order) from i to j > i: the rank of j among i's distinct
     /// upper neighbours; `u32::MAX` for ends with j ≤ i.
@@ -52,24 +44,18 @@ pub(crate) struct DirectSolver {
     upper: Vec<u32>,
     values: Vec<f64>,
     factor: Vec<f64>,
-    right_side: Vec<f64>,
     buffer: MemBuffer,
 }
 
-impl DirectSolver {
-    /// The pattern and its symbolic factorization of the Hessian, for a fabric at
-    /// `positions`; None when faer refuses (out of memory).
-    pub fn new(kernel: &Kernel, positions: &[[f64; 3]]) -> Option<DirectSolver> {
-        DirectSolver::with_dims(kernel, if is_flat(positions) { 2 } else { 3 })
-    }
-
-    fn with_dims(kernel: &Kernel, dims: usize) -> Option<DirectSolver> {
+impl LaplacianMatrix {
+    /// The pattern and its symbolic factorization; None when faer refuses (out of memory).
+    fn new(kernel: &Kernel) -> Option<LaplacianMatrix> {
         let n = kernel.masses();
         let mut end_rank = vec![u32::MAX; kernel.ends()];
         let mut upper = Vec::with_capacity(n);
         let mut neighbours: Vec<(u32, usize)> = Vec::new();
         let mut distinct: Vec<u32> = Vec::new();
-        let mut column_pointers = Vec::with_capacity(dims * n + 1);
+        let mut column_pointers = Vec::with_capacity(n + 1);
         let mut column_start = Vec::with_capacity(n);
         let mut rows = Vec::new();
         column_pointers.push(0u32);
@@ -91,24 +77,15 @@ impl DirectSolver {
             }
             upper.push(distinct.len() as u32);
             column_start.push(rows.len());
-            for a in 0..dims {
-                rows.extend((a..dims).map(|b| (dims * i + b) as u32));
-                for &j in &distinct {
-                    rows.extend((0..dims).map(|b| (dims * j as usize + b) as u32));
-                }
-                column_pointers.push(u32::try_from(rows.len()).ok()?);
-            }
+            rows.push(i as u32);
+            rows.extend_from_slice(&distinct);
+            column_pointers.push(u32::try_from(rows.len()).ok()?);
         }
-        let size = dims * n;
-        u32::try_from(size).ok()?;
-        let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
+        u32::try_from(n).ok()?;
+        let pattern = SymbolicSparseColMat::new_checked(n, n, column_pointers, None, rows);
         // A Laplacian is solved by `triangular`, which reads the supernodal layout.
         let params = CholeskySymbolicParams {
-            supernodal_flop_ratio_threshold: if dims == 1 {
-                SupernodalThreshold::FORCE_SUPERNODAL
-            } else {
-                SupernodalThreshold::AUTO
-            },
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
         };
         let symbolic =
@@ -118,8 +95,7 @@ impl DirectSolver {
         // The factor is allocated by the first factorization, after the caller has freed
         // what only the assembly needs.
         let values = vec![0.0; pattern.row_idx().len()];
-        Some(DirectSolver {
-            dims,
+        Some(LaplacianMatrix {
             pattern,
             symbolic,
             column_start,
@@ -127,33 +103,8 @@ impl DirectSolver {
             upper,
             values,
             factor: Vec::new(),
-            right_side: vec![0.0; if dims == 1 { 0 } else { size }],
             buffer,
         })
-    }
-
-    /// Assembles H(x) + shift·I and factors it; false if it is not positive definite (the
-    /// caller raises the shift, or clamps). `clamped` drops the negative transverse
-    /// stiffness of compressed springs (positive semi-definite, but then Newton converges
-    /// only linearly where springs are compressed; the exact Hessian converges
-    /// quadratically wherever it is positive definite, as it is near a stable equilibrium).
-    pub fn factor(
-        &mut self,
-        kernel: &Kernel,
-        positions: &[[f64; 3]],
-        shift: f64,
-        clamped: bool,
-    ) -> bool {
-        self.assemble(kernel, positions, shift, clamped);
-        self.factor_values()
-    }
-
-    /// Frees the numbers (matrix and factor), keeping the symbolic analysis: the next
-    /// factorization allocates them again. `auto` does this while the local–global descent
-    /// holds the Laplacian's factor, so that the two factors are never alive together.
-    pub fn release_numbers(&mut self) {
-        self.values = Vec::new();
-        self.factor = Vec::new();
     }
 
     /// Factors the assembled `values`; false if they are not positive definite (or there is no
@@ -207,65 +158,6 @@ impl DirectSolver {
             .iter()
             .all(|v| v.is_finite())
             .then_some(Numbers::Narrow { packed, len })
-    }
-
-    /// Solves (H + shift·I)·δ = rhs with the last successful factorization, in place (a flat
-    /// fabric's z components are left as they are: zero forces give zero steps there).
-    pub fn solve(&mut self, rhs: &mut [[f64; 3]]) {
-        let d = self.dims;
-        for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs.iter()) {
-            chunk.copy_from_slice(&r[..d]);
-        }
-        solve_llt(
-            &self.symbolic,
-            &self.factor,
-            &mut self.right_side,
-            &mut self.buffer,
-        );
-        for (chunk, r) in self.right_side.chunks_exact(d).zip(rhs.iter_mut()) {
-            r[..d].copy_from_slice(chunk);
-        }
-    }
-
-    fn assemble(&mut self, kernel: &Kernel, positions: &[[f64; 3]], shift: f64, clamped: bool) {
-        let d = self.dims;
-        self.values.clear();
-        self.values.resize(self.pattern.row_idx().len(), 0.0);
-        for i in 0..kernel.masses() {
-            let upper = self.upper[i] as usize;
-            // Column d·i+a starts after the columns d·i..d·i+a, of lengths (d − c) + d·upper.
-            let mut columns = [0; 3];
-            let mut at = self.column_start[i];
-            for (a, column) in columns.iter_mut().enumerate().take(d) {
-                *column = at;
-                at += d - a + d * upper;
-            }
-            let mut diagonal = [[0.0; 3]; 3];
-            for e in kernel.end_range(i) {
-                let Some(block) = kernel.end_block(e, i, positions, clamped) else {
-                    continue;
-                };
-                for (sum, row) in diagonal.iter_mut().zip(&block) {
-                    for (s, b) in sum.iter_mut().zip(row) {
-                        *s += b;
-                    }
-                }
-                let rank = self.end_rank[e];
-                if rank != u32::MAX {
-                    for (a, &column) in columns.iter().enumerate().take(d) {
-                        let first = column + (d - a) + d * rank as usize;
-                        for (b, row) in block.iter().enumerate().take(d) {
-                            self.values[first + b] -= row[a];
-                        }
-                    }
-                }
-            }
-            for (a, &column) in columns.iter().enumerate().take(d) {
-                for (b, row) in diagonal.iter().enumerate().take(d).skip(a) {
-                    self.values[column + b - a] = row[a] + if a == b { shift } else { 0.0 };
-                }
-            }
-        }
     }
 }
 
@@ -406,7 +298,7 @@ impl Laplacian {
     /// Assembles L + shift·I and factors it in the first of `arithmetics` that keeps it
     /// positive definite.
     fn factored(kernel: &Kernel, shift: f64, arithmetics: &[Arithmetic]) -> Option<Laplacian> {
-        let mut solver = DirectSolver::with_dims(kernel, 1)?;
+        let mut solver = LaplacianMatrix::new(kernel)?;
         solver.values.iter_mut().for_each(|v| *v = 0.0);
         for i in 0..kernel.masses() {
             let column = solver.column_start[i];
@@ -451,21 +343,6 @@ impl Laplacian {
         })
     }
 
-    /// Solves (L + shift·I)·x = rhs for the first `coordinates` coordinates of every mass,
-    /// into `out` (its other coordinates copied from `rhs`).
-    pub fn solve_from(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; 3]], coordinates: usize) {
-        if coordinates == 2 {
-            self.solve_permuted::<2>(rhs);
-        } else {
-            self.solve_permuted::<3>(rhs);
-        }
-        let c = coordinates.min(3);
-        for ((o, r), &row) in out.iter_mut().zip(rhs).zip(&self.place) {
-            *o = *r;
-            o[..c].copy_from_slice(&self.permuted[row as usize][..c]);
-        }
-    }
-
     /// Solves (L + shift·I)·x = rhs for the first `D` coordinates of every mass, into `out`.
     pub fn solve_into<const D: usize>(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; D]]) {
         self.solve_permuted::<D>(rhs);
@@ -500,36 +377,7 @@ impl Laplacian {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::relax::test_support::{model, perturbed};
-
-    #[test]
-    fn the_factor_solves_the_matrix_free_hessian() {
-        // Double bed, tucks and floats: every kind of spring.
-        let model = model(include_str!("../../examples/birdseye_jacquard.knit"));
-        let kernel = Kernel::new(&model);
-        let positions = perturbed(&model);
-        let mut direct = DirectSolver::new(&kernel, &positions).unwrap();
-        assert_eq!(direct.dims, 3);
-        let shift = 0.01;
-        assert!(direct.factor(&kernel, &positions, shift, true));
-        let rhs: Vec<[f64; 3]> = (0..kernel.masses())
-            .map(|i| [1.0 + i as f64, -0.5, 0.25 * i as f64])
-            .collect();
-        let mut x = rhs.clone();
-        direct.solve(&mut x);
-        let mut hx = vec![[0.0; 3]; x.len()];
-        kernel.hessian_times(&positions, &x, &mut hx, true);
-        for i in 0..x.len() {
-            for c in 0..3 {
-                let back = hx[i][c] + shift * x[i][c];
-                assert!(
-                    (back - rhs[i][c]).abs() < 1e-9 * (1.0 + rhs[i][c].abs()),
-                    "{i} {c}: {back} vs {}",
-                    rhs[i][c]
-                );
-            }
-        }
-    }
+    use crate::relax::test_support::model;
 
     #[test]
     fn the_laplacian_factor_solves_the_spring_laplacian() {
@@ -561,7 +409,7 @@ mod tests {
                     .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
                     .collect();
                 let mut x = vec![[0.0; 3]; n];
-                laplacian.solve_from(&rhs, &mut x, 3);
+                laplacian.solve_into::<3>(&rhs, &mut x);
                 let mut worst: f64 = 0.0;
                 for i in 0..n {
                     // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
@@ -581,21 +429,17 @@ mod tests {
                 if narrow {
                     assert!(worst > 1e-12, "an f32 factor cannot solve to {worst}");
                 }
-                // Two coordinates leave the third as it was.
-                let mut y = vec![[0.0; 3]; n];
-                laplacian.solve_from(&rhs, &mut y, 2);
-                assert!(y.iter().zip(&x).all(|(a, b)| a[0] == b[0] && a[1] == b[1]));
-                assert!(y.iter().zip(&rhs).all(|(a, b)| a[2] == b[2]));
+                // Two coordinates are the first two of three.
                 let mut into = vec![[0.0; 2]; n];
                 laplacian.solve_into::<2>(&rhs, &mut into);
-                assert!(into.iter().zip(&y).all(|(a, b)| a[..] == b[..2]));
+                assert!(into.iter().zip(&x).all(|(a, b)| a[..] == b[..2]));
                 // The same numbers on one thread.
                 let mut z = vec![[0.0; 3]; n];
                 rayon::ThreadPoolBuilder::new()
                     .num_threads(1)
                     .build()
                     .unwrap()
-                    .install(|| laplacian.solve_from(&rhs, &mut z, 3));
+                    .install(|| laplacian.solve_into::<3>(&rhs, &mut z));
                 assert_eq!(z, x);
             }
         }
@@ -613,51 +457,6 @@ mod tests {
             let narrow: &[f32] = bytemuck::cast_slice(&packed);
             let rounded: Vec<f32> = wide.iter().map(|&v| v as f32).collect();
             assert_eq!(&narrow[..len], &rounded[..]);
-        }
-    }
-
-    /// In the plane the exact Hessian is the derivative of the forces: checked against
-    /// central differences of the kernel's forces.
-    #[test]
-    fn a_flat_fabric_factors_the_exact_in_plane_hessian() {
-        let model = model(include_str!("../../examples/tuck_mesh.knit"));
-        let kernel = Kernel::new(&model);
-        let positions: Vec<[f64; 3]> = perturbed(&model)
-            .iter()
-            .map(|p| [p[0], p[1], 0.0])
-            .collect();
-        let mut direct = DirectSolver::new(&kernel, &positions).unwrap();
-        assert_eq!(direct.dims, 2);
-        let shift = 5.0; // large enough that the exact Hessian of a perturbed state is definite
-        assert!(direct.factor(&kernel, &positions, shift, false));
-        let n = kernel.masses();
-        let rhs: Vec<[f64; 3]> = (0..n)
-            .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.0])
-            .collect();
-        let mut x = rhs.clone();
-        direct.solve(&mut x);
-        assert!(x.iter().all(|v| v[2] == 0.0));
-        let h = 1e-6;
-        let moved = |sign: f64| -> Vec<[f64; 3]> {
-            let p: Vec<[f64; 3]> = positions
-                .iter()
-                .zip(&x)
-                .map(|(p, v)| [p[0] + sign * h * v[0], p[1] + sign * h * v[1], 0.0])
-                .collect();
-            let mut f = vec![[0.0; 3]; n];
-            kernel.forces(&p, &mut f);
-            f
-        };
-        let (plus, minus) = (moved(1.0), moved(-1.0));
-        for i in 0..n {
-            for c in 0..2 {
-                let hx = -(plus[i][c] - minus[i][c]) / (2.0 * h) + shift * x[i][c];
-                assert!(
-                    (hx - rhs[i][c]).abs() < 1e-5,
-                    "{i} {c}: {hx} vs {}",
-                    rhs[i][c]
-                );
-            }
         }
     }
 }

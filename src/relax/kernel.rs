@@ -2,10 +2,9 @@
 //! stiffness and rest length), so the gather for one mass reads one contiguous run. Forces are
 //! summed per mass, so each mass's sum has a fixed order and the result is the same on any
 //! number of threads; they are made in two passes (`tensions`: each spring's tension once,
-//! then each mass's sum). The Hessian product takes a mass's ends four at a time, in AVX2
-//! registers where the processor has them; the forces' first pass takes four springs at a
-//! time. Either gives the same finite numbers on any processor (measured in
-//! docs/performance.md).
+//! then each mass's sum). The first pass takes four springs at a time, in AVX2 registers where
+//! the processor has them; the portable path computes the same lanes in the same order, so
+//! either gives the same finite numbers on any processor.
 
 use rayon::prelude::*;
 
@@ -19,7 +18,7 @@ mod tensions;
 pub const PARALLEL_THRESHOLD: usize = 20_000;
 /// Masses per parallel task: large enough that scheduling is noise.
 const CHUNK: usize = 4096;
-/// Above this many masses the per-mass loops (forces, Hessian products, time steps) run on
+/// Above this many masses the per-mass loops (forces, time steps) run on
 /// rayon's threads, in tasks of `MAP_CHUNK` masses. Each mass's result is computed the same
 /// way wherever it runs, so these may be chosen for speed alone. Measured on the 108 × 108
 /// tuck pattern (10 314 masses, docs/performance.md): 2 threads take a force evaluation from
@@ -79,12 +78,9 @@ pub struct Kernel<'m> {
     scale: std::sync::Mutex<Vec<f64>>,
 }
 
-/// Spring ends of a mass taken at a time by the Hessian product (`Kernel::hessian_row`) and
-/// the lanes of the forces' sums, and springs at a time by their first pass: four doubles fill
-/// an AVX2 register.
+/// The lanes of the forces' sums, and springs at a time in their first pass: four doubles
+/// fill an AVX2 register.
 const LANES: usize = 4;
-/// The stiffness and rest length of the lanes past a group's last end.
-const NO_KIND: Kind = Kind { k: 0.0, rest: 0.0 };
 
 /// Forces and what was learned computing them.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -255,182 +251,6 @@ impl<'m> Kernel<'m> {
         }
     }
 
-    /// The Hessian times a vector: Σ over springs of k·[(1 − L/l) (I − uuᵀ) + uuᵀ]·(v_i − v_j),
-    /// gathered per mass, `LANES` ends at a time; `clamped` drops the negative
-    /// transverse term of compressed springs (then it is positive semi-definite), as in
-    /// `end_block`.
-    pub fn hessian_times(
-        &self,
-        positions: &[[f64; 3]],
-        v: &[[f64; 3]],
-        out: &mut [[f64; 3]],
-        clamped: bool,
-    ) {
-        let n = self.masses();
-        let rows = |start: usize, out: &mut [[f64; 3]]| {
-            #[cfg(target_arch = "x86_64")]
-            if self.avx2 {
-                // SAFETY: the processor has AVX2 (checked in `Kernel::new`).
-                unsafe { self.hessian_rows_avx2(start, positions, v, out, clamped) };
-                return;
-            }
-            for (k, o) in out.iter_mut().enumerate() {
-                *o = self.hessian_row(start + k, positions, v, clamped);
-            }
-        };
-        if n < MAP_PARALLEL_THRESHOLD {
-            rows(0, &mut out[..n]);
-        } else {
-            out[..n]
-                .par_chunks_mut(MAP_CHUNK)
-                .enumerate()
-                .for_each(|(c, chunk)| rows(c * MAP_CHUNK, chunk));
-        }
-    }
-
-    /// Row i of the product, `LANES` ends at a time (the portable path).
-    #[inline(always)]
-    fn hessian_row(
-        &self,
-        i: usize,
-        positions: &[[f64; 3]],
-        v: &[[f64; 3]],
-        clamped: bool,
-    ) -> [f64; 3] {
-        let (x, vi) = (positions[i], v[i]);
-        let mut sums = [[0.0; 3]; LANES];
-        for group in self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
-        {
-            for (lane, sum) in sums.iter_mut().enumerate() {
-                let (j, kind) = group
-                    .get(lane)
-                    .map_or((i, NO_KIND), |e| (e.other as usize, self.kind(e)));
-                let y = positions[j];
-                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-                let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                let short = length < self.tiny;
-                let u = [d[0] / length, d[1] / length, d[2] / length];
-                let w = [vi[0] - v[j][0], vi[1] - v[j][1], vi[2] - v[j][2]];
-                let along = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-                let exact = 1.0 - kind.rest / length;
-                // As `_mm256_max_pd`: 0 for a NaN.
-                let transverse = if !clamped || exact > 0.0 { exact } else { 0.0 };
-                let masked = short || lane >= group.len();
-                for c in 0..3 {
-                    let term = kind.k * (transverse * (w[c] - along * u[c]) + along * u[c]);
-                    sum[c] += if masked { 0.0 } else { term };
-                }
-            }
-        }
-        [0, 1, 2].map(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]))
-    }
-
-    /// `hessian_row` for masses `start..start + out.len()` in AVX2 registers, with the same
-    /// finite numbers.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn hessian_rows_avx2(
-        &self,
-        start: usize,
-        positions: &[[f64; 3]],
-        v: &[[f64; 3]],
-        out: &mut [[f64; 3]],
-        clamped: bool,
-    ) {
-        use std::arch::x86_64::*;
-        let tiny = _mm256_set1_pd(self.tiny);
-        let one = _mm256_set1_pd(1.0);
-        let zero = _mm256_setzero_pd();
-        for (offset, o) in out.iter_mut().enumerate() {
-            let i = start + offset;
-            let (x, vi) = (positions[i], v[i]);
-            let x = [
-                _mm256_set1_pd(x[0]),
-                _mm256_set1_pd(x[1]),
-                _mm256_set1_pd(x[2]),
-            ];
-            let vi = [
-                _mm256_set1_pd(vi[0]),
-                _mm256_set1_pd(vi[1]),
-                _mm256_set1_pd(vi[2]),
-            ];
-            let mut sum = [zero; 3];
-            for group in
-                self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize].chunks(LANES)
-            {
-                let mut j = [i; LANES];
-                let mut kind = [NO_KIND; LANES];
-                for (lane, end) in group.iter().enumerate() {
-                    j[lane] = end.other as usize;
-                    kind[lane] = self.kind(end);
-                }
-                let p = [
-                    positions[j[0]],
-                    positions[j[1]],
-                    positions[j[2]],
-                    positions[j[3]],
-                ];
-                let q = [v[j[0]], v[j[1]], v[j[2]], v[j[3]]];
-                let d = [
-                    _mm256_sub_pd(_mm256_set_pd(p[3][0], p[2][0], p[1][0], p[0][0]), x[0]),
-                    _mm256_sub_pd(_mm256_set_pd(p[3][1], p[2][1], p[1][1], p[0][1]), x[1]),
-                    _mm256_sub_pd(_mm256_set_pd(p[3][2], p[2][2], p[1][2], p[0][2]), x[2]),
-                ];
-                let w = [
-                    _mm256_sub_pd(vi[0], _mm256_set_pd(q[3][0], q[2][0], q[1][0], q[0][0])),
-                    _mm256_sub_pd(vi[1], _mm256_set_pd(q[3][1], q[2][1], q[1][1], q[0][1])),
-                    _mm256_sub_pd(vi[2], _mm256_set_pd(q[3][2], q[2][2], q[1][2], q[0][2])),
-                ];
-                let k = _mm256_set_pd(kind[3].k, kind[2].k, kind[1].k, kind[0].k);
-                let rest = _mm256_set_pd(kind[3].rest, kind[2].rest, kind[1].rest, kind[0].rest);
-                let length = _mm256_sqrt_pd(_mm256_add_pd(
-                    _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
-                    _mm256_mul_pd(d[2], d[2]),
-                ));
-                // Short springs and the lanes past the group's end add nothing.
-                let valid = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-                    _mm256_set1_epi64x(group.len() as i64),
-                    _mm256_set_epi64x(3, 2, 1, 0),
-                ));
-                let counted = _mm256_andnot_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny), valid);
-                let u = [
-                    _mm256_div_pd(d[0], length),
-                    _mm256_div_pd(d[1], length),
-                    _mm256_div_pd(d[2], length),
-                ];
-                let along = _mm256_add_pd(
-                    _mm256_add_pd(_mm256_mul_pd(u[0], w[0]), _mm256_mul_pd(u[1], w[1])),
-                    _mm256_mul_pd(u[2], w[2]),
-                );
-                let exact = _mm256_sub_pd(one, _mm256_div_pd(rest, length));
-                let transverse = if clamped {
-                    _mm256_max_pd(exact, zero)
-                } else {
-                    exact
-                };
-                for c in 0..3 {
-                    let parallel = _mm256_mul_pd(along, u[c]);
-                    let term = _mm256_mul_pd(
-                        k,
-                        _mm256_add_pd(
-                            _mm256_mul_pd(transverse, _mm256_sub_pd(w[c], parallel)),
-                            parallel,
-                        ),
-                    );
-                    sum[c] = _mm256_add_pd(sum[c], _mm256_and_pd(counted, term));
-                }
-            }
-            let mut lanes = [[0.0; LANES]; 3];
-            // SAFETY: each row of `lanes` holds four doubles.
-            unsafe {
-                _mm256_storeu_pd(lanes[0].as_mut_ptr(), sum[0]);
-                _mm256_storeu_pd(lanes[1].as_mut_ptr(), sum[1]);
-                _mm256_storeu_pd(lanes[2].as_mut_ptr(), sum[2]);
-            }
-            *o = lanes.map(|s| (s[0] + s[1]) + (s[2] + s[3]));
-        }
-    }
-
     /// The largest relative move of the two ends of any spring under the displacement `step`
     /// (what can fold a fabric; a rigid translation moves no spring).
     pub fn largest_relative_move(&self, step: &[[f64; 3]]) -> f64 {
@@ -464,7 +284,7 @@ impl<'m> Kernel<'m> {
         self.kinds[end.kind as usize]
     }
 
-    /// The spring ends of mass `i`, as indices for `end_other` and `end_block`.
+    /// The spring ends of mass `i`, as indices for `end_other` and `end_stiffness`.
     pub fn end_range(&self, i: usize) -> std::ops::Range<usize> {
         self.offsets[i] as usize..self.offsets[i + 1] as usize
     }
@@ -477,60 +297,6 @@ impl<'m> Kernel<'m> {
     /// The mass at the other end of spring end `e`.
     pub fn end_other(&self, e: usize) -> u32 {
         self.ends[e].other
-    }
-
-    /// The Hessian block k·[(1 − L/l)(I − uuᵀ) + uuᵀ] of spring end `e` of mass `i`, with
-    /// the transverse term of a compressed spring (l < L) clamped to zero when `clamped` (then
-    /// the block is positive semi-definite); None for a spring shorter than 1e-12·p.
-    #[inline]
-    pub fn end_block(
-        &self,
-        e: usize,
-        i: usize,
-        positions: &[[f64; 3]],
-        clamped: bool,
-    ) -> Option<[[f64; 3]; 3]> {
-        let end = self.ends[e];
-        let x = positions[i];
-        let y = positions[end.other as usize];
-        let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
-        let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-        if length < self.tiny {
-            return None;
-        }
-        let u = [d[0] / length, d[1] / length, d[2] / length];
-        let kind = self.kind(&end);
-        let exact = 1.0 - kind.rest / length;
-        let transverse = if clamped { exact.max(0.0) } else { exact };
-        Some(std::array::from_fn(|r| {
-            std::array::from_fn(|c| {
-                let identity = if r == c { 1.0 } else { 0.0 };
-                kind.k * (transverse * (identity - u[r] * u[c]) + u[r] * u[c])
-            })
-        }))
-    }
-
-    /// Diagonal 3×3 blocks of the clamped Hessian, inverted, for the block-Jacobi
-    /// preconditioner; `shift` is added to the diagonal (the Levenberg–Marquardt damping).
-    pub fn block_jacobi(&self, positions: &[[f64; 3]], shift: f64) -> Vec<[[f64; 3]; 3]> {
-        (0..self.masses())
-            .map(|i| {
-                let mut b = [[0.0; 3]; 3];
-                for e in self.end_range(i) {
-                    if let Some(block) = self.end_block(e, i, positions, true) {
-                        for r in 0..3 {
-                            for c in 0..3 {
-                                b[r][c] += block[r][c];
-                            }
-                        }
-                    }
-                }
-                for (r, row) in b.iter_mut().enumerate() {
-                    row[r] += shift;
-                }
-                invert3(b)
-            })
-            .collect()
     }
 }
 
@@ -554,16 +320,6 @@ impl ForceReport {
 /// that a non-finite force is reported with its mass.
 fn worse(candidate: f64, current: f64) -> bool {
     candidate.is_nan() || candidate > current
-}
-
-/// Inverse of a symmetric positive-definite 3×3 block (identity if it is singular).
-fn invert3(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let matrix = nalgebra::Matrix3::from_fn(|r, c| m[r][c]);
-    let inverse = matrix
-        .try_inverse()
-        .filter(|inv| inv.iter().all(|x| x.is_finite()))
-        .unwrap_or_else(nalgebra::Matrix3::identity);
-    std::array::from_fn(|r| std::array::from_fn(|c| inverse[(r, c)]))
 }
 
 #[cfg(test)]
@@ -676,18 +432,10 @@ mod tests {
         let n = positions.len();
         let mut forces = vec![[0.0; 3]; n];
         let report = kernel.forces(positions, &mut forces);
-        let v: Vec<[f64; 3]> = (0..n)
-            .map(|i| [0, 1, 2].map(|c| ((3 * i + c) as f64 * 0.37).sin()))
-            .collect();
         let mut numbers: Vec<f64> = forces.iter().flatten().copied().collect();
         numbers.push(report.max_force);
         numbers.push(report.zero_length as f64);
         numbers.push(kernel.energy(positions));
-        for clamped in [false, true] {
-            let mut product = vec![[0.0; 3]; n];
-            kernel.hessian_times(positions, &v, &mut product, clamped);
-            numbers.extend(product.iter().flatten());
-        }
         numbers.iter().map(|c| c.to_bits()).collect()
     }
 
@@ -705,44 +453,5 @@ mod tests {
         let vector = numbers(&kernel, &positions);
         kernel.avx2 = false;
         assert_eq!(vector, numbers(&kernel, &positions));
-    }
-
-    #[test]
-    fn the_lanes_sum_every_end_into_the_hessian_product() {
-        let (model, positions) = case();
-        let kernel = Kernel::new(&model);
-        // Its products with a unit displacement of one coordinate are the blocks of
-        // `end_block`, summed: on a mass whose last group is not full, one with several
-        // groups, and the mass with the zero-length spring.
-        let n = positions.len();
-        let ends = |i: usize| kernel.end_range(i).len();
-        let partial = (0..n).find(|&i| ends(i) % LANES != 0).unwrap();
-        let several = (0..n).find(|&i| ends(i) > LANES).unwrap();
-        let short = model.springs.a[0] as usize;
-        for ((i, c), clamped) in [(partial, 0), (several, 1), (short, 2)]
-            .into_iter()
-            .zip([false, true, false])
-        {
-            let mut unit = vec![[0.0; 3]; n];
-            unit[i][c] = 1.0;
-            let mut product = vec![[0.0; 3]; n];
-            kernel.hessian_times(&positions, &unit, &mut product, clamped);
-            let mut diagonal = [0.0; 3];
-            for e in kernel.end_range(i) {
-                if let Some(block) = kernel.end_block(e, i, &positions, clamped) {
-                    for r in 0..3 {
-                        diagonal[r] += block[r][c];
-                    }
-                }
-            }
-            for r in 0..3 {
-                let got = product[i][r];
-                assert!(
-                    (got - diagonal[r]).abs() <= 1e-12 * (1.0 + diagonal[r].abs()),
-                    "mass {i}, row {r}: {got} against {}",
-                    diagonal[r]
-                );
-            }
-        }
     }
 }

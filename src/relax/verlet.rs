@@ -9,26 +9,11 @@ const REPORT_EVERY: u64 = 128;
 const ENERGY_GROWTH: f64 = 1e3;
 
 /// Damped position Verlet (MODEL.md §4):
-/// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest — or, when a phase
-/// of `auto` paused it, from where it stopped (`Run::previous`), so that the pauses do not
-/// change the trajectory.
+/// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest.
 pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
     let n = run.positions.len();
-    let mut previous = match run.previous.take() {
-        Some(previous) if previous.len() == n => previous,
-        _ => run.positions.clone(),
-    };
-    steps(run, dt, &mut previous, progress);
-    run.previous = Some(previous);
-}
-
-fn steps(
-    run: &mut Run,
-    dt: f64,
-    previous: &mut Vec<[f64; 3]>,
-    progress: &mut dyn FnMut(&Progress) -> bool,
-) {
-    let n = run.positions.len();
+    let mut previous = run.positions.clone();
+    let previous = &mut previous;
     let keep = 1.0 - run.damping * dt / run.mass;
     let push = dt * dt / run.mass;
     let start_energy = run.energy(&run.positions);
@@ -72,8 +57,7 @@ fn steps(
 }
 
 /// The checks before every time step: a non-finite force stops the run as diverged and puts
-/// back `last_finite`; the residual criterion, the step budget and the run's `halt` flag stop
-/// it too.
+/// back `last_finite`; the residual criterion and the step budget stop it too.
 fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
     let residual = run.residual();
     if !residual.is_finite() {
@@ -87,10 +71,6 @@ fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
         return true;
     }
     run.steps >= run.max_steps
-        || run
-            .halt
-            .as_ref()
-            .is_some_and(|halt| halt.load(std::sync::atomic::Ordering::Relaxed))
 }
 
 /// FIRE (fast inertial relaxation engine, Bitzek et al. 2006, with the 2020 "FIRE 2.0"

@@ -132,7 +132,6 @@ pub fn process(
         max_steps: Some(model.params.max_steps.min(MAX_PREVIEW_STEPS)),
         // The preview needs the shape, not an accuracy figure: skip the closing Newton solve.
         estimate_error: false,
-        warm: previous.is_some(),
         ..RelaxOptions::default()
     };
     let relaxed = relax::relax_from(&model, &options, &start, keep_going);

@@ -52,48 +52,51 @@ fn verlet_converges_and_lowers_the_energy() {
     }
 }
 
+/// On version 1 `auto` is the paper's Verlet (its equilibrium depends on the path, so no
+/// shorter route can promise the paper's result): the same run bit for bit.
 #[test]
-fn auto_reaches_the_converged_verlet_equilibrium_on_single_bed_and_cable_patterns() {
+fn auto_on_version_1_is_the_papers_verlet() {
     for model in [
         model_of(TUCKS),
         example("tuck_mesh.knit"),
         example("tiny_cable.knit"),
     ] {
-        let reference = relax::relax(
+        let auto = relax::relax(&model, &RelaxOptions::default());
+        let verlet = relax::relax(
             &model,
             &RelaxOptions {
-                tolerance: Some(1e-10),
-                max_steps: Some(2_000_000),
-                ..RelaxOptions::default()
-            },
-        );
-        assert!(reference.stats.converged);
-        let auto = relax::relax(
-            &model,
-            &RelaxOptions {
-                solver: Solver::Auto,
+                solver: Solver::Verlet,
                 ..RelaxOptions::default()
             },
         );
         assert!(auto.stats.converged, "{:?}", auto.stats);
-        let distance = rigid_distance(&auto.positions, &reference.positions, 1.0);
-        assert!(
-            distance < 1e-5,
-            "auto ends {distance} pitches from Verlet's equilibrium"
+        assert_eq!(auto.positions, verlet.positions);
+        assert_eq!(auto.stats.steps, verlet.stats.steps);
+        assert_eq!(auto.stats.solver, Solver::Auto);
+    }
+}
+
+/// Newton on version 1 ends at an equilibrium (ρ below the tolerance, its exact Hessian
+/// positive definite there), though not always the paper's Verlet's.
+#[test]
+fn newton_on_version_1_ends_at_a_stable_equilibrium() {
+    for model in [model_of(TUCKS), example("tiny_cable.knit")] {
+        let newton = relax::relax(
+            &model,
+            &RelaxOptions {
+                solver: Solver::Newton,
+                ..RelaxOptions::default()
+            },
         );
-        // Stopping Verlet at the same residual is further away: the reason for `auto`.
-        let verlet = relax::relax(&model, &RelaxOptions::default());
-        let verlet_distance = rigid_distance(&verlet.positions, &reference.positions, 1.0);
-        assert!(
-            distance <= verlet_distance.max(1e-5),
-            "{distance} vs {verlet_distance}"
-        );
+        assert!(newton.stats.converged, "{:?}", newton.stats);
+        assert!(newton.stats.error_estimate < 1e-6, "{:?}", newton.stats);
+        assert!(newton.stats.factorizations > 0);
     }
 }
 
 /// The estimate of Verlet stopped early on a double-bed fabric is within a factor of 5 of the
 /// distance. It is only as good as the Hessian its Newton step solved: there the exact one is
-/// not positive definite (the fabric still folding), the clamped one is stiffer and its step
+/// not positive definite (the fabric still folding), the shifted one is stiffer and its step
 /// shorter than the distance, and the run says so.
 #[test]
 fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
@@ -125,12 +128,8 @@ fn the_error_estimate_bounds_the_distance_to_the_equilibrium() {
     assert!(!early.stats.error_estimate_exact, "{:?}", early.stats);
     assert!(
         distance > estimate,
-        "the clamped step {estimate} is shorter than the distance {distance}"
+        "the shifted step {estimate} is shorter than the distance {distance}"
     );
-    // `auto` polishes to where the exact Hessian is positive definite.
-    let auto = relax::relax(&model, &RelaxOptions::default());
-    assert!(auto.stats.error_estimate_exact, "{:?}", auto.stats);
-    assert!(rigid_distance(&auto.positions, &reference.positions, 1.0) < 1e-5);
     // Not estimated: no claim either way.
     let unestimated = relax::relax(
         &model,
@@ -149,8 +148,8 @@ fn forces_do_not_depend_on_the_thread_count() {
     let text = "wales 200\nyarn a\nrepeat 75 { row a front \"K\" * 200\n row a front \"KKKT\" * 50 }\nrow a front \"K\" * 200\n";
     let model = model_of(text);
     assert!(model.masses.len() > relax::PARALLEL_THRESHOLD);
-    // Verlet; the local–global descent (its Laplacian solves run one coordinate per thread);
-    // `auto` through its first check into the descent.
+    // Verlet, and the local–global descent (its Laplacian solves run one coordinate per
+    // thread).
     for options in [
         RelaxOptions {
             max_steps: Some(40),
@@ -159,11 +158,6 @@ fn forces_do_not_depend_on_the_thread_count() {
         RelaxOptions {
             solver: Solver::Anderson,
             max_steps: Some(20),
-            ..RelaxOptions::default()
-        },
-        RelaxOptions {
-            descent_distance: 0.0,
-            max_steps: Some(140),
             ..RelaxOptions::default()
         },
     ] {
@@ -183,19 +177,13 @@ fn forces_do_not_depend_on_the_thread_count() {
         );
         assert_eq!(one.stats.residual, two.stats.residual);
         assert_eq!(one.stats.energy, two.stats.energy);
-        if options.descent_distance == 0.0 {
-            // The Laplacian was factored for the first check's estimate (by CG, above 20 000
-            // masses) and the descent used it.
-            assert_eq!(one.stats.factorizations, 1, "{:?}", one.stats);
-            assert!(one.stats.hessian_products > 0, "{:?}", one.stats);
-        }
     }
 }
 
 #[test]
 fn a_model_whose_sums_stay_sequential_relaxes_the_same_on_any_thread_count() {
-    // Between the two thresholds: forces, Hessian products and time steps run on rayon's
-    // threads, energies and dot products in one sequential sum.
+    // Between the two thresholds: forces and time steps run on rayon's threads, energies and
+    // dot products in one sequential sum.
     let text =
         "wales 80\nyarn a\nrepeat 40 { row a front \"K\" * 80\n row a front \"KKKT\" * 20 }\n";
     let model = model_of(text);
@@ -396,22 +384,19 @@ fn a_million_mass_model_takes_steps_without_trouble() {
     assert!(all_finite(&relaxed.positions));
     assert_eq!(relaxed.stats.steps, 5);
     assert!(!relaxed.stats.converged);
-    // Too large to factor its Hessian: `auto` is Verlet to ρ = 0.1, with no CG-solved checks
-    // on the way, then the local–global descent on one factorization of the Laplacian (no
-    // displacement bound asked, so no CG-solved polish).
+    // Too large to factor its Hessian: Newton is the local–global descent, on one
+    // factorization of the Laplacian.
     let relaxed = relax::relax(
         &model,
         &RelaxOptions {
+            solver: Solver::Newton,
             tolerance: Some(0.05),
             max_steps: Some(1_000),
             estimate_error: false,
-            displacement_tolerance: f64::INFINITY,
             ..RelaxOptions::default()
         },
     );
     assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
-    assert_eq!(relaxed.stats.hessian_products, 0);
-    // The Laplacian, factored for the descent only.
     assert_eq!(relaxed.stats.factorizations, 1);
 }
 
@@ -476,444 +461,4 @@ fn every_solver_keeps_its_output_finite_under_hostile_parameters() {
             );
         }
     }
-}
-
-/// A 32 × 32 single-bed tuck mesh written out row by row, with the unit at `edit`
-/// (row, needle, both from 0) replaced.
-fn mesh(edit: Option<(usize, usize, char)>) -> String {
-    let mut text = String::from("wales 32\nyarn a\n");
-    for row in 0..32 {
-        let mut chart: Vec<char> = (0..32)
-            .map(|i| {
-                if row % 4 == 1 && row < 29 && i % 4 == 2 {
-                    'T'
-                } else {
-                    'K'
-                }
-            })
-            .collect();
-        if let Some((r, n, symbol)) = edit
-            && r == row
-        {
-            chart[n] = symbol;
-        }
-        text += &format!(
-            "row a front \"{}\"\n",
-            chart.into_iter().collect::<String>()
-        );
-    }
-    text
-}
-
-#[test]
-fn a_warm_start_after_an_edit_reaches_the_cold_equilibrium_in_a_few_factorizations() {
-    let before = model_of(&mesh(None));
-    let first = relax::relax(&before, &RelaxOptions::default());
-    assert!(first.stats.converged);
-    let after = model_of(&mesh(Some((15, 16, 'T'))));
-    let equilibrium = knitc::tui::worker::Equilibrium::new(&before, &first.positions);
-    let (start, matched) = equilibrium.start(&after);
-    assert_eq!(matched, after.masses.len());
-    let warm = relax::relax_from(
-        &after,
-        &RelaxOptions {
-            warm: true,
-            ..RelaxOptions::default()
-        },
-        &start,
-        &mut |_| true,
-    );
-    assert!(warm.stats.converged, "{:?}", warm.stats);
-    // Newton straight from the previous equilibrium: no Verlet steps, a handful of
-    // factorizations (the chord steps reuse them).
-    assert!(warm.stats.steps < 20, "{:?}", warm.stats);
-    assert!(warm.stats.factorizations <= 6, "{:?}", warm.stats);
-    let cold = relax::relax(
-        &after,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            tolerance: Some(1e-11),
-            max_steps: Some(1_000_000),
-            ..RelaxOptions::default()
-        },
-    );
-    let distance = rigid_distance(&warm.positions, &cold.positions, 1.0);
-    assert!(
-        distance < 1e-6,
-        "warm ends {distance} pitches from the cold equilibrium"
-    );
-}
-
-#[test]
-fn the_default_solver_ends_closer_to_the_converged_verlet_equilibrium_than_verlet() {
-    let model = model_of(&mesh(None));
-    let reference = relax::relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            tolerance: Some(1e-11),
-            max_steps: Some(1_000_000),
-            ..RelaxOptions::default()
-        },
-    );
-    let verlet = relax::relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            ..RelaxOptions::default()
-        },
-    );
-    let auto = relax::relax(&model, &RelaxOptions::default());
-    assert_eq!(auto.stats.solver, Solver::Auto);
-    assert!(auto.stats.converged && auto.stats.factorizations > 0);
-    let verlet_error = rigid_distance(&verlet.positions, &reference.positions, 1.0);
-    let auto_error = rigid_distance(&auto.positions, &reference.positions, 1.0);
-    assert!(auto_error < 1e-6, "auto ends {auto_error} pitches away");
-    assert!(
-        auto_error < 0.5 * verlet_error,
-        "{auto_error} vs Verlet's {verlet_error}"
-    );
-    // The run's own estimate bounds its error.
-    assert!(auto.stats.error_estimate < 1e-6);
-}
-
-/// A single-bed pattern of `wales` needles (rounded down to whole repeats) and `rows` rows:
-/// plain rows alternating with rows of `tuck_row` repeated.
-fn tuck_rows(wales: usize, rows: usize, tuck_row: &str) -> Model {
-    let repeats = wales / tuck_row.len();
-    let wales = repeats * tuck_row.len();
-    model_of(&format!(
-        "wales {wales}\nyarn a\nyarn b\nrepeat {} {{\n  row a front \"K\" * {wales}\n  row b front \"{tuck_row}\" * {repeats}\n}}\nrow a front \"K\" * {wales}\n",
-        rows / 2
-    ))
-}
-
-/// The paper's Verlet converged to ρ < 1e-10: the equilibrium `auto` must reach.
-fn converged_verlet(model: &Model) -> relax::Relaxed {
-    relax::relax(
-        model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            tolerance: Some(1e-10),
-            max_steps: Some(3_000_000),
-            ..RelaxOptions::default()
-        },
-    )
-}
-
-/// The handover rule of `auto` (a Newton step moving no spring's ends more than 0.15 pitches
-/// relative to each other) and its saddle check, on 45 single-bed patterns: all land on the
-/// equilibrium of Verlet converged to ρ < 1e-10. The 32 × 32 "KTTK" pattern is the one whose
-/// Verlet passes by a saddle at ρ ≈ 1e-6 (5.7e-2 pitches from where it ends); without the
-/// check `auto` stopped there.
-#[test]
-fn auto_reaches_verlet_on_generated_single_bed_patterns() {
-    // Also with the local–global descent forced at the first check (by default it starts only
-    // where masses still have pitches to go, on wider fabrics than these).
-    let descending = RelaxOptions {
-        descent_distance: 0.0,
-        ..RelaxOptions::default()
-    };
-    let mut worst = (0.0f64, String::new());
-    for side in [8, 12, 16, 24, 32, 48, 64] {
-        for tuck_row in ["KKKT", "KT", "KKT", "KTTK", "KKKKKT", "TKKK"] {
-            let model = tuck_rows(side, side, tuck_row);
-            let reference = converged_verlet(&model);
-            assert!(reference.stats.converged, "{side} {tuck_row}");
-            for (options, how) in [
-                (RelaxOptions::default(), ""),
-                (descending.clone(), ", descending"),
-            ] {
-                let auto = relax::relax(&model, &options);
-                assert!(
-                    auto.stats.converged,
-                    "{side} {tuck_row}{how}: {:?}",
-                    auto.stats
-                );
-                let distance = rigid_distance(&auto.positions, &reference.positions, 1.0);
-                if distance > worst.0 {
-                    worst = (distance, format!("{side} × {side} {tuck_row}{how}"));
-                }
-            }
-        }
-    }
-    assert!(
-        worst.0 < 1e-5,
-        "auto ends {} pitches from Verlet's equilibrium on {}",
-        worst.0,
-        worst.1
-    );
-}
-
-/// `auto` on `threads` threads: on two its checks run beside a Verlet that goes on from the
-/// checked state, on one the check runs first and Verlet after it.
-fn auto_on(
-    threads: usize,
-    model: &Model,
-    options: &RelaxOptions,
-    progress: &mut (dyn FnMut(&relax::Progress) -> bool + Send),
-) -> relax::Relaxed {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(|| relax::relax_from(model, options, &model.positions, progress))
-}
-
-/// The 32 × 32 "KTTK" pattern makes five checks that let Verlet go on before its handover
-/// (and with `check_every` 60, periodic ones too, some of which try Newton): the run beside
-/// Verlet takes over where Verlet got to with the check's work counted, so one and two
-/// threads give the same bits and the same counts, and both land on Verlet's equilibrium.
-#[test]
-fn checks_beside_verlet_give_the_same_run_on_one_and_two_threads() {
-    let model = tuck_rows(32, 32, "KTTK");
-    let reference = converged_verlet(&model);
-    let periodic = RelaxOptions {
-        check_every: 60,
-        ..RelaxOptions::default()
-    };
-    let mut runs = Vec::new();
-    for options in [RelaxOptions::default(), periodic] {
-        let one = auto_on(1, &model, &options, &mut |_| true);
-        let two = auto_on(2, &model, &options, &mut |_| true);
-        assert!(one.stats.converged, "{:?}", one.stats);
-        assert!(
-            one.positions == two.positions,
-            "check_every {}: not the same bits",
-            options.check_every
-        );
-        assert_eq!(one.stats.steps, two.stats.steps);
-        assert_eq!(one.stats.force_evaluations, two.stats.force_evaluations);
-        assert_eq!(one.stats.factorizations, two.stats.factorizations);
-        assert_eq!(one.stats.hessian_products, two.stats.hessian_products);
-        assert_eq!(one.stats.error_estimate, two.stats.error_estimate);
-        let distance = rigid_distance(&one.positions, &reference.positions, 1.0);
-        assert!(
-            distance < 1e-6,
-            "{distance} pitches from Verlet's equilibrium"
-        );
-        runs.push(one.stats);
-    }
-    // The counts of the run before the checks moved beside Verlet (each check, then Verlet
-    // from the checked state): a check's work or Verlet's steps left out would change them.
-    let (tenfold, periodic) = (&runs[0], &runs[1]);
-    assert_eq!(
-        (
-            tenfold.steps,
-            tenfold.force_evaluations,
-            tenfold.factorizations
-        ),
-        (899, 900, 16)
-    );
-    // Measured with the periodic checks: 732 steps and 36 factorizations.
-    assert!(
-        periodic.factorizations > tenfold.factorizations + 5,
-        "{runs:?}"
-    );
-    assert!(periodic.steps < tenfold.steps, "{runs:?}");
-}
-
-/// Stopped while Verlet runs beside a check (its first report, at step 128, comes after the
-/// first check at step 121): the run keeps that Verlet's state, which is the paper's Verlet
-/// stopped at the same step, the same on one and two threads.
-#[test]
-fn a_run_cancelled_beside_a_check_keeps_verlets_state() {
-    let model = tuck_rows(32, 32, "KTTK");
-    let stop_at_128 = |progress: &relax::Progress| progress.step < 128;
-    let cancelled = |threads: usize| {
-        auto_on(threads, &model, &RelaxOptions::default(), &mut |p| {
-            stop_at_128(p)
-        })
-    };
-    let (one, two) = (cancelled(1), cancelled(2));
-    assert!(
-        one.stats.cancelled && !one.stats.converged,
-        "{:?}",
-        one.stats
-    );
-    assert_eq!(one.stats.steps, 128, "{:?}", one.stats);
-    assert!(one.stats.factorizations > 0, "{:?}", one.stats);
-    assert!(all_finite(&one.positions));
-    let verlet = relax::relax_from(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            ..RelaxOptions::default()
-        },
-        &model.positions,
-        &mut |p| stop_at_128(p),
-    );
-    assert_eq!(verlet.stats.steps, 128);
-    assert!(one.positions == verlet.positions, "not Verlet's state");
-    assert!(one.positions == two.positions, "not the same bits");
-    assert_eq!(
-        (
-            one.stats.steps,
-            one.stats.force_evaluations,
-            one.stats.factorizations
-        ),
-        (
-            two.stats.steps,
-            two.stats.force_evaluations,
-            two.stats.factorizations
-        )
-    );
-}
-
-/// Periodic checks start after the first check at ρ = 0.1: a first leg cut after 10 steps
-/// would start the descent (forced here by a descent distance of 0) before Verlet has picked
-/// its equilibrium.
-#[test]
-fn no_periodic_check_comes_before_the_first() {
-    let model = tuck_rows(32, 32, "KKKT");
-    let descending = |check_every: u64| {
-        relax::relax(
-            &model,
-            &RelaxOptions {
-                descent_distance: 0.0,
-                check_every,
-                ..RelaxOptions::default()
-            },
-        )
-    };
-    let (often, never) = (descending(10), descending(u64::MAX));
-    assert!(often.stats.converged, "{:?}", often.stats);
-    assert!(often.positions == never.positions, "not the same run");
-    assert_eq!(often.stats.steps, never.stats.steps);
-}
-
-/// At a loose tolerance a double-bed fabric is still far from any equilibrium and Newton
-/// creeps in its nearly flat valleys on the clamped Hessian: `auto`'s polish gives up after a
-/// few such steps and Verlet's own result stands (it took 108 factorizations before).
-#[test]
-fn a_loose_tolerance_on_a_double_bed_fabric_costs_auto_few_factorizations() {
-    let model = example("cable2x2.knit");
-    let options = RelaxOptions {
-        tolerance: Some(1e-3),
-        ..RelaxOptions::default()
-    };
-    let auto = relax::relax(&model, &options);
-    let verlet = relax::relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            ..options.clone()
-        },
-    );
-    assert!(auto.stats.converged && verlet.stats.converged);
-    assert!(
-        auto.stats.factorizations <= 20,
-        "{} factorizations",
-        auto.stats.factorizations
-    );
-    let distance = rigid_distance(&auto.positions, &verlet.positions, 1.0);
-    assert!(distance < 1e-12, "{distance} pitches from Verlet's result");
-}
-
-/// `auto` as it is, and without the descent (Verlet to a later handover, then Newton).
-fn with_and_without_descent(model: &Model) -> (relax::Relaxed, relax::Relaxed) {
-    let without = RelaxOptions {
-        descent_distance: f64::INFINITY,
-        ..RelaxOptions::default()
-    };
-    (
-        relax::relax(model, &RelaxOptions::default()),
-        relax::relax(model, &without),
-    )
-}
-
-/// On a wide fabric `auto`'s first check finds masses still pitches from the equilibrium (the
-/// unfinished contraction Verlet is slowest at), and the local–global descent finishes it: the
-/// same equilibrium as `auto` without the descent (Verlet to a later handover, then Newton), in
-/// a fraction of the steps.
-#[test]
-fn auto_descends_on_a_wide_fabric_to_the_same_equilibrium() {
-    let model = tuck_rows(152, 152, "KKKT");
-    let (descending, verlet_longer) = with_and_without_descent(&model);
-    assert!(descending.stats.converged && verlet_longer.stats.converged);
-    let distance = rigid_distance(&descending.positions, &verlet_longer.positions, 1.0);
-    assert!(distance < 1e-6, "{distance} pitches apart");
-    assert!(
-        2 * descending.stats.steps < verlet_longer.stats.steps,
-        "{} steps against {}",
-        descending.stats.steps,
-        verlet_longer.stats.steps
-    );
-    assert!(descending.stats.error_estimate < 1e-6);
-}
-
-/// Where the fabric buckles as it contracts (floats: `K-KK` rows), the Anderson descent stalls;
-/// `auto` starts it again from Verlet's paused state with momentum and lands on the same
-/// equilibrium as `auto` without the descent (Verlet to a later handover, then Newton), with
-/// the Laplacian as its only factor (477 steps). Before momentum, Verlet resumed from its pause
-/// and the run took 1 772 steps and 15 factorizations.
-#[test]
-fn a_wide_fabric_with_floats_descends_with_momentum_to_the_same_equilibrium() {
-    let model = tuck_rows(176, 176, "K-KK");
-    let (descending, verlet_longer) = with_and_without_descent(&model);
-    let (stats, longer) = (&descending.stats, &verlet_longer.stats);
-    assert!(stats.converged && longer.converged, "{stats:?} {longer:?}");
-    let distance = rigid_distance(&descending.positions, &verlet_longer.positions, 1.0);
-    assert!(distance < 1e-6, "{distance} pitches apart");
-    assert_eq!(stats.factorizations, 1, "{stats:?}");
-    assert!(
-        2 * stats.steps < longer.steps,
-        "{} steps against {}",
-        stats.steps,
-        longer.steps
-    );
-    assert!(stats.error_estimate < 1e-6, "{stats:?}");
-
-    // Stopped by the caller while momentum runs (from about step 270 to 477 here), the run
-    // keeps that state: no Verlet resumes, no restart.
-    let cancelled = relax::relax_from(
-        &model,
-        &RelaxOptions::default(),
-        &model.positions,
-        &mut |progress| progress.step < 400,
-    );
-    let stats = &cancelled.stats;
-    assert!(stats.cancelled && !stats.converged, "{stats:?}");
-    assert!((400..420).contains(&stats.steps), "{stats:?}");
-    assert!(all_finite(&cancelled.positions));
-    // Near the end (measured: 1.7e-3 pitches), not back at Verlet's pause (masses more than
-    // 5 pitches from it).
-    let distance = rigid_distance(&cancelled.positions, &descending.positions, 1.0);
-    assert!(distance < 0.05, "{distance} pitches from the equilibrium");
-}
-
-#[test]
-fn a_wide_fabric_decides_on_the_descent_without_factoring_its_hessian() {
-    // From 20 000 masses the first check solves its Newton step by CG preconditioned with the
-    // Laplacian the descent then uses, and the polish and its stability check are CG on that
-    // Laplacian too: one factorization in all, where the check and the polish used to factor
-    // the Hessian.
-    let model = tuck_rows(160, 160, "KKKT");
-    assert!(model.masses.len() >= 20_000);
-    let relaxed = relax::relax(&model, &RelaxOptions::default());
-    assert!(relaxed.stats.converged, "{:?}", relaxed.stats);
-    assert_eq!(relaxed.stats.factorizations, 1, "{:?}", relaxed.stats);
-    assert!(relaxed.stats.hessian_products > 0);
-    assert!(relaxed.stats.error_estimate < 1e-6);
-}
-
-/// Asked for ρ < 1e-11, a wide fabric's descent (its Laplacian in f32) stops at ρ < 1e-9 and
-/// the CG polish finishes: no Hessian factored, and no hand-back to Verlet (on the 340 × 340
-/// pattern the descent crept at ρ ≈ 2e-11 until it stalled, and Verlet and Newton took 2 328
-/// steps and 9 factorizations).
-#[test]
-fn a_tight_tolerance_on_a_wide_fabric_is_met_by_the_polish_after_the_descent() {
-    // Narrower patterns (160² to 248²) descend to 1e-11 without creeping.
-    let model = tuck_rows(340, 340, "KKKT");
-    let options = RelaxOptions {
-        tolerance: Some(1e-11),
-        displacement_tolerance: 1e-10,
-        ..RelaxOptions::default()
-    };
-    let relaxed = relax::relax(&model, &options);
-    let stats = &relaxed.stats;
-    assert!(stats.converged && stats.residual < 1e-11, "{stats:?}");
-    assert_eq!(stats.factorizations, 1, "{stats:?}");
-    assert!(stats.steps < 500, "{stats:?}");
-    assert!(stats.error_estimate < 1e-10, "{stats:?}");
 }
