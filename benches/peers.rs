@@ -1,6 +1,8 @@
-//! Peers: the same model relaxed by a plain numpy/scipy script (`benches/peers/relax_peer.py`,
-//! damped Verlet and L-BFGS-B), the tool a researcher would otherwise write, timed in the same
-//! run as knitc's solvers. Prints the table of docs/performance.md ("Peers: numpy/scipy").
+//! Peers: the same version 2 model (springs, bending hinges, planar layers) relaxed by a plain
+//! numpy/scipy script (`benches/peers/relax_peer.py`, damped Verlet and L-BFGS-B), the tool a
+//! researcher would otherwise write, timed in the same run as knitc's default solver and its
+//! Verlet. Prints the table of docs/performance.md ("Peers: numpy/scipy"); every distance is to
+//! knitc's default (`auto`), rigid motion removed.
 //!
 //! `cargo bench --bench peers` finds Python in `PEER_PYTHON`, else `target/peervenv` (created
 //! from `benches/peers/requirements.txt` when missing). Without `--bench` (`cargo test
@@ -161,35 +163,42 @@ fn relax_best_of_3(model: &Model, options: &RelaxOptions) -> Relaxed {
     best
 }
 
-/// The peer's Verlet must be knitc's: summed in knitc's order it takes the same steps (±1) and
-/// lands within 1e-9 of it. (Summed the plain numpy way it does so on single-bed fabrics, but on
-/// a double-bed one the rounding differences grow from the unstable start, see the table.)
+fn verlet_options() -> RelaxOptions {
+    RelaxOptions {
+        solver: Solver::Verlet,
+        ..RelaxOptions::default()
+    }
+}
+
+/// The peer's Verlet must be knitc's on a version 2 model (hinges, planar): summed in knitc's
+/// order it takes the same steps (±1) and lands within 1e-9 of it (measured: bit for bit), and
+/// summed the plain numpy way it lands within 1e-9 too, since version 2 has one equilibrium and
+/// rounding differences do not grow.
 fn check_same_model(python: &Path, root: &Path) {
     let model = example(root, "tiny_cable");
-    let ours = relax(
-        &model,
-        &RelaxOptions {
-            solver: Solver::Verlet,
-            ..RelaxOptions::default()
-        },
-    );
-    let peer = run_peer(
-        python,
-        root,
-        "tiny_cable_check",
-        &model,
-        &["--methods", "verlet", "--knitc-order"],
-    );
-    let (_, run) = &peer[0];
-    let steps = run.line["steps"].as_u64().expect("steps");
-    let difference = max_difference(&run.positions, &ours.positions);
-    println!(
-        "tiny_cable: knitc Verlet {} steps, numpy Verlet (knitc's summation order) {steps} steps, \
-         largest position difference {difference:.1e}",
-        ours.stats.steps
-    );
-    assert!(steps.abs_diff(ours.stats.steps) <= 1, "step counts differ");
-    assert!(difference <= 1e-9, "positions differ by {difference:e}");
+    assert_eq!(model.version(), 2, "the check is on the version 2 model");
+    assert!(!model.hinges.is_empty(), "with hinges");
+    let ours = relax(&model, &verlet_options());
+    for (label, extra) in [
+        (
+            "knitc's summation order",
+            &["--methods", "verlet", "--knitc-order"][..],
+        ),
+        ("numpy's bincount order", &["--methods", "verlet"][..]),
+    ] {
+        let peer = run_peer(python, root, "tiny_cable_check", &model, extra);
+        let (_, run) = &peer[0];
+        let steps = run.line["steps"].as_u64().expect("steps");
+        let difference = max_difference(&run.positions, &ours.positions);
+        println!(
+            "tiny_cable (version 2, {} hinges): knitc Verlet {} steps, numpy Verlet ({label}) \
+             {steps} steps, largest position difference {difference:.1e}",
+            model.hinges.len(),
+            ours.stats.steps
+        );
+        assert!(steps.abs_diff(ours.stats.steps) <= 1, "step counts differ");
+        assert!(difference <= 1e-9, "positions differ by {difference:e}");
+    }
 }
 
 /// One line of the table.
@@ -201,9 +210,8 @@ struct Row {
     seconds: f64,
     residual: f64,
     converged: bool,
+    energy: f64,
     positions: Vec<[f64; 3]>,
-    /// knitc's time for the same method, if it has one.
-    same: Option<f64>,
 }
 
 fn knitc_row(method: &str, run: Relaxed) -> Row {
@@ -216,12 +224,12 @@ fn knitc_row(method: &str, run: Relaxed) -> Row {
         seconds: s.seconds,
         residual: s.residual,
         converged: s.converged,
+        energy: s.energy,
         positions: run.positions,
-        same: None,
     }
 }
 
-fn peer_row(implementation: &'static str, method: &str, run: PeerRun, same: Option<f64>) -> Row {
+fn peer_row(implementation: &'static str, method: &str, run: PeerRun) -> Row {
     let l = &run.line;
     Row {
         implementation,
@@ -231,9 +239,17 @@ fn peer_row(implementation: &'static str, method: &str, run: PeerRun, same: Opti
         seconds: l["seconds"].as_f64().expect("seconds"),
         residual: l["residual"].as_f64().expect("residual"),
         converged: l["converged"].as_bool().expect("converged"),
+        energy: l["energy"].as_f64().expect("energy"),
         positions: run.positions,
-        same,
     }
+}
+
+/// The 1-minute load average (Linux), to print beside the figures.
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|l| l.split_whitespace().next().map(str::to_string))
+        .unwrap_or_else(|| "unknown".to_string())
 }
 
 fn main() {
@@ -255,44 +271,43 @@ fn main() {
     }
     let patterns = [
         ("tuck_mesh", example(root, "tuck_mesh")),
-        ("cable2x2", example(root, "cable2x2")),
+        ("tiny_cable", example(root, "tiny_cable")),
+        ("birdseye_jacquard", example(root, "birdseye_jacquard")),
         ("tucks_100x100", tuck_pattern(100, 100)),
     ];
     let default_solver = RelaxOptions::default().solver;
     let mut versions = String::new();
     let mut notes = Vec::new();
+    let mut loads = vec![load_average()];
     println!(
-        "| pattern (masses) | implementation | method | steps | force evals | time | residual | distance to knitc Verlet | time ÷ knitc same method | time ÷ knitc default ({}) |",
+        "| pattern (masses, hinges) | implementation | method | steps | force evals | time | residual | energy | distance to knitc {0} (pitches) | time ÷ knitc verlet | time ÷ knitc {0} |",
         default_solver.name()
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for (name, model) in &patterns {
-        let options = |solver| RelaxOptions {
-            solver,
-            ..RelaxOptions::default()
-        };
-        let mut rows: Vec<Row> = Solver::ALL
-            .into_iter()
-            .map(|solver| knitc_row(solver.name(), relax_best_of_3(model, &options(solver))))
-            .collect();
+        assert_eq!(model.version(), 2, "{name} is a version 2 model");
+        let mut rows = vec![
+            knitc_row(
+                default_solver.name(),
+                relax_best_of_3(model, &RelaxOptions::default()),
+            ),
+            knitc_row(
+                Solver::Verlet.name(),
+                relax_best_of_3(model, &verlet_options()),
+            ),
+        ];
         // The peer makes no error estimate (one Newton step); knitc's Verlet without it too.
         let bare = RelaxOptions {
             estimate_error: false,
-            ..options(Solver::Verlet)
+            ..verlet_options()
         };
         rows.push(knitc_row(
             "verlet, no error estimate",
             relax_best_of_3(model, &bare),
         ));
-        let knitc_run = |rows: &[Row], method: &str| {
-            rows.iter()
-                .find(|r| r.method == method)
-                .map(|r| (r.seconds, r.positions.clone(), r.steps))
-                .expect("knitc ran it")
-        };
-        let (verlet_seconds, verlet, verlet_steps) = knitc_run(&rows, Solver::Verlet.name());
-        let verlet_energy = knitc::relax::Kernel::new(model).energy(&verlet);
-        let (default_seconds, ..) = knitc_run(&rows, default_solver.name());
+        let (reference, reference_seconds) = (rows[0].positions.clone(), rows[0].seconds);
+        let (verlet, verlet_steps, verlet_seconds) =
+            (rows[1].positions.clone(), rows[1].steps, rows[1].seconds);
         for (method, run) in run_peer(&python, root, name, model, &["--best-of", "3"]) {
             versions = format!(
                 "numpy {}, scipy {}",
@@ -301,33 +316,37 @@ fn main() {
             );
             if method == "verlet" {
                 notes.push(format!(
-                    "{name}: numpy Verlet {} steps against knitc's {verlet_steps}, largest coordinate difference {:.1e} pitches (no rigid motion removed), energy {:.6} against knitc Verlet's {verlet_energy:.6}",
+                    "{name}: numpy Verlet {} steps against knitc's {verlet_steps}, largest coordinate difference to knitc's Verlet {:.1e} pitches (no rigid motion removed); {:.0}× knitc {}'s time",
                     run.line["steps"],
                     max_difference(&run.positions, &verlet) / model.params.wale_pitch,
-                    run.line["energy"].as_f64().unwrap_or(f64::NAN),
+                    run.line["seconds"].as_f64().unwrap_or(f64::NAN) / reference_seconds,
+                    default_solver.name(),
                 ));
-                rows.push(peer_row("numpy", &method, run, Some(verlet_seconds)));
+                rows.push(peer_row("numpy", &method, run));
             } else {
                 notes.push(format!(
-                    "{name}: L-BFGS-B stopped with {}, energy {:.6}",
-                    run.line["message"],
-                    run.line["energy"].as_f64().unwrap_or(f64::NAN),
+                    "{name}: L-BFGS-B stopped with {}",
+                    run.line["message"]
                 ));
-                rows.push(peer_row("scipy", "L-BFGS-B", run, None));
+                rows.push(peer_row("scipy", "L-BFGS-B", run));
             }
         }
         // The same Verlet, each mass's forces summed in knitc's order: the exactness check.
         let check = format!("{name}_knitc_order");
         let extra = ["--methods", "verlet", "--knitc-order"];
         for (_, run) in run_peer(&python, root, &check, model, &extra) {
-            let method = "verlet, knitc's summation order";
-            rows.push(peer_row("numpy", method, run, Some(verlet_seconds)));
+            notes.push(format!(
+                "{name}: numpy Verlet in knitc's summation order: {} steps, largest coordinate difference to knitc's Verlet {:.1e}",
+                run.line["steps"],
+                max_difference(&run.positions, &verlet),
+            ));
+            rows.push(peer_row("numpy", "verlet, knitc's summation order", run));
         }
         for (i, r) in rows.iter().enumerate() {
             println!(
-                "| {} | {} | {} | {} | {} | {:.3} s | {:.2e}{} | {:.2e} | {} | {:.2} |",
+                "| {} | {} | {} | {} | {} | {:.3} s | {:.2e}{} | {:.9} | {:.2e} | {:.2} | {:.2} |",
                 if i == 0 {
-                    format!("{name} ({})", model.masses.len())
+                    format!("{name} ({}, {})", model.masses.len(), model.hinges.len())
                 } else {
                     String::new()
                 },
@@ -338,15 +357,20 @@ fn main() {
                 r.seconds,
                 r.residual,
                 if r.converged { "" } else { " (not converged)" },
-                rigid_distance(&r.positions, &verlet, model.params.wale_pitch),
-                r.same
-                    .map_or("—".to_string(), |s| format!("{:.2}", r.seconds / s)),
-                r.seconds / default_seconds,
+                r.energy,
+                rigid_distance(&r.positions, &reference, model.params.wale_pitch),
+                r.seconds / verlet_seconds,
+                r.seconds / reference_seconds,
             );
         }
+        loads.push(load_average());
     }
     println!();
     println!("Peer: {versions}, Python at {}", python.display());
+    println!(
+        "Load average (1 min) at the start and after each pattern: {}",
+        loads.join(", ")
+    );
     for note in notes {
         println!("- {note}");
     }
