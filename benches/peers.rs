@@ -103,7 +103,7 @@ fn run_peer(
     let dir = root.join("target/peers");
     std::fs::create_dir_all(&dir).expect("target/peers");
     let model_path = dir.join(format!("{name}.json"));
-    let positions_path = dir.join(format!("{name}.positions.json"));
+    let prefix = dir.join(name);
     let file = std::fs::File::create(&model_path).expect("model file");
     let mut writer = std::io::BufWriter::new(file);
     knitc::model::json::write_json(model, None, &mut writer).expect("model JSON");
@@ -112,7 +112,7 @@ fn run_peer(
         .arg(root.join("benches/peers/relax_peer.py"))
         .arg(&model_path)
         .arg("--positions")
-        .arg(&positions_path)
+        .arg(&prefix)
         .args(extra)
         .env("OPENBLAS_NUM_THREADS", "1")
         .env("OMP_NUM_THREADS", "1")
@@ -124,17 +124,27 @@ fn run_peer(
         "relax_peer.py failed on {name}: {}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let mut positions: serde_json::Map<String, Value> =
-        serde_json::from_slice(&std::fs::read(&positions_path).expect("positions written"))
-            .expect("positions JSON");
     String::from_utf8_lossy(&output.stdout)
         .lines()
         .map(|l| {
             let line: Value = serde_json::from_str(l).expect("one JSON object per line");
             let method = line["method"].as_str().expect("method").to_string();
-            let positions = serde_json::from_value(positions.remove(&method).expect("positions"))
-                .expect("[x, y, z] per mass");
+            let positions = read_positions(&dir.join(format!("{name}.{method}.f64")));
+            assert_eq!(positions.len(), model.masses.len(), "one position per mass");
             (method, PeerRun { line, positions })
+        })
+        .collect()
+}
+
+/// The peer's raw little-endian float64 positions (x, y, z per mass), read exactly.
+fn read_positions(path: &Path) -> Vec<[f64; 3]> {
+    let bytes = std::fs::read(path).expect("positions written");
+    bytes
+        .chunks_exact(24)
+        .map(|mass| {
+            std::array::from_fn(|c| {
+                f64::from_le_bytes(mass[8 * c..8 * c + 8].try_into().expect("8 bytes"))
+            })
         })
         .collect()
 }

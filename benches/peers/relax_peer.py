@@ -6,10 +6,11 @@ relaxes it by (a) the paper's damped position Verlet exactly as MODEL.md §4, an
 L-BFGS-B on the energy. Version 2 adds the bending hinges (§3: energy k·(1 − cos(θ − θ₀)) on
 the in-plane turning angle θ) and, with `planar` = 1, drops the z of every force so each mass
 keeps its layer's z (L-BFGS-B then works on x and y only). Prints one JSON line per method on
-stdout and, with --positions, writes the final positions so that benches/peers.rs can compare
-them with knitc's.
+stdout and, with --positions PREFIX, writes each method's final positions to PREFIX.METHOD.f64
+(little-endian float64, x, y, z per mass: exact, where a JSON reader may round the last bit)
+so that benches/peers.rs can compare them with knitc's.
 
-    python relax_peer.py model.json --positions out.json [--methods verlet,lbfgs]
+    python relax_peer.py model.json --positions out [--methods verlet,lbfgs]
 
 Timing (time.perf_counter) covers the solve only: loading the JSON into arrays is excluded, as
 knitc's timing excludes the model build. The forces are scattered onto the masses with
@@ -252,7 +253,9 @@ METHODS = {"verlet": verlet, "lbfgs": lbfgs}
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("model", help="model JSON from `knitc build FILE -o model.json`")
-    parser.add_argument("--positions", help="write the final positions per method (JSON) here")
+    parser.add_argument(
+        "--positions", help="write each method's final positions to PREFIX.METHOD.f64 (raw <f8)"
+    )
     parser.add_argument("--methods", default="verlet,lbfgs", help="comma-separated: verlet, lbfgs")
     parser.add_argument(
         "--knitc-order",
@@ -268,7 +271,6 @@ def main():
     args = parser.parse_args()
     params, model = load(args.model)
     x0 = model["x"]
-    final = {}
     for name in args.methods.split(","):
         seconds = math.inf
         for _ in range(max(args.best_of, 1)):
@@ -279,7 +281,8 @@ def main():
             seconds = min(seconds, elapsed)
             if elapsed > 2.0:
                 break
-        final[name] = x.tolist()
+        if args.positions:
+            x.astype("<f8").tofile(f"{args.positions}.{name}.f64")
         _, energy = Fabric(params, model).forces(x, with_energy=True)
         line = {
             "method": name,
@@ -296,9 +299,6 @@ def main():
         }
         line.update(extra)
         print(json.dumps(line), flush=True)
-    if args.positions:
-        with open(args.positions, "w") as f:
-            json.dump(final, f)
 
 
 if __name__ == "__main__":
