@@ -254,6 +254,15 @@ fn peer_row(implementation: &'static str, method: &str, run: PeerRun) -> Row {
     }
 }
 
+/// Seconds with three significant digits, in ms below one second.
+fn time(seconds: f64) -> String {
+    if seconds < 1.0 {
+        format!("{:.3} ms", seconds * 1e3)
+    } else {
+        format!("{seconds:.3} s")
+    }
+}
+
 /// The 1-minute load average (Linux), to print beside the figures.
 fn load_average() -> String {
     std::fs::read_to_string("/proc/loadavg")
@@ -354,7 +363,7 @@ fn main() {
         }
         for (i, r) in rows.iter().enumerate() {
             println!(
-                "| {} | {} | {} | {} | {} | {:.3} s | {:.2e}{} | {:.9} | {:.2e} | {:.2} | {:.2} |",
+                "| {} | {} | {} | {} | {} | {} | {:.2e}{} | {:.9} | {:.2e} | {:.2} | {:.2} |",
                 if i == 0 {
                     format!("{name} ({}, {})", model.masses.len(), model.hinges.len())
                 } else {
@@ -364,7 +373,7 @@ fn main() {
                 r.method,
                 r.steps,
                 r.evals,
-                r.seconds,
+                time(r.seconds),
                 r.residual,
                 if r.converged { "" } else { " (not converged)" },
                 r.energy,
