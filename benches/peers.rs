@@ -254,7 +254,7 @@ fn peer_row(implementation: &'static str, method: &str, run: PeerRun) -> Row {
     }
 }
 
-/// Seconds with three significant digits, in ms below one second.
+/// Seconds to three decimals, in milliseconds below one second.
 fn time(seconds: f64) -> String {
     if seconds < 1.0 {
         format!("{:.3} ms", seconds * 1e3)
