@@ -51,7 +51,8 @@ def load(path):
         "b": np.array([s["b"] for s in springs], dtype=np.intp),
         "k": np.array([s["k"] for s in springs], dtype=float),
         "rest": np.array([s["rest"] for s in springs], dtype=float),
-        "hinges": np.array([[h["a"], h["b"], h["c"]] for h in hinges], dtype=np.intp).reshape(-1, 3),
+        "hinges": np.array([[h["a"], h["b"], h["c"]] for h in hinges], dtype=np.intp)
+        .reshape(-1, 3),
         "angle": np.array([h["angle"] for h in hinges], dtype=float),
         "k_hinge": np.array([h["k"] for h in hinges], dtype=float),
     }
@@ -107,7 +108,8 @@ class Fabric:
                 out[:, c] = (lanes[:, 0] + lanes[:, 1]) + (lanes[:, 2] + lanes[:, 3])
         else:
             for c in range(3):
-                out[:, c] = np.bincount(self.a, f[:, c], self.n) - np.bincount(self.b, f[:, c], self.n)
+                on_a = np.bincount(self.a, f[:, c], self.n)
+                out[:, c] = on_a - np.bincount(self.b, f[:, c], self.n)
         energy = 0.5 * np.sum(self.k * (length - self.rest) ** 2) if with_energy else 0.0
         return out, energy
 
