@@ -181,20 +181,25 @@ fn verlet_options() -> RelaxOptions {
 }
 
 /// The peer's Verlet must be knitc's on a version 2 model (hinges, planar): summed in knitc's
-/// order it takes the same steps (±1) and lands within 1e-9 of it (measured: bit for bit), and
-/// summed the plain numpy way it lands within 1e-9 too, since version 2 has one equilibrium and
+/// order it takes the same steps and lands on the same bits; summed the plain numpy way it
+/// takes the same steps (±1) and lands within 1e-9, since version 2 has one equilibrium and
 /// rounding differences do not grow.
 fn check_same_model(python: &Path, root: &Path) {
     let model = example(root, "tiny_cable");
     assert_eq!(model.version(), 2, "the check is on the version 2 model");
     assert!(!model.hinges.is_empty(), "with hinges");
     let ours = relax(&model, &verlet_options());
-    for (label, extra) in [
+    for (label, exact, extra) in [
         (
             "knitc's summation order",
+            true,
             &["--methods", "verlet", "--knitc-order"][..],
         ),
-        ("numpy's bincount order", &["--methods", "verlet"][..]),
+        (
+            "numpy's bincount order",
+            false,
+            &["--methods", "verlet"][..],
+        ),
     ] {
         let peer = run_peer(python, root, "tiny_cable_check", &model, extra);
         let (_, run) = &peer[0];
@@ -206,8 +211,13 @@ fn check_same_model(python: &Path, root: &Path) {
             model.hinges.len(),
             ours.stats.steps
         );
-        assert!(steps.abs_diff(ours.stats.steps) <= 1, "step counts differ");
-        assert!(difference <= 1e-9, "positions differ by {difference:e}");
+        if exact {
+            assert_eq!(steps, ours.stats.steps, "step counts differ");
+            assert_eq!(run.positions, ours.positions, "positions differ");
+        } else {
+            assert!(steps.abs_diff(ours.stats.steps) <= 1, "step counts differ");
+            assert!(difference <= 1e-9, "positions differ by {difference:e}");
+        }
     }
 }
 
