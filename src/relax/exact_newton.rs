@@ -4,7 +4,10 @@
 //! motions (H is singular along them) and is raised tenfold while H + μ·I is not positive
 //! definite, so every step goes downhill; it falls back towards the floor after every full
 //! step. Version 2 has one equilibrium, so the shortest route to it is the right one, and
-//! near it the steps converge quadratically, which bounds the displacement error.
+//! near it the steps converge quadratically, which bounds the displacement error. After a
+//! full exact step the factor is tried once more at the new state (a chord step): near the
+//! equilibrium the Hessian barely changes between steps, so that step is as good as a new
+//! factorization's, and the factorization is what a step costs.
 
 use super::hessian::ExactHessian;
 use super::{NewtonParams, Progress, Run, Solver, moved, no_higher};
@@ -69,15 +72,28 @@ pub(crate) fn run(
     let floor = params.shift_floor * unit;
     let mut shift = floor;
     let mut energy = run.energy(&run.positions);
+    // The length of the last full step on the exact factor still held, if it may be reused.
+    let mut reusable: Option<f64> = None;
     loop {
         if !run.tell_progress(Solver::Newton, progress) || run.failure.is_some() {
             return Outcome::Stopped;
         }
-        let Some(used) = factor(run, &mut hessian, shift, params) else {
-            return Outcome::Stalled;
+        let chord = reusable.take().and_then(|previous| {
+            let step = hessian.solve(&run.forces);
+            let length = largest(&step, run.wale_pitch);
+            (length <= params.chord_contraction * previous).then_some((step, length))
+        });
+        let (mut step, length, used) = match chord {
+            Some((step, length)) => (step, length, floor),
+            None => {
+                let Some(used) = factor(run, &mut hessian, shift, params) else {
+                    return Outcome::Stalled;
+                };
+                let step = hessian.solve(&run.forces);
+                let length = largest(&step, run.wale_pitch);
+                (step, length, used)
+            }
         };
-        let mut step = hessian.solve(&run.forces);
-        let length = largest(&step, run.wale_pitch);
         let exact = used <= floor;
         if exact && run.residual() < run.tolerance && length < run.displacement_tolerance {
             run.error_estimate = Some((length, true));
@@ -133,7 +149,11 @@ pub(crate) fn run(
         run.evaluate();
         run.steps += 1;
         energy = trial_energy;
-        shift = if t == 1.0 && strain <= limit {
+        let full = t == 1.0 && strain <= limit;
+        if full && exact {
+            reusable = Some(length);
+        }
+        shift = if full {
             (used / params.shift_growth).max(floor)
         } else {
             used

@@ -139,6 +139,10 @@ pub struct NewtonParams {
     /// The line search halves the step down to this fraction of it before it raises the
     /// shift instead.
     pub smallest_fraction: f64,
+    /// After a full exact step the factor is reused at the new state when its step is at most
+    /// this fraction of the last one (the chord step converges about as fast as Newton's
+    /// there); otherwise the Hessian is factored anew.
+    pub chord_contraction: f64,
 }
 
 impl Default for NewtonParams {
@@ -151,6 +155,7 @@ impl Default for NewtonParams {
             longest_step: 0.5,
             armijo: 1e-4,
             smallest_fraction: 1e-4,
+            chord_contraction: 0.1,
         }
     }
 }
