@@ -9,6 +9,7 @@
 //! equilibrium the Hessian barely changes between steps, so that step is as good as a new
 //! factorization's, and the factorization is what a step costs.
 
+use super::direct::is_flat;
 use super::hessian::ExactHessian;
 use super::{NewtonParams, Progress, Run, Solver, moved, no_higher};
 
@@ -24,7 +25,13 @@ pub(crate) enum Outcome {
 
 /// The number of coordinates the Hessian has per mass.
 fn dims(run: &Run) -> usize {
-    if run.planar { 2 } else { 3 }
+    // A flat fabric's forces lie in its plane, so its z never moves either (version 1's
+    // single-bed fabrics); factoring z there would only add directions without stiffness.
+    if run.planar || is_flat(&run.positions) {
+        2
+    } else {
+        3
+    }
 }
 
 /// Largest |step_i| in wale pitches.
@@ -58,8 +65,9 @@ fn factor(
     }
 }
 
-/// Runs Newton from the run's state until ρ is below the tolerance and the last exact step
-/// moved no mass more than the displacement tolerance.
+/// Runs Newton from the run's state until ρ is below the tolerance and the last step
+/// moved no mass more than the displacement tolerance (an exact step wherever the Hessian is
+/// positive definite there).
 pub(crate) fn run(
     run: &mut Run,
     params: &NewtonParams,
@@ -95,8 +103,11 @@ pub(crate) fn run(
             }
         };
         let exact = used <= floor;
-        if exact && run.residual() < run.tolerance && length < run.displacement_tolerance {
-            run.error_estimate = Some((length, true));
+        // Where the Hessian is not positive definite at the floor (version 1's nearly flat
+        // valleys) the shifted step is shorter than the true distance: the run stops all the
+        // same, and says so through the estimate's flag.
+        if run.residual() < run.tolerance && length < run.displacement_tolerance {
+            run.error_estimate = Some((length, exact));
             run.converged = true;
             return Outcome::Converged;
         }
