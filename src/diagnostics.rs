@@ -67,6 +67,23 @@ pub struct Diagnostic {
     /// A change of the text that resolves it, when one is certain.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fix: Option<Fix>,
+    /// The run setting it speaks of, for a front end with a control for it to name that
+    /// control; the text itself names no command-line flag, which the editor does not have.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub setting: Option<Setting>,
+}
+
+/// A run setting (a relaxation option) a diagnostic speaks of, by its option name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Setting {
+    /// The problem is reported because this on/off setting is on, e.g. `strict`.
+    On(&'static str),
+    /// Setting `name` to `value` may avoid the problem, e.g. `solver` = `newton`.
+    Try {
+        name: &'static str,
+        value: &'static str,
+    },
 }
 
 /// A change of the text that resolves a diagnostic: the editor applies it with one key, the
@@ -135,6 +152,7 @@ impl Diagnostic {
             help: None,
             related: Vec::new(),
             fix: None,
+            setting: None,
         }
     }
 
@@ -162,6 +180,11 @@ impl Diagnostic {
 
     pub fn with_fix(mut self, fix: Fix) -> Diagnostic {
         self.fix = Some(fix);
+        self
+    }
+
+    pub fn with_setting(mut self, setting: Setting) -> Diagnostic {
+        self.setting = Some(setting);
         self
     }
 

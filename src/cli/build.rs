@@ -5,10 +5,18 @@ use std::io::Write;
 use super::{EXIT_ERRORS, EXIT_OK, Output, build_model, compile_input};
 use crate::model::{self, Model, SpringKind};
 
+#[derive(clap::Args, Debug)]
 pub struct BuildArgs {
+    /// The file; `-` reads standard input.
     pub file: String,
+    /// Write the model as JSON (MODEL.md §6) to this file; `-` is standard output.
+    #[arg(short, long, value_name = "MODEL.json")]
     pub output: Option<String>,
+    /// Print counts per row and per kind (the default when nothing else is asked).
+    #[arg(long)]
     pub summary: bool,
+    /// Print the model in its stable text form, for snapshot tests.
+    #[arg(long)]
     pub snapshot: bool,
 }
 

@@ -4,24 +4,18 @@ use std::io::Write;
 use std::time::Instant;
 
 use super::render::report;
-use super::scene::{self, RegionArg, Timings};
+use super::scene::{self, SceneArgs, Timings};
 use super::{EXIT_ERRORS, EXIT_OK, Output};
-use crate::export;
+use crate::export::{self, ExportError, Format, WriteOptions};
 use crate::geometry::{self, GeometryOptions};
 
+#[derive(clap::Args, Debug)]
 pub struct ExportArgs {
-    pub file: String,
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The file: .obj (with .mtl beside it), .ply or .json; `-` writes JSON to standard output.
+    #[arg(short, long, value_name = "OUT.obj|OUT.ply|OUT.json")]
     pub output: String,
-    pub undeformed: bool,
-    pub region: Option<RegionArg>,
-    pub timings: bool,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Format {
-    Obj,
-    Json,
-    Ply,
 }
 
 pub fn run<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>) -> u8 {
@@ -32,14 +26,13 @@ pub fn run<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>) -> 
 }
 
 fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>) -> Result<(), u8> {
-    let format = match (
-        args.output.as_str(),
-        scene::extension(&args.output).as_str(),
-    ) {
-        ("-", _) | (_, "json") => Format::Json,
-        (_, "obj") => Format::Obj,
-        (_, "ply") => Format::Ply,
-        _ => {
+    let format = match args.output.as_str() {
+        "-" => Some(Format::Json),
+        path => Format::from_path(path).filter(|format| !format.is_picture()),
+    };
+    let format = match format {
+        Some(format) => format,
+        None => {
             let _ = writeln!(
                 output.err,
                 "error: cannot tell the file format of {}: name it .obj, .ply or .json (or - for JSON on standard output)",
@@ -48,8 +41,12 @@ fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>)
             return Err(EXIT_ERRORS);
         }
     };
-    let (scene, region, relaxation) =
-        scene::prepare(&args.file, args.region.as_ref(), args.undeformed, output)?;
+    let (scene, region, relaxation) = scene::prepare(
+        &args.scene.file,
+        args.scene.region.as_ref(),
+        args.scene.undeformed,
+        output,
+    )?;
     let positions = relaxation
         .as_ref()
         .map_or(&scene.model.positions, |r| &r.positions);
@@ -65,7 +62,7 @@ fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>)
     let curves_time = clock.elapsed();
 
     let clock = Instant::now();
-    let state = if args.undeformed {
+    let state = if args.scene.undeformed {
         "undeformed"
     } else {
         "relaxed"
@@ -75,27 +72,35 @@ fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>)
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let written = write_to(&args.output, output, |out| match format {
-        Format::Json => export::write_json(&geometry, state, out),
-        Format::Ply => export::write_ply(&geometry, out),
-        Format::Obj => export::write_obj(&geometry, Some(&mtl_name), out),
+    let write_options = WriteOptions {
+        state,
+        library_name: Some(&mtl_name),
+        ..WriteOptions::default()
+    };
+    let panels = [&geometry];
+    // The materials are one line per yarn: held until the OBJ that names them is written.
+    let mut library = Vec::new();
+    let written = write_to(&args.output, output, |out| {
+        let library = format
+            .has_library()
+            .then_some(&mut library as &mut dyn Write);
+        export::write(format, &panels, &write_options, out, library)
     })
-    .and_then(|()| match format {
-        Format::Obj => write_to(&mtl_path.to_string_lossy(), output, |out| {
-            export::write_mtl(&geometry, out)
+    .and_then(|()| match format.has_library() {
+        true => write_to(&mtl_path.to_string_lossy(), output, |out| {
+            Ok(out.write_all(&library)?)
         }),
-        _ => Ok(()),
+        false => Ok(()),
     });
     let mesh_time = clock.elapsed();
     if let Err((path, error)) = written {
         let _ = writeln!(output.err, "error: cannot write {path}: {error}");
         return Err(EXIT_ERRORS);
     }
-    if args.timings {
+    if args.scene.timings {
         let what = match format {
-            Format::Json => "JSON",
-            Format::Obj => "tubes and OBJ",
-            Format::Ply => "tubes and PLY",
+            Format::Obj | Format::Ply => format!("tubes and {}", format.name()),
+            _ => format.name().to_owned(),
         };
         let timings = Timings {
             model: scene.model_time,
@@ -117,16 +122,18 @@ fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>)
 fn write_to<O: Write, E: Write>(
     path: &str,
     output: &mut Output<O, E>,
-    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
-) -> Result<(), (String, std::io::Error)> {
+    write: impl FnOnce(&mut dyn Write) -> Result<(), ExportError>,
+) -> Result<(), (String, ExportError)> {
     let result = if path == "-" {
-        write(&mut output.out).and_then(|()| output.out.flush())
+        write(&mut output.out).and_then(|()| Ok(output.out.flush()?))
     } else {
-        std::fs::File::create(path).and_then(|file| {
-            let mut writer = std::io::BufWriter::with_capacity(1 << 20, file);
-            write(&mut writer)?;
-            writer.flush()
-        })
+        std::fs::File::create(path)
+            .map_err(ExportError::from)
+            .and_then(|file| {
+                let mut writer = std::io::BufWriter::with_capacity(1 << 20, file);
+                write(&mut writer)?;
+                Ok(writer.flush()?)
+            })
     };
     result.map_err(|error| (path.to_owned(), error))
 }

@@ -87,52 +87,12 @@ pub enum Command {
     #[command(
         after_help = "Examples:\n  knitc relax examples/tuck_mesh.knit\n  knitc relax examples/cable2x2.knit -o relaxed.json --tolerance 1e-8\n  knitc relax examples/tiny_cable.knit --solver verlet\n  knitc relax examples/birdseye_jacquard.knit --dt 5 --strict   # refuse an unstable step\n  knitc relax examples/tuck_mesh.knit --solver anderson --against-verlet\n\nSolvers: auto (default: Verlet until close, then Newton to a bounded displacement error; on a wide single-bed fabric the local–global descent in between), verlet (the paper's damped Verlet), newton, fire, anderson (local–global descent with Anderson acceleration, from the initial state).\nCommand-line values override the file's `set` values. Ctrl-C stops and keeps the state so far (written with -o, marked not converged), and the exit code is then 130."
     )]
-    Relax {
-        /// The file; `-` reads standard input.
-        file: String,
-        /// Write the model with `relaxed` positions and `stats` as JSON; `-` is standard output.
-        #[arg(short, long, value_name = "RELAXED.json")]
-        output: Option<String>,
-        /// auto, verlet, newton, fire or anderson.
-        #[arg(long, default_value = "auto", value_parser = relax::parse_solver)]
-        solver: crate::relax::Solver,
-        /// Stop when the relative residual is below this.
-        #[arg(long)]
-        tolerance: Option<f64>,
-        /// Time step (0 chooses it from the stability bound).
-        #[arg(long)]
-        dt: Option<f64>,
-        /// Velocity damping coefficient.
-        #[arg(long)]
-        damping: Option<f64>,
-        /// Give up after this many steps.
-        #[arg(long)]
-        max_steps: Option<u64>,
-        /// Refuse a dt above the stability bound instead of clamping it.
-        #[arg(long)]
-        strict: bool,
-        /// Also run the paper's Verlet from the same start to ρ < 1e-10 and print how far the
-        /// result is from its equilibrium (rigid motion removed).
-        #[arg(long)]
-        against_verlet: bool,
-    },
+    Relax(relax::RelaxArgs),
     /// Compile a file into its yarn-level and stitch-level spring-mass model.
     #[command(
         after_help = "Examples:\n  knitc build examples/tuck_mesh.knit            # summary: counts per row and kind\n  knitc build examples/cable2x2.knit -o cable.json\n  knitc build examples/tiny_tuck.knit -o - | jq '.springs | length'\n  knitc build examples/tiny_cable.knit --snapshot  # the text form used for snapshot tests"
     )]
-    Build {
-        /// The file; `-` reads standard input.
-        file: String,
-        /// Write the model as JSON (MODEL.md §6) to this file; `-` is standard output.
-        #[arg(short, long, value_name = "MODEL.json")]
-        output: Option<String>,
-        /// Print counts per row and per kind (the default when nothing else is asked).
-        #[arg(long)]
-        summary: bool,
-        /// Print the model in its stable text form, for snapshot tests.
-        #[arg(long)]
-        snapshot: bool,
-    },
+    Build(build::BuildArgs),
     /// Edit a file in the terminal: stitch grid, source, diagnostics and a live relaxed preview.
     #[command(
         after_help = "Examples:\n  knitc edit examples/tuck_mesh.knit\n  knitc edit new_pattern.knit   # a new file from a template\n\nPress ? in the editor for every key. Ctrl-S saves, Ctrl-Q quits. After a crash or a signal\nthe unsaved text is in FILE.recover, which the next knitc edit FILE offers to restore."
@@ -145,51 +105,12 @@ pub enum Command {
     #[command(
         after_help = "Examples:\n  knitc render examples/tuck_mesh.knit -o tuck.png --compare   # undeformed | relaxed\n  knitc render examples/cable2x2.knit -o cable.svg --undeformed # never relaxes\n  knitc render examples/rib1x1.knit -o rib_back.png --side back --size 800\n  knitc render examples/transfer_jacquard.knit -o corner.png --region 1-12,1-16 --timings\n\n--region takes 1-based WALES,ROWS ranges; either side may be left empty for all (,5-10)."
     )]
-    Render {
-        /// The file; `-` reads standard input.
-        file: String,
-        /// The picture: .svg or .png; `-` writes SVG to standard output.
-        #[arg(short, long, value_name = "OUT.svg|OUT.png")]
-        output: String,
-        /// Draw the initial (undeformed) structure; the model is not relaxed.
-        #[arg(long)]
-        undeformed: bool,
-        /// The face to look at; stitches of the other layer hidden behind it are not built.
-        #[arg(long, value_enum, default_value_t = render::Face::Front)]
-        side: render::Face,
-        /// Picture width in pixels (the height follows).
-        #[arg(long, value_name = "W", default_value_t = 1200, value_parser = clap::value_parser!(u32).range(16..=16384))]
-        size: u32,
-        /// Only these wales and rows, e.g. 1-12,1-20.
-        #[arg(long, value_name = "WALES,ROWS", value_parser = scene::parse_region)]
-        region: Option<scene::RegionArg>,
-        /// Undeformed on the left, relaxed on the right, at one scale.
-        #[arg(long, conflicts_with = "undeformed")]
-        compare: bool,
-        /// Print the paper's Table 1 figures for this run.
-        #[arg(long)]
-        timings: bool,
-    },
+    Render(render::RenderArgs),
     /// Export the yarns as a tube mesh (OBJ with MTL, PLY) or as control points and curves (JSON).
     #[command(
         after_help = "Examples:\n  knitc export examples/cable3x3.knit -o cable.obj           # also writes cable.mtl\n  knitc export examples/tuck_mesh.knit -o tuck.ply --undeformed\n  knitc export examples/tiny_tuck.knit -o - | jq '.rows[0].control | length'\n  knitc export examples/birdseye_jacquard.knit -o corner.json --region 1-8,1-12 --timings"
     )]
-    Export {
-        /// The file; `-` reads standard input.
-        file: String,
-        /// The file: .obj (with .mtl beside it), .ply or .json; `-` writes JSON to standard output.
-        #[arg(short, long, value_name = "OUT.obj|OUT.ply|OUT.json")]
-        output: String,
-        /// Export the initial (undeformed) structure; the model is not relaxed.
-        #[arg(long)]
-        undeformed: bool,
-        /// Only these wales and rows, e.g. 1-12,1-20.
-        #[arg(long, value_name = "WALES,ROWS", value_parser = scene::parse_region)]
-        region: Option<scene::RegionArg>,
-        /// Print the paper's Table 1 figures for this run.
-        #[arg(long)]
-        timings: bool,
-    },
+    Export(export::ExportArgs),
     /// Write a file as a knitout program for a V-bed knitting machine.
     #[command(
         after_help = "Examples:\n  knitc knitout examples/rib1x1.knit -o rib.k\n  knitc knitout examples/tiny_cable.knit -o - | grep xfer\n\nWale N is knitout needle N on both beds; rib is knitted at rack 0.25 (docs/knitout.md)."
@@ -240,86 +161,11 @@ pub fn run<O: Write, E: Write>(command: Command, output: &mut Output<O, E>) -> u
     match command {
         Command::Check { files, format } => check::run(&files, format, output),
         Command::Diagram { file, loops } => diagram::run(&file, loops, output),
-        Command::Relax {
-            file,
-            output: path,
-            solver,
-            tolerance,
-            dt,
-            damping,
-            max_steps,
-            strict,
-            against_verlet,
-        } => relax::run(
-            &relax::RelaxArgs {
-                file,
-                output: path,
-                against_verlet,
-                options: crate::relax::RelaxOptions {
-                    solver,
-                    tolerance,
-                    dt,
-                    damping,
-                    max_steps,
-                    strict,
-                    ..Default::default()
-                },
-            },
-            output,
-        ),
-        Command::Build {
-            file,
-            output: path,
-            summary,
-            snapshot,
-        } => build::run(
-            &build::BuildArgs {
-                file,
-                output: path,
-                summary,
-                snapshot,
-            },
-            output,
-        ),
+        Command::Relax(args) => relax::run(&args, output),
+        Command::Build(args) => build::run(&args, output),
         Command::Edit { file } => edit::run(&file, output),
-        Command::Render {
-            file,
-            output: path,
-            undeformed,
-            side,
-            size,
-            region,
-            compare,
-            timings,
-        } => render::run(
-            &render::RenderArgs {
-                file,
-                output: path,
-                undeformed,
-                side,
-                size,
-                region,
-                compare,
-                timings,
-            },
-            output,
-        ),
-        Command::Export {
-            file,
-            output: path,
-            undeformed,
-            region,
-            timings,
-        } => export::run(
-            &export::ExportArgs {
-                file,
-                output: path,
-                undeformed,
-                region,
-                timings,
-            },
-            output,
-        ),
+        Command::Render(args) => render::run(&args, output),
+        Command::Export(args) => export::run(&args, output),
         Command::Knitout { file, output: path } => knitout::run(&file, &path, output),
         Command::Import { file, output: path } => import::run(&file, &path, output),
     }

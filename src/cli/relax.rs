@@ -13,12 +13,61 @@ use crate::diagnostics::has_errors;
 use crate::model::{self, json::RelaxStats as JsonStats};
 use crate::relax::{self, Progress, RelaxOptions, Relaxed, Solver};
 
+#[derive(clap::Args, Debug)]
 pub struct RelaxArgs {
+    /// The file; `-` reads standard input.
     pub file: String,
+    /// Write the model with `relaxed` positions and `stats` as JSON; `-` is standard output.
+    #[arg(short, long, value_name = "RELAXED.json")]
     pub output: Option<String>,
-    pub options: RelaxOptions,
-    /// Also report the distance from the paper's Verlet equilibrium.
+    /// The solver (each is described below).
+    #[arg(long, value_enum, default_value_t = Solver::Auto)]
+    pub solver: Solver,
+    /// Stop when the relative residual is below this.
+    #[arg(long)]
+    pub tolerance: Option<f64>,
+    /// Time step (0 chooses it from the stability bound).
+    #[arg(long)]
+    pub dt: Option<f64>,
+    /// Velocity damping coefficient.
+    #[arg(long)]
+    pub damping: Option<f64>,
+    /// Give up after this many steps.
+    #[arg(long)]
+    pub max_steps: Option<u64>,
+    /// Refuse a dt above the stability bound instead of clamping it.
+    #[arg(long)]
+    pub strict: bool,
+    /// Also run the paper's Verlet from the same start to ρ < 1e-10 and print how far the
+    /// result is from its equilibrium (rigid motion removed).
+    #[arg(long)]
     pub against_verlet: bool,
+}
+
+impl RelaxArgs {
+    /// The flags as the relaxation's options; what is not given comes from the file.
+    fn options(&self) -> RelaxOptions {
+        RelaxOptions {
+            solver: self.solver,
+            tolerance: self.tolerance,
+            dt: self.dt,
+            damping: self.damping,
+            max_steps: self.max_steps,
+            strict: self.strict,
+            ..RelaxOptions::default()
+        }
+    }
+}
+
+/// `--solver` takes the solvers' own names.
+impl clap::ValueEnum for Solver {
+    fn value_variants<'a>() -> &'a [Solver] {
+        &Solver::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.name()))
+    }
 }
 
 /// Set by Ctrl-C: the run stops at its next progress report and keeps its state.
@@ -34,7 +83,8 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
         Err(code) => return code,
     };
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
-    let relaxed = relax_with_progress(&model, &args.options);
+    let options = args.options();
+    let relaxed = relax_with_progress(&model, &options);
     output.diagnostics(&compiled.source, &relaxed.diagnostics);
     if let Some(path) = &args.output {
         let stats = JsonStats {
@@ -67,7 +117,7 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
     }
     let mut summary = summary(&relaxed);
     if args.against_verlet && !relaxed.stats.cancelled && !has_errors(&relaxed.diagnostics) {
-        let verlet_options = relax::verlet_reference_options(&model, &args.options);
+        let verlet_options = relax::verlet_reference_options(&model, &options);
         let verlet = relax_with_progress(&model, &verlet_options);
         // Its summary line says whether it converged; only a divergence is worth a diagnostic.
         let errors: Vec<_> = verlet
@@ -221,12 +271,4 @@ pub fn comparison(
             "last state"
         },
     )
-}
-
-/// Parses `--solver`.
-pub fn parse_solver(name: &str) -> Result<Solver, String> {
-    Solver::from_name(name).ok_or_else(|| {
-        let names: Vec<&str> = Solver::ALL.iter().map(|s| s.name()).collect();
-        format!("unknown solver `{name}`; solvers are {}", names.join(", "))
-    })
 }

@@ -2,13 +2,13 @@
 //! [--region WALES,ROWS] [--compare] [--timings]`
 
 use std::io::Write;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use clap::ValueEnum;
 
-use super::scene::{self, RegionArg, Scene, Timings};
+use super::scene::{self, Scene, SceneArgs, Timings};
 use super::{EXIT_ERRORS, EXIT_OK, Output};
-use crate::export::{self, SvgOptions, View};
+use crate::export::{self, ExportError, Format, SvgOptions, View, WriteOptions};
 use crate::geometry::{self, Geometry, GeometryOptions, Side};
 
 /// The face a picture shows.
@@ -18,21 +18,22 @@ pub enum Face {
     Back,
 }
 
+#[derive(clap::Args, Debug)]
 pub struct RenderArgs {
-    pub file: String,
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// The picture: .svg or .png; `-` writes SVG to standard output.
+    #[arg(short, long, value_name = "OUT.svg|OUT.png")]
     pub output: String,
-    pub undeformed: bool,
+    /// The face to look at; stitches of the other layer hidden behind it are not built.
+    #[arg(long, value_enum, default_value_t = Face::Front)]
     pub side: Face,
+    /// Picture width in pixels (the height follows).
+    #[arg(long, value_name = "W", default_value_t = 1200, value_parser = clap::value_parser!(u32).range(16..=16384))]
     pub size: u32,
-    pub region: Option<RegionArg>,
+    /// Undeformed on the left, relaxed on the right, at one scale.
+    #[arg(long, conflicts_with = "undeformed")]
     pub compare: bool,
-    pub timings: bool,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Format {
-    Svg,
-    Png,
 }
 
 pub fn run<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> u8 {
@@ -43,13 +44,13 @@ pub fn run<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> 
 }
 
 fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> Result<(), u8> {
-    let format = match (
-        args.output.as_str(),
-        scene::extension(&args.output).as_str(),
-    ) {
-        ("-", _) | (_, "svg") => Format::Svg,
-        (_, "png") => Format::Png,
-        _ => {
+    let format = match args.output.as_str() {
+        "-" => Some(Format::Svg),
+        path => Format::from_path(path).filter(|format| format.is_picture()),
+    };
+    let format = match format {
+        Some(format) => format,
+        None => {
             let _ = writeln!(
                 output.err,
                 "error: cannot tell the picture format of {}: name it .svg or .png (or - for SVG on standard output)",
@@ -58,8 +59,12 @@ fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> R
             return Err(EXIT_ERRORS);
         }
     };
-    let (scene, region, relaxation) =
-        scene::prepare(&args.file, args.region.as_ref(), args.undeformed, output)?;
+    let (scene, region, relaxation) = scene::prepare(
+        &args.scene.file,
+        args.scene.region.as_ref(),
+        args.scene.undeformed,
+        output,
+    )?;
     let (side, view) = match args.side {
         Face::Front => (Side::Front, View::Front),
         Face::Back => (Side::Back, View::Back),
@@ -71,7 +76,7 @@ fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> R
     };
     let clock = Instant::now();
     let mut panels: Vec<Geometry> = Vec::new();
-    if args.undeformed || args.compare {
+    if args.scene.undeformed || args.compare {
         panels.push(control_points(&scene, &scene.model.positions, &options));
     }
     if let Some(relaxed) = &relaxation {
@@ -95,37 +100,21 @@ fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> R
     let curves_time = clock.elapsed();
     let clock = Instant::now();
     let refs: Vec<&Geometry> = panels.iter().collect();
-    let svg = export::svg(&refs, &svg_options);
-    let svg_time = clock.elapsed();
-    let mut raster_time = Duration::ZERO;
-    let mut raster_parts = String::new();
-    let bytes = match format {
-        Format::Svg => svg.into_bytes(),
-        Format::Png => {
-            let clock = Instant::now();
-            let pixmap = export::rasterize(&svg).map_err(|error| {
-                let _ = writeln!(output.err, "error: {error}");
-                EXIT_ERRORS
-            })?;
-            let rendered = clock.elapsed();
-            let clock = Instant::now();
-            let png = export::encode(&pixmap).map_err(|error| {
-                let _ = writeln!(output.err, "error: {error}");
-                EXIT_ERRORS
-            })?;
-            let encoded = clock.elapsed();
-            raster_time = rendered + encoded;
-            raster_parts = format!(
-                ", raster {} ({}×{} px), PNG {}",
-                scene::seconds(rendered),
-                pixmap.width(),
-                pixmap.height(),
-                scene::seconds(encoded)
-            );
-            png
-        }
+    let write_options = WriteOptions {
+        svg: svg_options,
+        ..WriteOptions::default()
     };
-    let drawing = curves_time + svg_time + raster_time;
+    let mut bytes = Vec::new();
+    export::write(format, &refs, &write_options, &mut bytes, None).map_err(|error| {
+        let advice = match error {
+            ExportError::TooLarge { .. } => "; ask for a smaller --size",
+            _ => "",
+        };
+        let _ = writeln!(output.err, "error: {error}{advice}");
+        EXIT_ERRORS
+    })?;
+    let picture_time = clock.elapsed();
+    let drawing = curves_time + picture_time;
     scene::write_output(&args.output, &bytes, output)?;
     let state = relaxation.as_ref().map_or_else(
         || "undeformed (not relaxed)".to_owned(),
@@ -140,16 +129,17 @@ fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> R
         scene.model.springs.len()
     );
     report(&summary, &args.output, output);
-    if args.timings {
+    if args.scene.timings {
         let timings = Timings {
             model: scene.model_time,
             relaxation: relaxation.as_ref().map(|r| (r.time, r.steps, r.solver)),
             control_points: control_time,
             drawing,
             drawing_parts: format!(
-                "curves {}, SVG {}{raster_parts}",
+                "curves {}, {} {}",
                 scene::seconds(curves_time),
-                scene::seconds(svg_time)
+                format.name(),
+                scene::seconds(picture_time)
             ),
         };
         report(&timings.report(&scene), &args.output, output);

@@ -10,6 +10,22 @@ use crate::diagram::Diagram;
 use crate::geometry::Region;
 use crate::model::Model;
 
+/// The arguments `render` and `export` share.
+#[derive(clap::Args, Debug)]
+pub struct SceneArgs {
+    /// The file; `-` reads standard input.
+    pub file: String,
+    /// Use the initial (undeformed) structure; the model is not relaxed.
+    #[arg(long)]
+    pub undeformed: bool,
+    /// Only these wales and rows, e.g. 1-12,1-20.
+    #[arg(long, value_name = "WALES,ROWS", value_parser = parse_region)]
+    pub region: Option<RegionArg>,
+    /// Print the paper's Table 1 figures for this run.
+    #[arg(long)]
+    pub timings: bool,
+}
+
 /// A compiled file and its model.
 pub struct Scene {
     pub diagram: Diagram,
@@ -230,13 +246,4 @@ pub fn write_output<O: Write, E: Write>(
         let _ = writeln!(output.err, "error: cannot write {path}: {error}");
         EXIT_ERRORS
     })
-}
-
-/// The lower-case extension of a path.
-pub fn extension(path: &str) -> String {
-    std::path::Path::new(path)
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase()
 }

@@ -2,11 +2,13 @@
 //! meshes with an MTL colour per yarn, binary PLY, and JSON of control points and curves.
 //! Writers take any `io::Write`; only the CLI opens files.
 
+mod format;
 mod json;
 mod mesh;
 mod png;
 mod svg;
 
+pub use format::{Format, WriteOptions, write};
 pub use json::write_json;
 pub use mesh::{TUBE_SIDES, write_mtl, write_obj, write_ply};
 pub use png::{encode, png, rasterize};
@@ -32,7 +34,8 @@ impl std::fmt::Display for ExportError {
             ExportError::Io(error) => write!(f, "{error}"),
             ExportError::TooLarge { width, height } => write!(
                 f,
-                "a {width} × {height} pixel picture is too large to rasterize; ask for a smaller --size"
+                "a {width} × {height} pixel picture is too large to rasterize (at most {} pixels a side)",
+                png::MAX_SIDE
             ),
             ExportError::Svg(message) => write!(f, "cannot read the SVG back: {message}"),
             ExportError::Png(message) => write!(f, "cannot encode the PNG: {message}"),

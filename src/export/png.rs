@@ -6,7 +6,7 @@ use resvg::{tiny_skia, usvg};
 use super::ExportError;
 
 /// Largest picture side the rasterizer is asked for.
-const MAX_SIDE: u32 = 16384;
+pub(crate) const MAX_SIDE: u32 = 16384;
 
 /// Renders SVG text into a pixmap of its own size.
 pub fn rasterize(svg: &str) -> Result<tiny_skia::Pixmap, ExportError> {

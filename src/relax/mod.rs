@@ -35,7 +35,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use crate::diagnostics::{Diagnostic, Span};
+use crate::diagnostics::{Diagnostic, Setting, Span};
 use crate::model::Model;
 pub use folds::{FoldMetrics, fold_metrics};
 use hinges::HingeKernel;
@@ -68,10 +68,6 @@ impl Solver {
             Solver::Newton => "newton",
             Solver::Anderson => "anderson",
         }
-    }
-
-    pub fn from_name(name: &str) -> Option<Solver> {
-        Solver::ALL.into_iter().find(|s| s.name() == name)
     }
 }
 
@@ -1053,7 +1049,8 @@ impl<'a> Run<'a> {
         if options.strict {
             diagnostics.push(
                 Diagnostic::error("knit::dt_unstable", message, Span::new(0, 0))
-                    .with_label("refused under --strict")
+                    .with_label("refused in strict mode")
+                    .with_setting(Setting::On("strict"))
                     .with_help(format!(
                         "use dt ≤ {bound:.6}, or 0 to choose it automatically"
                     )),
@@ -1110,9 +1107,11 @@ impl<'a> Run<'a> {
                     Span::new(0, 0),
                 )
                 .with_label("stopped; the last finite state is kept")
-                .with_help(
-                    "lower dt (0 chooses the stable step), raise damping, or use --solver newton",
-                ),
+                .with_help("lower dt (0 chooses the stable step) or raise damping")
+                .with_setting(Setting::Try {
+                    name: "solver",
+                    value: "newton",
+                }),
             );
         } else if self.error_estimate.is_none()
             && options.estimate_error

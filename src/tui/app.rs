@@ -552,7 +552,7 @@ impl App {
     }
 
     fn export(&mut self, path: &str, picture: bool, now: Instant) {
-        let Some(format) = Format::of(path, picture) else {
+        let Some(format) = Format::from_path(path).filter(|f| f.is_picture() == picture) else {
             let names = if picture {
                 ".png or .svg"
             } else {

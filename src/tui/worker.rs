@@ -11,7 +11,7 @@ use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 
 use crate::diagnostics::{Diagnostic, has_errors};
 use crate::diagram::{Bed, Diagram};
-use crate::export::{self, SvgOptions, View};
+use crate::export::{self, WriteOptions};
 use crate::geometry::{self, GeometryOptions, Side};
 use crate::model::Model;
 use crate::relax::{self, Progress, RelaxOptions, RelaxStats};
@@ -148,33 +148,7 @@ pub fn process(
     }
 }
 
-/// The file formats of `:export` and `:render`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
-    Obj,
-    Ply,
-    Json,
-    Svg,
-    Png,
-}
-
-impl Format {
-    /// The format a file name asks for, among those a command writes.
-    pub fn of(path: &str, picture: bool) -> Option<Format> {
-        let extension = std::path::Path::new(path)
-            .extension()?
-            .to_string_lossy()
-            .to_ascii_lowercase();
-        match (picture, extension.as_str()) {
-            (false, "obj") => Some(Format::Obj),
-            (false, "ply") => Some(Format::Ply),
-            (false, "json") => Some(Format::Json),
-            (true, "svg") => Some(Format::Svg),
-            (true, "png") => Some(Format::Png),
-            _ => None,
-        }
-    }
-}
+pub use crate::export::Format;
 
 /// A file to write from a relaxed state.
 #[derive(Clone, Debug)]
@@ -189,52 +163,46 @@ pub struct ExportRequest {
 /// Writes the geometry of a state as the CLI's `export` and `render` do; the message says
 /// what was written.
 pub fn export(request: &ExportRequest) -> Result<String, String> {
-    let picture = matches!(request.format, Format::Svg | Format::Png);
-    let options = GeometryOptions {
-        side: if picture { Side::Front } else { Side::Both },
+    let geometry_options = GeometryOptions {
+        side: if request.format.is_picture() {
+            Side::Front
+        } else {
+            Side::Both
+        },
         ..GeometryOptions::default()
     };
     let geometry = geometry::build(
         &request.diagram,
         &request.model,
         &request.positions,
-        &options,
+        &geometry_options,
     );
     let path = &request.path;
     let shown = path.display();
-    let mut bytes = Vec::new();
     let fail = |error: &dyn std::fmt::Display| format!("cannot write {shown}: {error}");
-    match request.format {
-        Format::Obj => {
-            let library_path = path.with_extension("mtl");
-            let library_name = library_path
-                .file_name()
-                .map(|n| n.to_string_lossy().into_owned())
-                .unwrap_or_default();
-            let mut library = Vec::new();
-            export::write_mtl(&geometry, &mut library).map_err(|e| fail(&e))?;
-            export::write_obj(&geometry, Some(&library_name), &mut bytes).map_err(|e| fail(&e))?;
-            write_atomically(&library_path, &library)
-                .map_err(|e| format!("cannot write {}: {e}", library_path.display()))?;
-        }
-        Format::Ply => export::write_ply(&geometry, &mut bytes).map_err(|e| fail(&e))?,
-        Format::Json => {
-            export::write_json(&geometry, "relaxed", &mut bytes).map_err(|e| fail(&e))?
-        }
-        Format::Svg | Format::Png => {
-            let svg = export::svg(
-                &[&geometry],
-                &SvgOptions {
-                    view: View::Front,
-                    ..SvgOptions::default()
-                },
-            );
-            bytes = if request.format == Format::Png {
-                export::png(&svg).map_err(|e| fail(&e))?
-            } else {
-                svg.into_bytes()
-            };
-        }
+    let library_path = path.with_extension("mtl");
+    let library_name = library_path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned());
+    let options = WriteOptions {
+        state: "relaxed",
+        library_name: library_name.as_deref(),
+        ..WriteOptions::default()
+    };
+    let (mut bytes, mut library) = (Vec::new(), Vec::new());
+    let has_library = request.format.has_library();
+    let library_out = has_library.then_some(&mut library as &mut dyn std::io::Write);
+    export::write(
+        request.format,
+        &[&geometry],
+        &options,
+        &mut bytes,
+        library_out,
+    )
+    .map_err(|e| fail(&e))?;
+    if has_library {
+        write_atomically(&library_path, &library)
+            .map_err(|e| format!("cannot write {}: {e}", library_path.display()))?;
     }
     write_atomically(path, &bytes).map_err(|e| fail(&e))?;
     Ok(format!("wrote {shown} ({} bytes)", bytes.len()))
@@ -465,13 +433,5 @@ mod tests {
         assert!(stats.cancelled && !stats.converged, "{stats:?}");
         // Newton reports before each step, Verlet every 128 steps.
         assert!(stats.steps <= 128, "{}", stats.steps);
-    }
-
-    #[test]
-    fn formats_come_from_the_file_name() {
-        assert_eq!(Format::of("a/b.OBJ", false), Some(Format::Obj));
-        assert_eq!(Format::of("b.png", true), Some(Format::Png));
-        assert_eq!(Format::of("b.png", false), None);
-        assert_eq!(Format::of("b", true), None);
     }
 }

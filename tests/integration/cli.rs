@@ -332,6 +332,12 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
     );
     assert_eq!(strict.status.code(), Some(1));
     assert!(text(&strict.stderr).contains("above the stability bound"));
+    // The library names the setting, the command line its flag.
+    assert!(
+        text(&strict.stderr).contains("refused in strict mode (--strict)"),
+        "{}",
+        text(&strict.stderr)
+    );
     let clamped = knitc(&["relax", "examples/tiny_tuck.knit", "--dt", "100"], None);
     assert_eq!(clamped.status.code(), Some(0));
     assert!(text(&clamped.stderr).contains("clamped"));

@@ -3,7 +3,7 @@
 //! hostile parameters (each run converges or stops with a clear error, never a non-finite
 //! number). Version 2 is tested in `well_posed.rs`.
 
-use knitc::diagnostics::has_errors;
+use knitc::diagnostics::{Setting, has_errors};
 use knitc::model::{self, Model};
 use knitc::relax::{self, RelaxOptions, Solver, rigid_distance};
 
@@ -256,6 +256,14 @@ fn time_steps_from_a_tenth_to_a_hundred_times_the_bound() {
             dt > bound,
             "strict dt ×{factor}"
         );
+        // Below the command line, diagnostics name settings, never a flag.
+        for diagnostic in strict.diagnostics.iter().chain(&relaxed.diagnostics) {
+            let text = format!(
+                "{} {} {:?}",
+                diagnostic.message, diagnostic.label, diagnostic.help
+            );
+            assert!(!text.contains("--"), "{text}");
+        }
         assert!(all_finite(&strict.positions));
     }
 }
@@ -285,7 +293,12 @@ fn damping_zero_or_huge_never_writes_a_non_finite_number() {
                 .find(|d| d.code == "knit::diverged")
                 .unwrap();
             assert!(d.message.contains("step"), "{}", d.message);
-            assert!(d.help.is_some());
+            assert!(d.help.as_ref().is_some_and(|help| !help.contains("--")));
+            let newton = Setting::Try {
+                name: "solver",
+                value: "newton",
+            };
+            assert_eq!(d.setting, Some(newton));
         } else {
             assert!(
                 relaxed.stats.converged
