@@ -61,7 +61,8 @@ impl Kernel<'_> {
             let first = first * SPRING_CHUNK;
             #[cfg(target_arch = "x86_64")]
             if self.avx2 {
-                // SAFETY: the processor has AVX2 (checked in `Kernel::new`).
+                // SAFETY: the only obligation of a `#[target_feature]` call: the processor has
+                // AVX2 (`Kernel::new` checked it at run time).
                 return unsafe { self.measure_avx2(first, positions, scale) };
             }
             self.measure_springs(first, positions, scale)
@@ -100,15 +101,12 @@ impl Kernel<'_> {
         skipped
     }
 
-    /// `measure_springs` four springs at a time in AVX2 registers, with the same numbers.
+    /// `measure_springs` four springs at a time in AVX2 registers, with the same numbers. Safe
+    /// code throughout: the intrinsics are safe inside an AVX2 function, and the registers are
+    /// filled from and written to arrays by value.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn measure_avx2(
-        &self,
-        first: usize,
-        positions: &[[f64; 3]],
-        scale: &mut [f64],
-    ) -> usize {
+    fn measure_avx2(&self, first: usize, positions: &[[f64; 3]], scale: &mut [f64]) -> usize {
         use std::arch::x86_64::*;
         let springs = self.springs;
         let tiny = _mm256_set1_pd(self.tiny);
@@ -147,9 +145,8 @@ impl Kernel<'_> {
                 ),
             ];
             let (k, rest) = (&springs.k[s..s + LANES], &springs.rest[s..s + LANES]);
-            // SAFETY: each slice holds four doubles.
-            let (k, rest) =
-                unsafe { (_mm256_loadu_pd(k.as_ptr()), _mm256_loadu_pd(rest.as_ptr())) };
+            let k = _mm256_set_pd(k[3], k[2], k[1], k[0]);
+            let rest = _mm256_set_pd(rest[3], rest[2], rest[1], rest[0]);
             let length = _mm256_sqrt_pd(_mm256_add_pd(
                 _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
                 _mm256_mul_pd(d[2], d[2]),
@@ -157,8 +154,8 @@ impl Kernel<'_> {
             let tension = _mm256_div_pd(_mm256_mul_pd(k, _mm256_sub_pd(length, rest)), length);
             let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
             skipped += 2 * (_mm256_movemask_pd(short) as u32).count_ones() as usize;
-            // SAFETY: `out` holds four doubles.
-            unsafe { _mm256_storeu_pd(out.as_mut_ptr(), _mm256_andnot_pd(short, tension)) };
+            let lanes: [f64; LANES] = bytemuck::cast(_mm256_andnot_pd(short, tension));
+            out.copy_from_slice(&lanes);
         }
         skipped + self.measure_springs(first + full, positions, &mut scale[full..])
     }
