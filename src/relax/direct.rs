@@ -57,6 +57,26 @@ pub(crate) struct DirectSolver {
 }
 
 impl DirectSolver {
+    /// The pattern, symbolic factorization and values of the spring Laplacian + shift·I.
+    fn laplacian(kernel: &Kernel, shift: f64) -> Option<DirectSolver> {
+        let mut solver = DirectSolver::with_dims(kernel, 1)?;
+        solver.values.iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..kernel.masses() {
+            let column = solver.column_start[i];
+            let mut diagonal = shift;
+            for e in kernel.end_range(i) {
+                let k = kernel.end_stiffness(e);
+                diagonal += k;
+                let rank = solver.end_rank[e];
+                if rank != u32::MAX {
+                    solver.values[column + 1 + rank as usize] -= k;
+                }
+            }
+            solver.values[column] = diagonal;
+        }
+        Some(solver)
+    }
+
     /// The pattern and its symbolic factorization of the Hessian, for a fabric at
     /// `positions`; None when faer refuses (out of memory).
     pub fn new(kernel: &Kernel, positions: &[[f64; 3]]) -> Option<DirectSolver> {
@@ -406,21 +426,7 @@ impl Laplacian {
     /// Assembles L + shift·I and factors it in the first of `arithmetics` that keeps it
     /// positive definite.
     fn factored(kernel: &Kernel, shift: f64, arithmetics: &[Arithmetic]) -> Option<Laplacian> {
-        let mut solver = DirectSolver::with_dims(kernel, 1)?;
-        solver.values.iter_mut().for_each(|v| *v = 0.0);
-        for i in 0..kernel.masses() {
-            let column = solver.column_start[i];
-            let mut diagonal = shift;
-            for e in kernel.end_range(i) {
-                let k = kernel.end_stiffness(e);
-                diagonal += k;
-                let rank = solver.end_rank[e];
-                if rank != u32::MAX {
-                    solver.values[column + 1 + rank as usize] -= k;
-                }
-            }
-            solver.values[column] = diagonal;
-        }
+        let mut solver = DirectSolver::laplacian(kernel, shift)?;
         // What only the assembly needed goes before the factor is made (the peak), and what
         // only the solves need is made after.
         solver.end_rank = Vec::new();
@@ -492,6 +498,63 @@ impl Laplacian {
                 let values: &[f32] = bytemuck::cast_slice(packed);
                 let factor = Factor::new(&self.layout, &values[..*len]);
                 triangular::solve::<C, _>(factor, split, permuted, deltas);
+            }
+        }
+    }
+}
+
+/// The spring Laplacian factored in f64, solved two ways for `benches/triangular.rs`: by
+/// `triangular`'s sweeps (what the descent uses) and by faer's own supernodal solve with a
+/// multi-column right-hand side. Not part of the relaxation.
+#[doc(hidden)]
+pub struct LaplacianSolves {
+    own: Laplacian,
+    faer: DirectSolver,
+    columns: Vec<f64>,
+    /// faer's scratch for three columns (enough for two).
+    solve_buffer: MemBuffer,
+}
+
+impl LaplacianSolves {
+    /// Factors L + shift·I twice (once in each layout); None where `Laplacian::new` is.
+    pub fn new(kernel: &Kernel, shift: f64) -> Option<LaplacianSolves> {
+        let own = Laplacian::factored(kernel, shift, &[Arithmetic::F64])?;
+        let mut faer = DirectSolver::laplacian(kernel, shift)?;
+        faer.factor = faer.factor_values_in_f64()?;
+        let need = faer.symbolic.solve_in_place_scratch::<f64>(3, Par::Seq);
+        Some(LaplacianSolves {
+            own,
+            faer,
+            columns: Vec::new(),
+            solve_buffer: MemBuffer::try_new(need).ok()?,
+        })
+    }
+
+    /// `triangular`'s solve of the first `coordinates` (2 or 3) coordinates into `out`.
+    pub fn own(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; 3]], coordinates: usize) {
+        self.own.solve_from(rhs, out, coordinates);
+    }
+
+    /// faer's solve of the first `coordinates` coordinates as one n × `coordinates`
+    /// right-hand side (faer permutes it itself), into `out`.
+    pub fn faer(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; 3]], coordinates: usize) {
+        let n = rhs.len();
+        self.columns.clear();
+        for c in 0..coordinates {
+            self.columns.extend(rhs.iter().map(|r| r[c]));
+        }
+        let columns = MatMut::from_column_major_slice_mut(&mut self.columns, n, coordinates);
+        LltRef::<'_, u32, f64>::new(&self.faer.symbolic, &self.faer.factor)
+            .solve_in_place_with_conj(
+                Conj::No,
+                columns,
+                Par::Seq,
+                MemStack::new(&mut self.solve_buffer),
+            );
+        for (i, (o, r)) in out.iter_mut().zip(rhs).enumerate() {
+            *o = *r;
+            for (c, value) in o.iter_mut().enumerate().take(coordinates) {
+                *value = self.columns[c * n + i];
             }
         }
     }
@@ -658,6 +721,28 @@ mod tests {
                     rhs[i][c]
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_own_and_faers_laplacian_solves_agree() {
+        let model = model(
+            "wales 12\nyarn a\nrepeat 6 {\n  row a front \"KKKT\" * 3\n  row a front \"K\" * 12\n}\n",
+        );
+        let kernel = Kernel::new(&model);
+        let mut solves = LaplacianSolves::new(&kernel, 1e-3).unwrap();
+        let rhs: Vec<[f64; 3]> = (0..model.masses.len())
+            .map(|i| [(i as f64).sin(), (2.0 * i as f64).cos(), 0.5])
+            .collect();
+        for columns in [2, 3] {
+            let (mut own, mut faer) = (vec![[0.0; 3]; rhs.len()], vec![[0.0; 3]; rhs.len()]);
+            solves.own(&rhs, &mut own, columns);
+            solves.faer(&rhs, &mut faer, columns);
+            let largest = own.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (a, b) in own.iter().flatten().zip(faer.iter().flatten()) {
+                assert!((a - b).abs() <= 1e-10 * largest, "{a} against {b}");
+            }
+            assert!(largest > 0.0);
         }
     }
 }

@@ -37,6 +37,8 @@ use std::time::Instant;
 
 use crate::diagnostics::{Diagnostic, Setting, Span};
 use crate::model::Model;
+#[doc(hidden)]
+pub use direct::LaplacianSolves;
 pub use folds::{FoldMetrics, fold_metrics};
 use hinges::HingeKernel;
 pub use kernel::{ForceReport, Kernel, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
