@@ -1,0 +1,499 @@
+//! The machine run: needle stacks, racking, transfers, rows and pattern courses.
+
+use std::collections::{HashMap, HashSet};
+
+use super::check::Cost;
+use super::header::Header;
+use super::{LONG_FLOAT_NEEDLES, MAX_DIAGNOSTICS};
+use crate::diagnostics::{Diagnostic, Span};
+use crate::diagram::courses::{self, CourseFinder, ONE_COURSE};
+use crate::diagram::*;
+use crate::syntax::ast::{self, Block, Chart, NeedleRange, Statement, StatementKind};
+
+/// The machine run: needle stacks, racking, pattern courses.
+pub(super) struct Machine {
+    pub(super) wales: u32,
+    pub(super) racking: i64,
+    pub(super) rack_span: Option<Span>,
+    pub(super) stacks: [Vec<Vec<LoopId>>; 2],
+    pub(super) next_course: u32,
+    /// The course of the `course` block being run, once it has a row.
+    pub(super) block_course: Option<Option<u32>>,
+    pub(super) next_direction: Vec<Direction>,
+    /// Rows outside course blocks that a machine knits into one course.
+    pub(super) courses: CourseFinder,
+    /// Where each row statement stands, for the fix of [`ONE_COURSE`].
+    pub(super) row_places: HashMap<Span, (u32, u32)>,
+    pub(super) diagram: Diagram,
+    pub(super) diagnostics: Vec<Diagnostic>,
+    pub(super) reported: HashSet<(&'static str, Span)>,
+}
+
+impl Machine {
+    pub(super) fn new(
+        header: &Header,
+        wales: u32,
+        default_name: &str,
+        row_places: HashMap<Span, (u32, u32)>,
+    ) -> Machine {
+        Machine {
+            wales,
+            racking: 0,
+            rack_span: None,
+            stacks: [
+                vec![Vec::new(); wales as usize],
+                vec![Vec::new(); wales as usize],
+            ],
+            next_course: 0,
+            block_course: None,
+            next_direction: vec![Direction::Right; header.yarns.len()],
+            courses: CourseFinder::new(wales as usize),
+            row_places,
+            diagram: Diagram {
+                name: header
+                    .name
+                    .clone()
+                    .unwrap_or_else(|| default_name.to_owned()),
+                gating: header.gating,
+                wales,
+                yarns: header.yarns.clone(),
+                params: header.params,
+                rows: Vec::new(),
+                units: Vec::new(),
+                loops: Vec::new(),
+                events: Vec::new(),
+                courses: 0,
+            },
+            diagnostics: Vec::new(),
+            reported: HashSet::new(),
+        }
+    }
+
+    /// Allocates once for the whole diagram (the cost is known before the run).
+    pub(super) fn reserve(&mut self, cost: Cost) {
+        let rows = cost.rows.min(MAX_STITCHES) as usize;
+        let stitches = rows * self.wales as usize;
+        self.diagram.rows.reserve_exact(rows);
+        self.diagram.units.reserve_exact(2 * stitches);
+        self.diagram.loops.reserve(stitches);
+        self.diagram
+            .events
+            .reserve(cost.transfers.min(MAX_TRANSFERS) as usize);
+    }
+
+    /// Reports a diagnostic once per statement, however often a repeat runs it.
+    pub(super) fn report(&mut self, diagnostic: Diagnostic) {
+        if self.diagnostics.len() < MAX_DIAGNOSTICS
+            && self.reported.insert((diagnostic.code, diagnostic.span))
+        {
+            self.diagnostics.push(diagnostic);
+        }
+    }
+
+    pub(super) fn run(&mut self, statements: &[Statement]) {
+        for statement in statements {
+            self.statement(statement);
+        }
+    }
+
+    pub(super) fn statement(&mut self, statement: &Statement) {
+        match &statement.kind {
+            StatementKind::Row(row) => self.row(row, statement.span),
+            StatementKind::Course(Block { body, .. }) => {
+                self.block_course = Some(None);
+                self.run(body);
+                self.block_course = None;
+            }
+            StatementKind::Repeat { count, block } => {
+                for _ in 0..count.value.unwrap_or(0) {
+                    self.run(&block.body);
+                }
+            }
+            StatementKind::Rack(amount) => {
+                let r = amount.value.unwrap_or(0);
+                self.racking = r;
+                self.rack_span = Some(statement.span);
+                self.event(statement.span, EventKind::Rack(r as i32));
+            }
+            StatementKind::Xfer { needles, target } => {
+                for range in needles.iter().filter(|r| r.bed != target.bed) {
+                    let Some(first) = range.first.value else {
+                        continue;
+                    };
+                    let last = range.last.as_ref().map_or(Some(first), |l| l.1.value);
+                    let Some(last) = last else { continue };
+                    let on_bed = |n: i64| (1..=i64::from(self.wales)).contains(&n);
+                    if !on_bed(first) || !on_bed(last) {
+                        continue; // reported by the static checks
+                    }
+                    for index in first as u32..=last as u32 {
+                        let from = Needle {
+                            bed: target.bed.opposite(),
+                            index,
+                        };
+                        self.transfer(from, statement.span);
+                    }
+                }
+            }
+            StatementKind::Cable {
+                first,
+                over,
+                second,
+            } => self.cable(first, *over, second, statement.span),
+            _ => {}
+        }
+    }
+
+    pub(super) fn event(&mut self, span: Span, kind: EventKind) {
+        let closed = self.courses.interrupt();
+        self.one_course(closed);
+        self.diagram.events.push(Event {
+            before_row: self.diagram.rows.len() as u32,
+            span,
+            kind,
+        });
+    }
+
+    /// Moves every loop of `from` to the needle across at the current racking (knitout
+    /// convention: at rack R, fn faces b(n-R)).
+    pub(super) fn transfer(&mut self, from: Needle, span: Span) {
+        if from.index < 1 || from.index > self.wales {
+            return; // reported by the static checks
+        }
+        let n = i64::from(from.index);
+        let target = match from.bed {
+            Bed::Front => n - self.racking,
+            Bed::Back => n + self.racking,
+        };
+        let to_bed = from.bed.opposite();
+        if target < 1 || target > i64::from(self.wales) {
+            let mut d = Diagnostic::error(
+                "knit::xfer_off_bed",
+                format!(
+                    "transfer target {}{target} is off the bed: at rack {}, {from} faces {}{target}",
+                    to_bed.letter(),
+                    self.racking,
+                    to_bed.letter()
+                ),
+                span,
+            )
+            .with_label(format!("needles are 1..{}", self.wales))
+            .with_help("change the racking, or transfer a needle whose partner is on the bed");
+            if let Some(rack) = self.rack_span {
+                d = d.with_related(rack, "racking set here");
+            }
+            self.report(d);
+            return;
+        }
+        let to = Needle {
+            bed: to_bed,
+            index: target as u32,
+        };
+        let moved = std::mem::take(&mut self.stacks[from.bed as usize][from.index as usize - 1]);
+        if moved.is_empty() {
+            self.report(
+                Diagnostic::warning(
+                    "knit::xfer_empty",
+                    format!("transfer from {from}, which holds no loops"),
+                    span,
+                )
+                .with_label(format!("{from} is empty here"))
+                .with_help("knit a loop on it first, or leave it out of the transfer"),
+            );
+        }
+        let loops = moved.len() as u32;
+        let stack = &mut self.stacks[to.bed as usize][to.index as usize - 1];
+        if stack.is_empty() {
+            *stack = moved;
+        } else {
+            stack.extend(moved);
+        }
+        self.event(
+            span,
+            EventKind::Transfer {
+                from,
+                to,
+                loops,
+                racking: self.racking as i32,
+            },
+        );
+    }
+
+    /// `cable A over B`: both groups to the other bed, then each back, racked onto the
+    /// other's needles. The group listed over is moved last so it lies on top.
+    pub(super) fn cable(
+        &mut self,
+        first: &NeedleRange,
+        over: bool,
+        second: &NeedleRange,
+        span: Span,
+    ) {
+        let bed = first.bed;
+        let wales = i64::from(self.wales);
+        let range = |r: &NeedleRange| {
+            let a = r.first.value.unwrap_or(0).clamp(0, wales + 1) as u32;
+            let b = r.last.as_ref().map_or(Some(i64::from(a)), |l| l.1.value);
+            (a, b.unwrap_or(0).clamp(0, wales + 1) as u32)
+        };
+        let (a1, a2) = range(first);
+        let (b1, b2) = range(second);
+        if first.bed != second.bed
+            || a2 < a1
+            || b2 < b1
+            || b1 != a2 + 1
+            || a1 < 1
+            || b2 > self.wales
+        {
+            return; // reported by the static checks
+        }
+        let (width_a, width_b) = (i64::from(a2 - a1 + 1), i64::from(b2 - b1 + 1));
+        if self.racking != 0 {
+            let mut d = Diagnostic::error(
+                "knit::cable_racked",
+                format!(
+                    "cable at racking {}; a cable starts at racking 0",
+                    self.racking
+                ),
+                span,
+            )
+            .with_label("racked here")
+            .with_help("add `rack 0` before the cable");
+            if let Some(rack) = self.rack_span {
+                d = d.with_related(rack, "racking set here");
+            }
+            self.report(d);
+            return;
+        }
+        let other = bed.opposite();
+        for index in a1..=b2 {
+            self.transfer(Needle { bed, index }, span);
+        }
+        // Racking that moves a loop from the other bed `shift` needles right onto `bed`.
+        let rack_for = |shift: i64| if bed == Bed::Front { shift } else { -shift };
+        let moves = [
+            ((a1, a2), rack_for(width_b)),
+            ((b1, b2), rack_for(-width_a)),
+        ];
+        let order: [usize; 2] = if over { [1, 0] } else { [0, 1] };
+        for i in order {
+            let ((start, end), rack) = moves[i];
+            self.racking = rack;
+            self.event(span, EventKind::Rack(rack as i32));
+            for index in start..=end {
+                self.transfer(Needle { bed: other, index }, span);
+            }
+        }
+        self.racking = 0;
+        self.event(span, EventKind::Rack(0));
+    }
+
+    pub(super) fn row(&mut self, row: &ast::RowStmt, span: Span) {
+        if self.racking != 0 {
+            let mut d = Diagnostic::error(
+                "knit::row_racked",
+                format!(
+                    "row at racking {}; rows are knitted at racking 0",
+                    self.racking
+                ),
+                span,
+            )
+            .with_label("knitted while racked")
+            .with_help("add `rack 0` before the row");
+            if let Some(rack) = self.rack_span {
+                d = d.with_related(rack, "racking set here");
+            }
+            self.report(d);
+        }
+        let Some(yarn) = self
+            .diagram
+            .yarns
+            .iter()
+            .position(|y| y.name == row.yarn.name)
+        else {
+            return;
+        };
+        let direction = match row.direction {
+            Some((d, _)) => d,
+            None => self.next_direction[yarn],
+        };
+        self.next_direction[yarn] = match direction {
+            Direction::Right => Direction::Left,
+            Direction::Left => Direction::Right,
+        };
+        let course = match &mut self.block_course {
+            Some(Some(c)) => *c,
+            Some(slot @ None) => {
+                let c = self.next_course;
+                self.next_course += 1;
+                *slot = Some(c);
+                c
+            }
+            None => {
+                let c = self.next_course;
+                self.next_course += 1;
+                c
+            }
+        };
+        let w = self.wales as usize;
+        let row_index = self.diagram.rows.len() as u32;
+        let start = self.diagram.units.len();
+        self.diagram.units.resize(start + 2 * w, Op::Float);
+        for (bed, chart) in &row.charts {
+            let offset = start + if bed.bed == Bed::Back { w } else { 0 };
+            expand_chart(chart, &mut self.diagram.units[offset..offset + w]);
+        }
+        self.diagram.rows.push(Row {
+            yarn: yarn as u32,
+            direction,
+            course,
+            span,
+            first_loop: self.diagram.loops.len() as u32,
+        });
+        let closed = if self.block_course.is_some() {
+            self.courses.interrupt()
+        } else {
+            let units = &self.diagram.units[start..start + 2 * w];
+            self.courses
+                .row(row_index as usize, &units[..w], &units[w..])
+        };
+        self.one_course(closed);
+        let mut last_engaged: Option<u32> = None;
+        let mut long_float: Option<(u32, u32)> = None;
+        for index in 1..=self.wales {
+            for bed in [Bed::Front, Bed::Back] {
+                let at = start + if bed == Bed::Back { w } else { 0 } + index as usize - 1;
+                let op = self.diagram.units[at];
+                if op == Op::Float {
+                    continue;
+                }
+                if let Some(last) = last_engaged
+                    && index.saturating_sub(last + 1) > LONG_FLOAT_NEEDLES
+                    && long_float.is_none()
+                {
+                    long_float = Some((last, index));
+                }
+                last_engaged = Some(index);
+                let needle = Needle { bed, index };
+                let id = self.diagram.loops.len() as LoopId;
+                let stack = &mut self.stacks[bed as usize][index as usize - 1];
+                let kind = if op == Op::Knit {
+                    for &old in stack.iter() {
+                        let old = &mut self.diagram.loops[old as usize];
+                        old.knitted_off_by = id;
+                        old.held = needle;
+                    }
+                    stack.clear();
+                    StitchKind::Loop
+                } else {
+                    StitchKind::Tuck
+                };
+                stack.push(id);
+                self.diagram.loops.push(Loop {
+                    row: row_index,
+                    formed: needle,
+                    kind,
+                    held: needle,
+                    knitted_off_by: NOT_KNITTED_OFF,
+                });
+            }
+        }
+        if let Some((from, to)) = long_float {
+            let chart = row.charts.first().map_or(span, |c| c.1.span);
+            self.report(
+                Diagnostic::warning(
+                    "knit::long_float",
+                    format!(
+                        "float of {} needles (between needles {from} and {to}) is longer than {LONG_FLOAT_NEEDLES} needles",
+                        to - from - 1
+                    ),
+                    chart,
+                )
+                .with_label("long float")
+                .with_help("long floats snag; tuck or knit a needle in between"),
+            );
+        }
+    }
+
+    /// Warns of a group of rows that form one course, once per group of statements.
+    pub(super) fn one_course(&mut self, group: Option<std::ops::Range<usize>>) {
+        let Some(group) = group else { return };
+        let rows = &self.diagram.rows[group];
+        if self
+            .reported
+            .contains(&(ONE_COURSE, courses::group_span(rows)))
+        {
+            return;
+        }
+        let warning = courses::warning(rows, &self.row_places);
+        self.report(warning);
+    }
+
+    pub(super) fn finish(mut self, diagnostics: &mut Vec<Diagnostic>) -> Option<Diagram> {
+        let closed = self.courses.interrupt();
+        self.one_course(closed);
+        // Loops still on the needles: record where they ended.
+        for bed in [Bed::Front, Bed::Back] {
+            for (i, stack) in self.stacks[bed as usize].iter().enumerate() {
+                for &id in stack {
+                    self.diagram.loops[id as usize].held = Needle {
+                        bed,
+                        index: i as u32 + 1,
+                    };
+                }
+            }
+        }
+        let mut tucks_by_row: Vec<(Span, u32, Needle)> = Vec::new();
+        for l in &self.diagram.loops {
+            if l.kind == StitchKind::Tuck && l.knitted_off_by().is_none() {
+                let span = self.diagram.rows[l.row as usize].span;
+                match tucks_by_row.iter_mut().find(|t| t.0 == span) {
+                    Some(entry) => entry.1 += 1,
+                    None => tucks_by_row.push((span, 1, l.formed)),
+                }
+            }
+        }
+        for (span, count, needle) in tucks_by_row {
+            let message = if count == 1 {
+                format!("tuck on {needle} is never knitted off")
+            } else {
+                format!("{count} tucks of this row (the first on {needle}) are never knitted off")
+            };
+            self.report(
+                Diagnostic::warning("knit::tuck_never_knitted_off", message, span)
+                    .with_label("tucked here")
+                    .with_help(
+                        "knit the needle in a later row (`K`), or the tuck gets a mass of its own",
+                    ),
+            );
+        }
+        self.diagram.courses = self.next_course;
+        diagnostics.append(&mut self.diagnostics);
+        Some(self.diagram)
+    }
+}
+
+/// Writes a chart's ops into one bed's units. A chart of the wrong length (already reported)
+/// fills what it can and stops at the end of the bed, however large its motif count.
+pub(super) fn expand_chart(chart: &Chart, units: &mut [Op]) {
+    let mut slots = units.iter_mut();
+    for term in &chart.terms {
+        let times = term.times.as_ref().and_then(|t| t.value).unwrap_or(1);
+        for _ in 0..times {
+            for b in term.motif.value.bytes() {
+                let op = match b {
+                    b'K' => Op::Knit,
+                    b'T' => Op::Tuck,
+                    b'-' => Op::Float,
+                    _ => continue,
+                };
+                match slots.next() {
+                    Some(slot) => *slot = op,
+                    None => return,
+                }
+            }
+            if slots.len() == 0 {
+                return;
+            }
+        }
+    }
+}

@@ -1,0 +1,427 @@
+//! The machine a knitout program runs on: carriers and the inserting hook, racking, loops
+//! per needle, and the carriage passes its stitches form.
+
+use std::collections::{HashMap, HashSet};
+
+use super::MAX_DIAGNOSTICS;
+use super::parse::{Token, join};
+use crate::diagnostics::{Diagnostic, Span};
+use crate::diagram::{Bed, Direction};
+use crate::knitout::{facing, position, racking_text};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(super) struct KnitoutNeedle {
+    pub(super) bed: Bed,
+    pub(super) number: i64,
+}
+
+impl std::fmt::Display for KnitoutNeedle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}{}", self.bed.letter(), self.number)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Stitch {
+    Knit,
+    Tuck,
+    Miss,
+}
+
+#[derive(Clone, Debug)]
+pub(super) struct PassOp {
+    pub(super) needle: KnitoutNeedle,
+    pub(super) stitch: Stitch,
+    pub(super) span: Span,
+}
+
+/// One carriage pass of one carrier: stitches in one direction, each further along the bed.
+#[derive(Clone, Debug)]
+pub(super) struct Pass {
+    pub(super) carrier: usize,
+    pub(super) direction: Direction,
+    pub(super) racking: f64,
+    pub(super) rack_span: Option<Span>,
+    /// From a `;knitc course N` comment before the pass.
+    pub(super) course: Option<u32>,
+    pub(super) ops: Vec<PassOp>,
+}
+
+impl Pass {
+    pub(super) fn span(&self) -> Span {
+        self.ops.first().map_or(Span::default(), |op| op.span)
+    }
+
+    pub(super) fn stitches(&self) -> impl Iterator<Item = &PassOp> {
+        self.ops.iter().filter(|op| op.stitch != Stitch::Miss)
+    }
+
+    /// Whether it stitches on both beds, so that the racking decides how the beds interleave.
+    pub(super) fn both_beds(&self) -> bool {
+        let mut beds = self.stitches().map(|op| op.needle.bed);
+        beds.next()
+            .is_some_and(|first| self.stitches().any(|op| op.needle.bed != first))
+    }
+
+    /// Whether a stitch at `needle` continues this pass: the carriage only moves on, and a
+    /// front and a back needle standing at one place may both be met.
+    pub(super) fn continues_to(&self, needle: KnitoutNeedle) -> bool {
+        let at = |n: KnitoutNeedle| position(n.bed, n.number, self.racking);
+        let Some(last) = self.ops.last() else {
+            return true;
+        };
+        let (here, there) = (at(last.needle), at(needle));
+        let onward = match self.direction {
+            Direction::Right => there > here,
+            Direction::Left => there < here,
+        };
+        let beside = there == here
+            && needle.bed != last.needle.bed
+            && self
+                .ops
+                .len()
+                .checked_sub(2)
+                .is_none_or(|i| at(self.ops[i].needle) != here);
+        onward || beside
+    }
+}
+
+#[derive(Clone, Debug)]
+pub(super) enum Step {
+    Pass(Pass),
+    Xfer {
+        from: KnitoutNeedle,
+        racking: i64,
+        span: Span,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum CarrierState {
+    Out,
+    In,
+}
+
+#[derive(Clone, Debug)]
+pub(super) struct Carrier {
+    pub(super) name: String,
+    pub(super) state: CarrierState,
+    /// Where it was last brought in.
+    pub(super) in_span: Span,
+    /// The `;;Yarn-N` description.
+    pub(super) description: Option<String>,
+    /// From `;knitc yarn N NAME …`.
+    pub(super) meta: Option<MetaYarn>,
+}
+
+#[derive(Clone, Debug)]
+pub(super) struct MetaYarn {
+    pub(super) name: String,
+    pub(super) color: Option<[u8; 3]>,
+    pub(super) radius: Option<f64>,
+}
+
+/// What `;knitc` comments say about the header.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Meta {
+    pub(super) pattern: Option<String>,
+    pub(super) wales: Option<(u32, Span)>,
+    pub(super) params: Vec<(String, String)>,
+}
+
+#[derive(Default)]
+pub(super) struct Reader {
+    pub(super) diagnostics: Vec<Diagnostic>,
+    pub(super) racking: f64,
+    pub(super) rack_span: Option<Span>,
+    pub(super) carriers: Vec<Carrier>,
+    /// Carrier names from `;;Carriers:`, when given.
+    pub(super) declared: Option<Vec<String>>,
+    /// Carriers on the yarn-inserting hook, and where they were hooked.
+    pub(super) hook: Vec<(usize, Span)>,
+    /// Loops and tucks held per needle.
+    pub(super) loops: HashMap<KnitoutNeedle, u32>,
+    /// Needles whose loops were dropped, where: the diagram cannot forget them.
+    pub(super) dropped: HashMap<KnitoutNeedle, Span>,
+    pub(super) steps: Vec<Step>,
+    pub(super) current: Option<Pass>,
+    pub(super) pending_course: Option<u32>,
+    pub(super) meta: Meta,
+    /// Kinds of operation already reported as ignored or refused.
+    pub(super) noted: HashSet<String>,
+    pub(super) started: bool,
+}
+
+impl Reader {
+    pub(super) fn report(&mut self, diagnostic: Diagnostic) {
+        if self.diagnostics.len() < MAX_DIAGNOSTICS {
+            self.diagnostics.push(diagnostic);
+        }
+    }
+
+    /// An error for something a diagram cannot represent, at its first occurrence only: one
+    /// located reason is enough to refuse the file.
+    pub(super) fn refuse(&mut self, what: &'static str, diagnostic: Diagnostic) {
+        if self.noted.insert(what.to_owned()) {
+            self.report(diagnostic);
+        }
+    }
+
+    /// A warning that an operation is ignored, once per kind of operation.
+    pub(super) fn ignored(&mut self, what: &str, message: String, span: Span) {
+        if self.noted.insert(what.to_owned()) {
+            self.report(
+                Diagnostic::warning("knitout::ignored", message, span)
+                    .with_label("ignored (and any like it later)"),
+            );
+        }
+    }
+
+    pub(super) fn carrier_op(&mut self, opcode: &str, carrier: usize, span: Span) {
+        let name = self.carriers[carrier].name.clone();
+        let state = self.carriers[carrier].state;
+        match opcode {
+            "in" | "inhook" => {
+                if state == CarrierState::In {
+                    let at = self.carriers[carrier].in_span;
+                    self.report(
+                        Diagnostic::error(
+                            "knitout::carrier",
+                            format!("carrier {name} is already in"),
+                            span,
+                        )
+                        .with_label("brought in again")
+                        .with_related(at, "brought in here"),
+                    );
+                    return;
+                }
+                // Carriers hooked by this same instruction share the hook.
+                if opcode == "inhook"
+                    && let Some(&(held, at)) = self.hook.iter().find(|(_, at)| *at != span)
+                {
+                    let held_name = self.carriers[held].name.clone();
+                    self.report(
+                        Diagnostic::error(
+                            "knitout::hook",
+                            format!(
+                                "`inhook {name}` while the yarn-inserting hook still holds \
+                                 carrier {held_name}"
+                            ),
+                            span,
+                        )
+                        .with_label("the hook is in use")
+                        .with_related(at, "hooked here")
+                        .with_help(format!("release it first: `releasehook {held_name}`")),
+                    );
+                }
+                // Read on as if it were in, so that one mistake is reported once.
+                let record = &mut self.carriers[carrier];
+                record.state = CarrierState::In;
+                record.in_span = span;
+                if opcode == "inhook" && self.hook.iter().all(|(_, at)| *at == span) {
+                    self.hook.push((carrier, span));
+                }
+            }
+            "releasehook" => match self.hook.iter().position(|&(c, _)| c == carrier) {
+                Some(i) => {
+                    self.hook.remove(i);
+                }
+                None => self.report(
+                    Diagnostic::error(
+                        "knitout::hook",
+                        format!("`releasehook {name}`, but the hook does not hold carrier {name}"),
+                        span,
+                    )
+                    .with_label("nothing to release")
+                    .with_help(format!("bring the carrier in with `inhook {name}` first")),
+                ),
+            },
+            _ => {
+                if state == CarrierState::Out {
+                    self.report(
+                        Diagnostic::error(
+                            "knitout::carrier",
+                            format!("`{opcode} {name}`, but carrier {name} is not in"),
+                            span,
+                        )
+                        .with_label("taken out while out"),
+                    );
+                    return;
+                }
+                self.carriers[carrier].state = CarrierState::Out;
+                self.hook.retain(|&(c, _)| c != carrier);
+            }
+        }
+    }
+
+    pub(super) fn stitch(
+        &mut self,
+        stitch: Stitch,
+        direction: Direction,
+        needle: KnitoutNeedle,
+        carriers: &[Token],
+        span: Span,
+    ) {
+        let carrier = match carriers {
+            // Without yarn a knit is a drop and a tuck an amiss; a miss moves nothing.
+            [] => {
+                return match stitch {
+                    Stitch::Knit => self.drop(needle, span),
+                    Stitch::Tuck => {}
+                    Stitch::Miss => self.syntax(span, "miss DIRECTION NEEDLE CARRIERS"),
+                };
+            }
+            [one] => self.carrier(*one),
+            [_, ..] => {
+                self.end_pass();
+                return self.refuse(
+                    "plating",
+                    Diagnostic::error(
+                        "knitout::plating",
+                        format!(
+                            "{} carriers in one stitch (plating) cannot be represented: a row \
+                             has one yarn",
+                            carriers.len()
+                        ),
+                        join(carriers),
+                    )
+                    .with_label("the first plated stitch (and any later ones)")
+                    .with_help("knit with one carrier per pass"),
+                );
+            }
+        };
+        let Some(carrier) = carrier else { return };
+        if self.carriers[carrier].state == CarrierState::Out {
+            let name = self.carriers[carrier].name.clone();
+            return self.report(
+                Diagnostic::error(
+                    "knitout::carrier",
+                    format!("carrier {name} is used while it is not in"),
+                    span,
+                )
+                .with_label("carrier not in")
+                .with_help(format!(
+                    "bring it in first with `inhook {name}` (or `in {name}`)"
+                )),
+            );
+        }
+        if stitch != Stitch::Miss {
+            self.use_needle(needle, span);
+            let held = self.loops.entry(needle).or_insert(0);
+            *held = if stitch == Stitch::Knit { 1 } else { *held + 1 };
+        }
+        let continues = self.current.as_ref().is_some_and(|pass| {
+            pass.carrier == carrier && pass.direction == direction && pass.continues_to(needle)
+        });
+        if !continues {
+            self.end_pass();
+            self.current = Some(Pass {
+                carrier,
+                direction,
+                racking: self.racking,
+                rack_span: self.rack_span,
+                course: self.pending_course.take(),
+                ops: Vec::new(),
+            });
+        }
+        if let Some(pass) = &mut self.current {
+            pass.ops.push(PassOp {
+                needle,
+                stitch,
+                span,
+            });
+        }
+    }
+
+    /// A needle whose loops were dropped still holds them in the diagram: using it again
+    /// would knit them off or stack onto them.
+    pub(super) fn use_needle(&mut self, needle: KnitoutNeedle, span: Span) {
+        if let Some(&at) = self.dropped.get(&needle) {
+            self.report(
+                Diagnostic::error(
+                    "knitout::drop",
+                    format!(
+                        "{needle} is used after its loops were dropped: a diagram cannot drop \
+                         loops"
+                    ),
+                    span,
+                )
+                .with_label("used again here")
+                .with_related(at, "dropped here")
+                .with_help("a diagram keeps every loop until a later loop knits it off"),
+            );
+            self.dropped.remove(&needle);
+        }
+    }
+
+    pub(super) fn xfer(&mut self, from: KnitoutNeedle, to: KnitoutNeedle, span: Span) {
+        self.end_pass();
+        if from.bed == to.bed {
+            return self.report(
+                Diagnostic::error(
+                    "knitout::xfer",
+                    format!("xfer {from} {to} stays on one bed"),
+                    span,
+                )
+                .with_label("a transfer goes to the other bed"),
+            );
+        }
+        if self.racking.fract() != 0.0 {
+            let mut d = Diagnostic::error(
+                "knitout::xfer",
+                format!(
+                    "xfer at racking {}: needles face each other only at a whole racking",
+                    racking_text(self.racking)
+                ),
+                span,
+            )
+            .with_label("transfer at a fractional racking");
+            if let Some(at) = self.rack_span {
+                d = d.with_related(at, "racking set here");
+            }
+            return self.report(d);
+        }
+        let racking = self.racking as i64;
+        let partner = facing(from.bed, from.number, racking);
+        if partner != to.number {
+            return self.report(
+                Diagnostic::error(
+                    "knitout::xfer",
+                    format!(
+                        "at racking {racking} {from} faces {}{partner}, not {to}",
+                        to.bed.letter()
+                    ),
+                    span,
+                )
+                .with_label("these needles do not face each other")
+                .with_help("at rack R, fN faces b(N-R)"),
+            );
+        }
+        let moved = self.loops.remove(&from).unwrap_or(0);
+        if moved == 0 {
+            return; // nothing moves: a no-op on the machine and in the diagram
+        }
+        self.use_needle(to, span);
+        *self.loops.entry(to).or_insert(0) += moved;
+        self.steps.push(Step::Xfer {
+            from,
+            racking,
+            span,
+        });
+    }
+
+    pub(super) fn drop(&mut self, needle: KnitoutNeedle, span: Span) {
+        self.end_pass();
+        if self.loops.remove(&needle).unwrap_or(0) > 0 {
+            self.dropped.insert(needle, span);
+        }
+    }
+
+    pub(super) fn end_pass(&mut self) {
+        if let Some(pass) = self.current.take()
+            && !pass.ops.is_empty()
+        {
+            self.steps.push(Step::Pass(pass));
+        }
+    }
+}

@@ -1,0 +1,296 @@
+//! knitout → `.knit`: runs the program on a model of the machine (carriers, the inserting
+//! hook, racking, loops per needle), groups its stitches into carriage passes, and writes
+//! every pass that carries yarn as a row and every transfer as an `xfer`. What a diagram
+//! cannot say is an error at the line that says it.
+
+use crate::diagnostics::{Diagnostic, has_errors};
+
+mod machine;
+mod parse;
+mod write;
+
+use machine::Reader;
+
+/// Diagnostics kept per file, as for `.knit` files.
+const MAX_DIAGNOSTICS: usize = 200;
+
+/// Needle numbers beyond this are refused, so that needle and racking arithmetic stays far
+/// from overflow; the wale limit refuses wide programs long before.
+const MAX_NEEDLE_NUMBER: u64 = 1 << 40;
+
+/// Reads a knitout program. Returns the `.knit` source when the program can be represented
+/// (warnings may come with it), and every problem found.
+pub fn import(text: &str) -> (Option<String>, Vec<Diagnostic>) {
+    let mut reader = Reader::default();
+    let mut offset = 0;
+    for (index, raw) in text.split('\n').enumerate() {
+        let start = offset;
+        offset += raw.len() + 1;
+        let line = raw.strip_suffix('\r').unwrap_or(raw);
+        reader.line(index, line, start);
+    }
+    reader.end_pass();
+    let mut diagnostics = std::mem::take(&mut reader.diagnostics);
+    let source = if has_errors(&diagnostics) {
+        None
+    } else {
+        write::build(&reader, &mut diagnostics)
+    };
+    diagnostics.truncate(MAX_DIAGNOSTICS);
+    (source.filter(|_| !has_errors(&diagnostics)), diagnostics)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn imported(text: &str) -> String {
+        let (source, diagnostics) = import(text);
+        assert!(!has_errors(&diagnostics), "{diagnostics:#?}");
+        let source = source.expect("imported");
+        let compiled = crate::compile("t.knit", source.as_bytes());
+        assert!(
+            !has_errors(&compiled.diagnostics),
+            "{source}\n{:#?}",
+            compiled.diagnostics
+        );
+        source
+    }
+
+    fn body(text: &str) -> Vec<String> {
+        imported(text)
+            .lines()
+            .filter(|l| !l.starts_with('#') && !l.is_empty())
+            .map(str::to_owned)
+            .collect()
+    }
+
+    /// The code and 1-based line of the first error.
+    fn refused(text: &str) -> (&'static str, usize) {
+        let (source, diagnostics) = import(text);
+        assert!(source.is_none(), "{source:?}");
+        let error = diagnostics.iter().find(|d| d.is_error()).expect("an error");
+        let file = crate::diagnostics::SourceFile::new("t.k", text);
+        (error.code, file.line_column(error.span.start).0)
+    }
+
+    const HEAD: &str = ";!knitout-2\n;;Carriers: 1 2 3\n";
+
+    fn program(body: &str) -> String {
+        format!("{HEAD}{body}")
+    }
+
+    #[test]
+    fn passes_become_rows_on_needles_shifted_to_wale_one() {
+        let text = program(
+            "inhook 1\nknit - f2 1\nknit - f1 1\nknit - f0 1\nreleasehook 1\n\
+             knit + f0 1\ntuck + f2 1\nouthook 1\n",
+        );
+        assert_eq!(
+            body(&text),
+            [
+                "wales 3",
+                "yarn c1  # carrier 1",
+                "row c1 <- front \"K\" * 3",
+                "row c1 front \"K-T\"",
+            ]
+        );
+    }
+
+    #[test]
+    fn a_pass_ends_where_the_carriage_would_turn_or_the_racking_changes() {
+        let text = program(
+            "in 1\nknit + f1 1\nknit + f3 1\nknit + f2 1\nrack 0.25\nrack 0\nknit + f3 1\n",
+        );
+        // The first two passes knit no needle twice: one course (the third knits f3 again).
+        assert_eq!(
+            &body(&text)[2..],
+            [
+                "course {",
+                "  row c1 front \"K-K\"",
+                "  row c1 -> front \"-K-\"",
+                "}",
+                "row c1 -> front \"--K\""
+            ]
+        );
+        // A racking set to what it already is changes nothing.
+        let merged = program("in 1\nknit + f1 1\nrack 0\nknit + f2 1\n");
+        assert_eq!(&body(&merged)[2..], ["row c1 front \"K\" * 2"]);
+    }
+
+    #[test]
+    fn passes_that_knit_no_needle_twice_are_one_course_unless_knitc_said_otherwise() {
+        let interlock = "in 1\nknit + f1 1\nknit + b2 1\nknit - f2 1\nknit - b1 1\n";
+        assert_eq!(
+            &body(&program(interlock))[2..],
+            [
+                "course {",
+                "  row c1 front \"K-\" back \"-K\"",
+                "  row c1 front \"-K\" back \"K-\"",
+                "}"
+            ]
+        );
+        // knitc's own export says which course each row is: two courses stay two.
+        let tagged = "in 1\n;knitc course 0\nknit + f1 1\nknit + b2 1\n\
+                      ;knitc course 1\nknit - f2 1\nknit - b1 1\n";
+        assert_eq!(
+            &body(&program(tagged))[2..],
+            [
+                "row c1 front \"K-\" back \"-K\"",
+                "row c1 front \"-K\" back \"K-\""
+            ]
+        );
+    }
+
+    #[test]
+    fn all_needle_racking_is_rib_gating_with_the_back_needles_in_their_slots() {
+        // At rack -0.75, b(N+1) stands just right of fN: it is wale N's back needle.
+        let text = program(
+            "in 1\nrack -0.75\nknit + b1 1\nknit + f1 1\nknit + b2 1\nknit + f2 1\n\
+             rack -1\nxfer b2 f1\n",
+        );
+        let lines = body(&text);
+        assert_eq!(lines[0], "gating rib");
+        assert_eq!(lines[1], "wales 3");
+        assert_eq!(lines[3], "row c1 front \"-KK\" back \"KK-\"");
+        // Knitout rack -1 faces b2 with f1 as the diagram's rack 0 faces wale 2 with wale 2.
+        assert_eq!(lines[4], "xfer b2 -> front");
+        assert!(imported(&text).contains("fN is wale N+1, bN is wale N."));
+    }
+
+    #[test]
+    fn single_bed_knitting_while_racked_is_read_at_rack_zero() {
+        let text = program(
+            "in 1\nknit + f1 1\nknit + f2 1\nknit + f3 1\nrack 1\nknit - f3 1\n\
+             xfer f3 b2\nknit + f1 1\n",
+        );
+        assert_eq!(
+            &body(&text)[2..],
+            [
+                "row c1 front \"K\" * 3",
+                "row c1 front \"--K\"",
+                "rack 1",
+                "xfer f3 -> back",
+                "rack 0",
+                "row c1 front \"K--\"",
+            ]
+        );
+    }
+
+    #[test]
+    fn empty_transfers_are_skipped_and_drops_at_the_end_are_loops_left_on_the_needles() {
+        let text = program("in 1\nknit + f1 1\nknit + f2 1\nxfer f3 b3\ndrop f1\ndrop f2\nout 1\n");
+        assert_eq!(&body(&text)[2..], ["row c1 front \"K\" * 2"]);
+    }
+
+    #[test]
+    fn yarns_take_names_and_colours_from_their_descriptions() {
+        let text = ";!knitout-2\n;;Yarn-2: 50-50 Rust\n;;Yarn-3: #102030 Rust\n\
+                    ;;Carriers: 1 2 3\nin 3\nin 2\nin 1\nknit + f1 1\nknit + f1 2\n\
+                    knit + f1 3\n";
+        let lines = body(text);
+        assert_eq!(lines[1], "yarn c1  # carrier 1");
+        assert_eq!(
+            lines[2],
+            "yarn Rust color \"#b7410e\"  # carrier 2: 50-50 Rust"
+        );
+        assert_eq!(
+            lines[3],
+            "yarn c3 color \"#102030\"  # carrier 3: #102030 Rust"
+        );
+    }
+
+    #[test]
+    fn what_a_diagram_cannot_say_is_refused_at_its_line() {
+        let cases = [
+            ("in 1\nknit + f1 1\nsplit + f1 b1 1\n", "knitout::split", 5),
+            ("in 1\nknit + fs1 1\n", "knitout::slider", 4),
+            ("in 1\nin 2\nknit + f1 1 2\n", "knitout::plating", 5),
+            (
+                "in 1\nrack 1\nknit + f1 1\nknit + b1 1\n",
+                "knitout::racked_knitting",
+                5,
+            ),
+            (
+                "in 1\nrack 0.25\nknit + f1 1\nknit + b1 1\nrack -0.75\nknit - b2 1\n\
+                 knit - f1 1\n",
+                "knitout::racked_knitting",
+                8,
+            ),
+            ("in 1\nknit + f1 1\nxfer f1 b2\n", "knitout::xfer", 5),
+            (
+                "in 1\nknit + f1 1\nrack 0.25\nxfer f1 b1\n",
+                "knitout::xfer",
+                6,
+            ),
+            (
+                "in 1\nknit + f1 1\ndrop f1\nknit - f1 1\n",
+                "knitout::drop",
+                6,
+            ),
+            ("in 1\nknot + f1 1\n", "knitout::unknown", 4),
+            ("knit + f1 1\n", "knitout::carrier", 3),
+            ("in 4\n", "knitout::carrier", 3),
+            ("inhook 1\ninhook 2\n", "knitout::hook", 4),
+            ("in 1\nreleasehook 1\n", "knitout::hook", 4),
+            ("in 1\nknit + g1 1\n", "knitout::syntax", 4),
+            ("in 1\nknit +\n", "knitout::syntax", 4),
+            ("in 1\nmiss + f1\n", "knitout::syntax", 4),
+            ("rack two\n", "knitout::syntax", 3),
+            ("rack 1e300\n", "knitout::limit", 3),
+            ("in 1\nknit + f99999999999999 1\n", "knitout::limit", 4),
+            (
+                "in 1\nknit + f-1000000 1\nknit + f1000000 1\n",
+                "knitout::limit",
+                5,
+            ),
+            ("in 1\nout 1\n", "knitout::empty", 1),
+        ];
+        for (body, code, line) in cases {
+            assert_eq!(refused(&program(body)), (code, line), "{body}");
+        }
+    }
+
+    #[test]
+    fn machine_settings_are_ignored_with_one_warning_each() {
+        let text = program(
+            "x-speed-number 100\nx-speed-number 200\nstitch 10 20\nin 1\nknit + f1 1\n\
+             pause\npause\nout 1\n",
+        );
+        let (source, diagnostics) = import(&text);
+        assert!(source.is_some());
+        let ignored: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
+        assert_eq!(ignored, ["knitout::ignored"; 3]);
+    }
+
+    #[test]
+    fn a_missing_version_line_and_an_unreadable_knitc_comment_are_warnings() {
+        let (source, diagnostics) = import(";knitc wales many\nin 1\nknit + f1 1\n");
+        assert!(source.is_some());
+        let codes: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
+        assert_eq!(codes, ["knitout::version", "knitout::knitc_comment"]);
+    }
+
+    #[test]
+    fn garbage_is_refused_without_a_panic() {
+        for text in [
+            "",
+            "\n\n",
+            "knit",
+            "xfer f1",
+            "rack",
+            ";;Carriers:",
+            ";!knitout-",
+            "in 1\nknit + b-9223372036854775808 1",
+            "in 1\nknit + f9223372036854775807 1\nknit - f-9223372036854775807 1",
+            "in 1\nrack 999999\nxfer f1 b-999998\n",
+            "in 1\nknit + f1 1\nrack -1000000\nxfer f1 b1000001\n",
+            "\u{0}\u{1}\r\n;knitc course 99999999999\n;knitc yarn",
+            "in 1\nmiss + f1 1\n",
+        ] {
+            let (source, diagnostics) = import(text);
+            assert!(source.is_none(), "{text:?}");
+            assert!(has_errors(&diagnostics), "{text:?}");
+        }
+    }
+}

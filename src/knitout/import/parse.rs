@@ -1,0 +1,495 @@
+//! Reading knitout text: lines, headers, `;knitc` comments and instructions, each handed
+//! to the machine with its span.
+
+use super::MAX_NEEDLE_NUMBER;
+use super::machine::{Carrier, CarrierState, KnitoutNeedle, MetaYarn, Reader, Stitch};
+use crate::diagnostics::{Diagnostic, Span};
+use crate::diagram::params::SetOutcome;
+use crate::diagram::{Bed, Direction, MAX_WALES, Params};
+use crate::knitout::colors::hex_color;
+use crate::knitout::export::META;
+
+/// One whitespace-separated word of an instruction, with its span.
+#[derive(Clone, Copy)]
+pub(super) struct Token<'t> {
+    pub(super) text: &'t str,
+    pub(super) span: Span,
+}
+
+pub(super) fn tokens(code: &str, start: usize) -> Vec<Token<'_>> {
+    let mut out = Vec::new();
+    let mut word: Option<usize> = None;
+    for (i, c) in code.char_indices().chain([(code.len(), ' ')]) {
+        match (c.is_whitespace(), word) {
+            (true, Some(w)) => {
+                out.push(Token {
+                    text: &code[w..i],
+                    span: Span::new(start + w, start + i),
+                });
+                word = None;
+            }
+            (false, None) => word = Some(i),
+            _ => {}
+        }
+    }
+    out
+}
+
+pub(super) fn join(tokens: &[Token]) -> Span {
+    match (tokens.first(), tokens.last()) {
+        (Some(a), Some(b)) => a.span.join(b.span),
+        _ => Span::default(),
+    }
+}
+
+impl Reader {
+    pub(super) fn line(&mut self, index: usize, line: &str, start: usize) {
+        let span = Span::new(start, start + line.len());
+        if index == 0 {
+            if let Some(version) = line.strip_prefix(";!knitout-") {
+                if version.trim() != "2" {
+                    self.report(
+                        Diagnostic::warning(
+                            "knitout::version",
+                            format!("knitout version `{}` is read as version 2", version.trim()),
+                            span,
+                        )
+                        .with_label("version line")
+                        .with_help("knitc reads knitout-2 (spec v0.6)"),
+                    );
+                }
+                return;
+            }
+            self.report(
+                Diagnostic::warning(
+                    "knitout::version",
+                    "no `;!knitout-2` line: read as knitout-2",
+                    Span::new(start, start),
+                )
+                .with_label("the first line of a knitout program names its version")
+                .with_help("start the file with `;!knitout-2`"),
+            );
+        }
+        if let Some(meta) = line.strip_prefix(META) {
+            self.meta_comment(meta, start + META.len(), span);
+            return;
+        }
+        if !self.started
+            && let Some(header) = line.strip_prefix(";;")
+        {
+            self.header(header, start + 2, span);
+            return;
+        }
+        let code = line.split(';').next().unwrap_or("");
+        let words = tokens(code, start);
+        if !words.is_empty() {
+            self.started = true;
+            self.instruction(&words);
+        }
+    }
+
+    pub(super) fn header(&mut self, header: &str, start: usize, span: Span) {
+        let Some((key, value)) = header.split_once(':') else {
+            return; // a comment that happens to start with `;;`
+        };
+        let value = value.trim();
+        if key == "Carriers" {
+            let names: Vec<String> = value.split_whitespace().map(str::to_owned).collect();
+            for name in &names {
+                self.carrier_slot(name, span);
+            }
+            self.declared = Some(names);
+        } else if let Some(carrier) = key.strip_prefix("Yarn-") {
+            let slot = self.carrier_slot(carrier.trim(), Span::new(start, start + key.len()));
+            self.carriers[slot].description = Some(value.to_owned());
+        }
+        // Machine, Gauge, Width, Position and others say nothing about the fabric.
+    }
+
+    /// The index of a carrier by name, creating its record.
+    pub(super) fn carrier_slot(&mut self, name: &str, span: Span) -> usize {
+        if let Some(i) = self.carriers.iter().position(|c| c.name == name) {
+            return i;
+        }
+        self.carriers.push(Carrier {
+            name: name.to_owned(),
+            state: CarrierState::Out,
+            in_span: span,
+            description: None,
+            meta: None,
+        });
+        self.carriers.len() - 1
+    }
+
+    /// A carrier named by an instruction: it must be one of `;;Carriers:` when that is given.
+    pub(super) fn carrier(&mut self, token: Token) -> Option<usize> {
+        if let Some(declared) = &self.declared
+            && !declared.iter().any(|d| d == token.text)
+        {
+            let list = declared.join(" ");
+            self.report(
+                Diagnostic::error(
+                    "knitout::carrier",
+                    format!(
+                        "carrier `{}` is not one of the machine's carriers",
+                        token.text
+                    ),
+                    token.span,
+                )
+                .with_label("unknown carrier")
+                .with_help(format!("`;;Carriers:` lists {list}")),
+            );
+            return None;
+        }
+        Some(self.carrier_slot(token.text, token.span))
+    }
+
+    pub(super) fn meta_comment(&mut self, meta: &str, start: usize, span: Span) {
+        let words = tokens(meta, start);
+        let ok = match words.first().map(|t| t.text) {
+            Some("pattern") => {
+                let rest = meta
+                    .trim_start()
+                    .strip_prefix("pattern")
+                    .unwrap_or("")
+                    .trim();
+                unquote(rest)
+                    .map(|name| self.meta.pattern = Some(name))
+                    .is_some()
+            }
+            Some("wales") => match words.get(1).and_then(|t| t.text.parse::<u32>().ok()) {
+                Some(w) if w >= 1 && words.len() == 2 => {
+                    self.meta.wales = Some((w, span));
+                    true
+                }
+                _ => false,
+            },
+            Some("yarn") => self.meta_yarn(&words, span),
+            Some("set") => match words.as_slice() {
+                [_, key, equals, value] if equals.text == "=" => {
+                    let value = value.text.parse::<f64>().ok().filter(|&v| {
+                        matches!(
+                            Params::default().set(key.text, v),
+                            SetOutcome::Accepted | SetOutcome::Warning(_)
+                        )
+                    });
+                    // Written back as `.knit` writes numbers, whatever the comment's spelling.
+                    let text = value.map(|v| {
+                        if v.fract() == 0.0 && v.abs() < 1e15 {
+                            format!("{}", v as i64)
+                        } else {
+                            format!("{v:?}")
+                        }
+                    });
+                    if let Some(text) = &text {
+                        self.meta.params.push((key.text.to_owned(), text.clone()));
+                    }
+                    text.is_some()
+                }
+                _ => false,
+            },
+            Some("course") => match words.get(1).and_then(|t| t.text.parse::<u32>().ok()) {
+                Some(course) if words.len() == 2 => {
+                    self.end_pass();
+                    self.pending_course = Some(course);
+                    true
+                }
+                _ => false,
+            },
+            _ => false,
+        };
+        if !ok {
+            self.report(
+                Diagnostic::warning(
+                    "knitout::knitc_comment",
+                    "unreadable `;knitc` comment, ignored",
+                    span,
+                )
+                .with_label("knitc writes these comments; this one is not one of its forms")
+                .with_help(
+                    "forms: `pattern \"NAME\"`, `wales N`, `yarn CARRIER NAME [color \"#rrggbb\"] \
+                     [radius R]`, `set KEY = VALUE`, `course N`",
+                ),
+            );
+        }
+    }
+
+    pub(super) fn meta_yarn(&mut self, words: &[Token], span: Span) -> bool {
+        let [_, carrier, name, rest @ ..] = words else {
+            return false;
+        };
+        if !is_identifier(name.text) {
+            return false;
+        }
+        let mut yarn = MetaYarn {
+            name: name.text.to_owned(),
+            color: None,
+            radius: None,
+        };
+        for pair in rest.chunks(2) {
+            match pair {
+                [key, value] if key.text == "color" => {
+                    match unquote(value.text).as_deref().and_then(hex_color) {
+                        Some(color) => yarn.color = Some(color),
+                        None => return false,
+                    }
+                }
+                [key, value] if key.text == "radius" => match value.text.parse::<f64>() {
+                    Ok(r) if r.is_finite() && r > 0.0 => yarn.radius = Some(r),
+                    _ => return false,
+                },
+                _ => return false,
+            }
+        }
+        let slot = self.carrier_slot(carrier.text, span);
+        self.carriers[slot].meta = Some(yarn);
+        true
+    }
+
+    pub(super) fn instruction(&mut self, words: &[Token]) {
+        let opcode = words[0];
+        let args = &words[1..];
+        let span = join(words);
+        match opcode.text {
+            "in" | "inhook" | "releasehook" | "out" | "outhook" => {
+                self.end_pass();
+                if args.is_empty() {
+                    self.syntax(span, &format!("{} CARRIERS", opcode.text));
+                }
+                for token in args {
+                    if let Some(carrier) = self.carrier(*token) {
+                        self.carrier_op(opcode.text, carrier, span);
+                    }
+                }
+            }
+            "knit" | "tuck" | "miss" => {
+                let usage = format!("{} DIRECTION NEEDLE CARRIERS", opcode.text);
+                let [direction, needle, carriers @ ..] = args else {
+                    return self.syntax(span, &usage);
+                };
+                let (Some(direction), Some(needle)) =
+                    (self.direction(*direction), self.needle(*needle))
+                else {
+                    return;
+                };
+                let stitch = match opcode.text {
+                    "knit" => Stitch::Knit,
+                    "tuck" => Stitch::Tuck,
+                    _ => Stitch::Miss,
+                };
+                self.stitch(stitch, direction, needle, carriers, span);
+            }
+            "split" => {
+                let [direction, from, to, carriers @ ..] = args else {
+                    return self.syntax(span, "split DIRECTION NEEDLE NEEDLE CARRIERS");
+                };
+                let parsed = (
+                    self.direction(*direction),
+                    self.needle(*from),
+                    self.needle(*to),
+                );
+                let (Some(_), Some(from), Some(to)) = parsed else {
+                    return;
+                };
+                if carriers.is_empty() {
+                    // Without yarn a split is a transfer.
+                    return self.xfer(from, to, span);
+                }
+                self.end_pass();
+                self.refuse(
+                    "split",
+                    Diagnostic::error(
+                        "knitout::split",
+                        "`split` cannot be represented: it pulls a new loop through the old \
+                         ones and keeps them, moved to the other bed, so they are knitted \
+                         through twice; a diagram knits a loop off once",
+                        span,
+                    )
+                    .with_label("the first split (and any later ones)")
+                    .with_help("use `xfer` and `knit` instead where the fabric allows"),
+                );
+            }
+            "xfer" => {
+                let [from, to] = args else {
+                    return self.syntax(span, "xfer NEEDLE NEEDLE");
+                };
+                if let (Some(from), Some(to)) = (self.needle(*from), self.needle(*to)) {
+                    self.xfer(from, to, span);
+                }
+            }
+            "drop" | "amiss" => {
+                let [needle] = args else {
+                    return self.syntax(span, &format!("{} NEEDLE", opcode.text));
+                };
+                if let Some(needle) = self.needle(*needle)
+                    && opcode.text == "drop"
+                {
+                    self.drop(needle, span);
+                }
+                // amiss raises a needle without yarn: nothing happens to the fabric.
+            }
+            "rack" => {
+                let [value] = args else {
+                    return self.syntax(span, "rack RACKING");
+                };
+                match value.text.parse::<f64>() {
+                    Ok(r) if r.abs() > f64::from(MAX_WALES) => self.report(
+                        Diagnostic::error(
+                            "knitout::limit",
+                            format!("racking {} is wider than any bed", value.text),
+                            value.span,
+                        )
+                        .with_label(format!("the limit is {MAX_WALES} needles")),
+                    ),
+                    Ok(r) if r.is_finite() => {
+                        if r != self.racking {
+                            self.end_pass();
+                            self.racking = r;
+                            self.rack_span = Some(span);
+                        }
+                    }
+                    _ => self.report(
+                        Diagnostic::error(
+                            "knitout::syntax",
+                            format!("`{}` is not a racking", value.text),
+                            value.span,
+                        )
+                        .with_label("expected a number such as 1, -2 or 0.25"),
+                    ),
+                }
+            }
+            "stitch" => self.ignored(
+                "stitch",
+                "`stitch` (loop size) is ignored: the model's loop size comes from \
+                 `wale_pitch` and `course_height`"
+                    .to_owned(),
+                span,
+            ),
+            "pause" => self.ignored(
+                "pause",
+                "`pause` is ignored: a diagram has no machine stops".to_owned(),
+                span,
+            ),
+            x if x.starts_with("x-") => self.ignored(
+                x,
+                format!("extension `{x}` is ignored: it sets the machine, not the fabric"),
+                span,
+            ),
+            other => self.report(
+                Diagnostic::error(
+                    "knitout::unknown",
+                    format!("unknown knitout operation `{other}`"),
+                    opcode.span,
+                )
+                .with_label("not an operation of knitout v0.6")
+                .with_help(
+                    "operations: in inhook releasehook out outhook knit tuck miss split xfer \
+                     drop amiss rack stitch pause, and x- extensions",
+                ),
+            ),
+        }
+    }
+
+    pub(super) fn syntax(&mut self, span: Span, usage: &str) {
+        self.report(
+            Diagnostic::error("knitout::syntax", format!("expected `{usage}`"), span)
+                .with_label("wrong number of arguments"),
+        );
+    }
+
+    pub(super) fn direction(&mut self, token: Token) -> Option<Direction> {
+        match token.text {
+            "+" => Some(Direction::Right),
+            "-" => Some(Direction::Left),
+            other => {
+                self.report(
+                    Diagnostic::error(
+                        "knitout::syntax",
+                        format!("`{other}` is not a direction"),
+                        token.span,
+                    )
+                    .with_label("expected `+` (rightward) or `-` (leftward)"),
+                );
+                None
+            }
+        }
+    }
+
+    pub(super) fn needle(&mut self, token: Token) -> Option<KnitoutNeedle> {
+        let text = token.text;
+        let (bed, rest) = match text.split_at_checked(1) {
+            Some(("f", rest)) => (Some(Bed::Front), rest),
+            Some(("b", rest)) => (Some(Bed::Back), rest),
+            _ => (None, ""),
+        };
+        let (slider, number) = match rest.strip_prefix('s') {
+            Some(number) => (true, number),
+            None => (false, rest),
+        };
+        match (bed, number.parse::<i64>()) {
+            (Some(_), Ok(number)) if number.unsigned_abs() > MAX_NEEDLE_NUMBER => {
+                self.report(
+                    Diagnostic::error(
+                        "knitout::limit",
+                        format!("needle number {number} is out of range"),
+                        token.span,
+                    )
+                    .with_label(format!(
+                        "needle numbers are limited to ±{MAX_NEEDLE_NUMBER}"
+                    )),
+                );
+                None
+            }
+            (Some(bed), Ok(number)) if !slider => Some(KnitoutNeedle { bed, number }),
+            (Some(_), Ok(_)) => {
+                self.refuse(
+                    "slider",
+                    Diagnostic::error(
+                        "knitout::slider",
+                        format!(
+                            "slider `{text}` cannot be represented: a diagram has needles only"
+                        ),
+                        token.span,
+                    )
+                    .with_label("the first slider (and any later ones)")
+                    .with_help("knitc's bed is front and back needles; sliders hold loops aside"),
+                );
+                None
+            }
+            _ => {
+                self.report(
+                    Diagnostic::error(
+                        "knitout::syntax",
+                        format!("`{text}` is not a needle"),
+                        token.span,
+                    )
+                    .with_label("expected a needle such as f3 or b-1"),
+                );
+                None
+            }
+        }
+    }
+}
+
+/// A `.knit` string literal's contents.
+pub(super) fn unquote(text: &str) -> Option<String> {
+    let inner = text.strip_prefix('"')?.strip_suffix('"')?;
+    let mut out = String::new();
+    let mut chars = inner.chars();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' => out.push(chars.next()?),
+            '"' => return None,
+            c => out.push(c),
+        }
+    }
+    Some(out)
+}
+
+pub(super) fn is_identifier(text: &str) -> bool {
+    let mut chars = text.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}

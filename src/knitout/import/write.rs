@@ -1,0 +1,415 @@
+//! The `.knit` file an imported program becomes: gating and needle numbering, yarns, rows,
+//! transfers and courses.
+
+use std::collections::HashSet;
+
+use super::machine::{Carrier, Pass, Reader, Step, Stitch};
+use super::parse::is_identifier;
+use crate::diagnostics::{Diagnostic, Span, has_errors};
+use crate::diagram::courses::machine_courses;
+use crate::diagram::{Bed, Gating, MAX_STITCHES, MAX_WALES, Op};
+use crate::knitout::colors::{hex_color, named_color};
+use crate::knitout::knit_text::{self, Item, KnitFile, YarnDecl};
+use crate::knitout::{NeedleMap, facing, racking_text};
+
+/// How the program's needles and rackings become the diagram's.
+pub(super) struct Layout {
+    pub(super) gating: Gating,
+    pub(super) map: NeedleMap,
+    pub(super) wales: u32,
+}
+
+/// Decides gating and numbering and writes the `.knit` file, or reports why it cannot.
+pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Option<String> {
+    let passes: Vec<&Pass> = reader
+        .steps
+        .iter()
+        .filter_map(|step| match step {
+            Step::Pass(pass) => Some(pass),
+            Step::Xfer { .. } => None,
+        })
+        .collect();
+    let knits = passes.iter().any(|p| p.stitches().next().is_some());
+    if !knits {
+        diagnostics.push(
+            Diagnostic::error(
+                "knitout::empty",
+                "the program knits nothing: a `.knit` file needs at least one loop or tuck",
+                Span::new(0, 0),
+            )
+            .with_label("program starts here")
+            .with_help("a pass of knit and tuck with a carrier becomes a row"),
+        );
+        return None;
+    }
+    let layout = layout(reader, &passes, diagnostics)?;
+    let yarns = yarns(reader, &passes);
+    let body = body(reader, &layout, &yarns);
+    let mut comments = vec!["Imported from knitout by knitc.".to_owned()];
+    let map = layout.map;
+    comments.push(format!(
+        "Knitout needle fN is wale {}, bN is wale {}.",
+        offset_text(map.wale(Bed::Front, 0)),
+        offset_text(map.wale(Bed::Back, 0))
+    ));
+    if layout.gating == Gating::Rib {
+        comments.push("Both beds knit at an all-needle (fractional) racking: rib gating.".into());
+    }
+    let file = KnitFile {
+        comments,
+        pattern: reader.meta.pattern.clone(),
+        gating: layout.gating,
+        wales: layout.wales,
+        yarns: yarn_decls(&reader.carriers, &yarns),
+        params: reader.meta.params.clone(),
+        body,
+    };
+    Some(knit_text::write(&file))
+}
+
+/// `N`, `N+2` or `N-1`: a wale as knitout needle N plus an offset.
+pub(super) fn offset_text(offset: i64) -> String {
+    match offset {
+        0 => "N".to_owned(),
+        o if o > 0 => format!("N+{o}"),
+        o => format!("N{o}"),
+    }
+}
+
+/// Gating from the racking the beds are knitted at, the back-bed offset that puts the back
+/// needles into their rib slots, and the shift that makes the leftmost needle wale 1.
+pub(super) fn layout(
+    reader: &Reader,
+    passes: &[&Pass],
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<Layout> {
+    let fractional = |p: &&&Pass| p.racking.fract() != 0.0;
+    let reference = passes
+        .iter()
+        .filter(fractional)
+        .find(|p| p.both_beds())
+        .or_else(|| passes.iter().find(fractional));
+    let (gating, back_offset) = match reference {
+        Some(p) => (Gating::Rib, p.racking.floor() as i64),
+        None => (Gating::Interlock, 0),
+    };
+    for pass in passes.iter().filter(|p| p.both_beds()) {
+        let r = pass.racking;
+        let readable = match gating {
+            Gating::Interlock => r == 0.0,
+            Gating::Rib if r.fract() != 0.0 => r.floor() as i64 == back_offset,
+            Gating::Rib => (0..=1).contains(&(r as i64 - back_offset)),
+        };
+        if readable {
+            continue;
+        }
+        let message = format!(
+            "knitting on both beds at racking {} cannot be represented",
+            racking_text(r)
+        );
+        let mut d = Diagnostic::error("knitout::racked_knitting", message, pass.span())
+            .with_label("this pass stitches on both beds");
+        if let Some(at) = pass.rack_span {
+            d = d.with_related(at, "racking set here");
+        }
+        d = match reference {
+            Some(first) => d
+                .with_related(
+                    first.span(),
+                    "the all-needle knitting that sets the rib gating",
+                )
+                .with_help(format!(
+                    "a diagram has one gating: this program knits both beds at racking {}, \
+                     so only that racking and the whole rackings {} and {} beside it can be read",
+                    racking_text(first.racking),
+                    back_offset,
+                    back_offset + 1
+                )),
+            None => d.with_help(
+                "rows knit both beds at racking 0 (interlock) or at one all-needle racking \
+                 such as 0.25 (rib); knitting while racked moves loops a diagram cannot follow",
+            ),
+        };
+        diagnostics.push(d);
+    }
+    if has_errors(diagnostics) {
+        return None;
+    }
+    let shifted = NeedleMap {
+        base: 1,
+        back_offset,
+    };
+    // The lowest and highest wale before the shift, and the needle that last widened them.
+    let mut extent: Option<(i64, i64, Span)> = None;
+    let mut include = |bed, number, span| {
+        let w = shifted.wale(bed, number);
+        extent = match extent {
+            Some((low, high, at)) if (low..=high).contains(&w) => Some((low, high, at)),
+            Some((low, high, _)) => Some((low.min(w), high.max(w), span)),
+            None => Some((w, w, span)),
+        };
+    };
+    for step in &reader.steps {
+        match step {
+            Step::Pass(pass) => {
+                for op in pass.stitches() {
+                    include(op.needle.bed, op.needle.number, op.span);
+                }
+            }
+            Step::Xfer {
+                from,
+                racking,
+                span,
+            } => {
+                include(from.bed, from.number, *span);
+                let to = facing(from.bed, from.number, *racking);
+                include(from.bed.opposite(), to, *span);
+            }
+        }
+    }
+    let (low, high, widest) = extent?;
+    let span = i128::from(high) - i128::from(low) + 1;
+    if span > i128::from(MAX_WALES) {
+        diagnostics.push(
+            Diagnostic::error(
+                "knitout::limit",
+                format!("the needles span {span} wales, the limit is {MAX_WALES}"),
+                widest,
+            )
+            .with_label("this needle widens the bed past the limit"),
+        );
+        return None;
+    }
+    let stitches = span as u128 * passes.len() as u128;
+    if stitches > MAX_STITCHES {
+        diagnostics.push(
+            Diagnostic::error(
+                "knitout::limit",
+                format!(
+                    "{} rows of {span} wales are {stitches} stitches, the limit is {MAX_STITCHES}",
+                    passes.len()
+                ),
+                Span::new(0, 0),
+            )
+            .with_label("program starts here"),
+        );
+        return None;
+    }
+    let (base, wales) = match reader.meta.wales {
+        Some((w, _)) if low >= 1 && high <= i64::from(w) => (1, w),
+        Some((w, at)) => {
+            diagnostics.push(
+                Diagnostic::warning(
+                    "knitout::knitc_comment",
+                    format!(
+                        "the program's needles span wales {low}..{high}, outside the {w} wales \
+                         this comment gives; the comment is ignored"
+                    ),
+                    at,
+                )
+                .with_label("wales from knitc's export"),
+            );
+            (low, span as u32)
+        }
+        None => (low, span as u32),
+    };
+    Some(Layout {
+        gating,
+        map: NeedleMap { base, back_offset },
+        wales,
+    })
+}
+
+/// The carriers that become yarns, in the machine's carrier order: those that knit and those
+/// a `;knitc yarn` comment declares.
+pub(super) fn yarns(reader: &Reader, passes: &[&Pass]) -> Vec<usize> {
+    let used: HashSet<usize> = passes.iter().map(|p| p.carrier).collect();
+    let mut yarns: Vec<usize> = (0..reader.carriers.len())
+        .filter(|c| used.contains(c) || reader.carriers[*c].meta.is_some())
+        .collect();
+    let order = |c: &usize| {
+        let name = &reader.carriers[*c].name;
+        let declared = reader
+            .declared
+            .as_ref()
+            .and_then(|d| d.iter().position(|n| n == name));
+        (declared.is_none(), declared, name.parse::<i64>().ok(), *c)
+    };
+    yarns.sort_by_key(order);
+    yarns
+}
+
+/// The yarn declarations: names and colours from `;knitc yarn` comments, else from the
+/// `;;Yarn-N` description (its last word that is a name, a colour word or `#rrggbb`), else
+/// `cN` for carrier N and a palette colour.
+pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl> {
+    let mut taken: HashSet<String> = yarns
+        .iter()
+        .filter_map(|&c| carriers[c].meta.as_ref().map(|m| m.name.clone()))
+        .collect();
+    let mut decls = Vec::new();
+    for &c in yarns {
+        let record = &carriers[c];
+        let note = match &record.description {
+            Some(description) => format!("carrier {}: {description}", record.name),
+            None => format!("carrier {}", record.name),
+        };
+        if let Some(meta) = &record.meta {
+            decls.push(YarnDecl {
+                name: meta.name.clone(),
+                color: meta.color,
+                radius: meta.radius,
+                note: format!("carrier {}", record.name),
+            });
+            continue;
+        }
+        let words: Vec<&str> = record
+            .description
+            .as_deref()
+            .unwrap_or("")
+            .split_whitespace()
+            .collect();
+        let color = words
+            .iter()
+            .find_map(|w| hex_color(w).or_else(|| named_color(w)));
+        let plain: String = record
+            .name
+            .chars()
+            .map(|ch| if ch.is_ascii_alphanumeric() { ch } else { '_' })
+            .collect();
+        let fallback = format!("c{plain}");
+        let described = words.iter().rev().find(|w| is_identifier(w));
+        let mut name = match described {
+            Some(word) if !taken.contains(*word) => word.to_string(),
+            _ => fallback.clone(),
+        };
+        let mut suffix = 2;
+        while taken.contains(&name) {
+            name = format!("{fallback}_{suffix}");
+            suffix += 1;
+        }
+        taken.insert(name.clone());
+        decls.push(YarnDecl {
+            name,
+            color,
+            radius: None,
+            note,
+        });
+    }
+    decls
+}
+
+/// The body: rows, transfers and the racks they need, with `;knitc course` groups as courses.
+pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Item> {
+    let map = layout.map;
+    let w = layout.wales as usize;
+    let mut flat: Vec<(Item, Option<u32>)> = Vec::new();
+    let mut racking = 0i64;
+    for step in &reader.steps {
+        match step {
+            Step::Pass(pass) => {
+                if racking != 0 {
+                    racking = 0;
+                    flat.push((Item::Rack(0), None));
+                }
+                let mut front = vec![Op::Float; w];
+                let mut back = vec![Op::Float; w];
+                for op in pass.stitches() {
+                    let wale = map.wale(op.needle.bed, op.needle.number) as usize;
+                    let chart = match op.needle.bed {
+                        Bed::Front => &mut front,
+                        Bed::Back => &mut back,
+                    };
+                    chart[wale - 1] = if op.stitch == Stitch::Knit {
+                        Op::Knit
+                    } else {
+                        Op::Tuck
+                    };
+                }
+                let yarn = yarns.iter().position(|&c| c == pass.carrier).unwrap_or(0);
+                let row = Item::Row {
+                    yarn,
+                    direction: pass.direction,
+                    front,
+                    back,
+                };
+                flat.push((row, pass.course));
+            }
+            Step::Xfer {
+                from, racking: r, ..
+            } => {
+                let needed = map.diagram_racking(*r as f64);
+                if needed != racking {
+                    racking = needed;
+                    flat.push((Item::Rack(needed), None));
+                }
+                let wale = map.wale(from.bed, from.number) as u32;
+                match flat.last_mut() {
+                    Some((Item::Xfer { from: bed, wales }, _)) if *bed == from.bed => {
+                        wales.push(wale)
+                    }
+                    _ => flat.push((
+                        Item::Xfer {
+                            from: from.bed,
+                            wales: vec![wale],
+                        },
+                        None,
+                    )),
+                }
+            }
+        }
+    }
+    // Transfers at the very end leave the machine racked as the program left it.
+    if matches!(reader.steps.last(), Some(Step::Xfer { .. })) && reader.racking.fract() == 0.0 {
+        let last = map.diagram_racking(reader.racking);
+        if last != racking && last.unsigned_abs() < layout.wales as u64 {
+            flat.push((Item::Rack(last), None));
+        }
+    }
+    group_courses(flat, w)
+}
+
+/// Rows tagged with one course, and what stands between them, become a `course { }` block; so
+/// do untagged rows that a machine knits into one course (the diagram's rule, which `knitc
+/// check` warns of in a hand-written file).
+pub(super) fn group_courses(flat: Vec<(Item, Option<u32>)>, wales: usize) -> Vec<Item> {
+    let untagged = flat.iter().map(|(item, tag)| match (item, tag) {
+        (Item::Row { front, back, .. }, None) => Some((front.as_slice(), back.as_slice())),
+        _ => None,
+    });
+    let mut machine = machine_courses(untagged, wales).into_iter().peekable();
+    let mut groups: Vec<(usize, usize)> = Vec::new();
+    let mut i = 0;
+    while i < flat.len() {
+        let mut end = i + 1;
+        if let (Item::Row { .. }, Some(course)) = &flat[i] {
+            let mut rows = 1;
+            for (j, (item, tag)) in flat.iter().enumerate().skip(i + 1) {
+                if let Item::Row { .. } = item {
+                    if *tag != Some(*course) {
+                        break;
+                    }
+                    rows += 1;
+                    end = j + 1;
+                }
+            }
+            if rows < 2 {
+                end = i + 1;
+            }
+        } else if let Some(group) = machine.next_if(|g| g.start == i) {
+            end = group.end;
+        }
+        groups.push((i, end));
+        i = end;
+    }
+    let mut items = flat.into_iter().map(|(item, _)| item);
+    let mut out = Vec::new();
+    for (start, end) in groups {
+        if end - start == 1 {
+            out.extend(items.next());
+        } else {
+            out.push(Item::Course(items.by_ref().take(end - start).collect()));
+        }
+    }
+    out
+}
