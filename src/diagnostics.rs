@@ -229,15 +229,42 @@ pub enum Style {
     Plain,
 }
 
+/// How much source text a rendered diagnostic quotes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quoting {
+    /// Each labelled line with one line of context either side, and every related span: a
+    /// `.knit` file is read by its author, to whom the lines around help.
+    Context,
+    /// The labelled line alone and at most one related span: a generated program (knitout)
+    /// has long runs of alike lines, and its errors can be many.
+    Brief,
+}
+
 /// Renders diagnostics as miette reports, one after the other.
 pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], style: Style, width: usize) -> String {
+    render_quoting(file, diagnostics, style, width, Quoting::Context)
+}
+
+/// Renders diagnostics as [`render`] does, quoting as much of the source as `quoting` says.
+pub fn render_quoting(
+    file: &SourceFile,
+    diagnostics: &[Diagnostic],
+    style: Style,
+    width: usize,
+    quoting: Quoting,
+) -> String {
     let theme = match style {
         Style::Fancy => GraphicalTheme::unicode(),
         Style::Plain => GraphicalTheme::unicode_nocolor(),
     };
+    let context_lines = match quoting {
+        Quoting::Context => 1,
+        Quoting::Brief => 0,
+    };
     let handler = GraphicalReportHandler::new_themed(theme)
         .with_width(width)
-        .with_links(false);
+        .with_links(false)
+        .with_context_lines(context_lines);
     let source = NamedSource::new(file.name.clone(), file.text.clone());
     let mut out = String::new();
     for diagnostic in diagnostics {
@@ -251,6 +278,10 @@ pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], style: Style, width
             help,
             source: &source,
             file,
+            related: match quoting {
+                Quoting::Context => diagnostic.related.len(),
+                Quoting::Brief => 1,
+            },
         };
         if handler.render_report(&mut out, &report).is_err() {
             out.push_str(&report.to_string());
@@ -345,6 +376,8 @@ struct Located<'a> {
     help: Option<String>,
     source: &'a NamedSource<Arc<str>>,
     file: &'a SourceFile,
+    /// How many of the related spans are quoted.
+    related: usize,
 }
 
 impl fmt::Debug for Located<'_> {
@@ -399,7 +432,8 @@ impl miette::Diagnostic for Located<'_> {
             Some(self.diagnostic.label.clone()).filter(|l| !l.is_empty()),
             (start, len),
         );
-        let related = self.diagnostic.related.iter().map(move |(span, label)| {
+        let related = self.diagnostic.related.iter().take(self.related);
+        let related = related.map(move |(span, label)| {
             LabeledSpan::new_with_span(Some(label.clone()), clamp(*span))
         });
         Some(Box::new(std::iter::once(primary).chain(related)))
@@ -435,6 +469,37 @@ mod tests {
         assert!(text.contains("3 needles"), "{text}");
         assert!(text.contains("add 1 symbol"), "{text}");
         assert!(!text.contains('\u{1b}'), "plain output has no escape codes");
+    }
+
+    #[test]
+    fn brief_quoting_shows_the_labelled_lines_and_one_related_span() {
+        let text = "one\ntwo\nthree\nfour\nfive\nsix\nseven\n";
+        let at = |word: &str| {
+            let start = text.find(word).unwrap();
+            Span::new(start, start + word.len())
+        };
+        let d = Diagnostic::error("knit::test", "problem", at("five"))
+            .with_label("here")
+            .with_related(at("two"), "first cause")
+            .with_related(at("seven"), "second cause");
+        let file = SourceFile::new("t.knit", text);
+        let brief = render_quoting(
+            &file,
+            std::slice::from_ref(&d),
+            Style::Plain,
+            80,
+            Quoting::Brief,
+        );
+        for shown in ["five", "two", "first cause"] {
+            assert!(brief.contains(shown), "{brief}");
+        }
+        for hidden in ["one", "three", "four", "six", "seven", "second cause"] {
+            assert!(!brief.contains(hidden), "{hidden} in {brief}");
+        }
+        let full = render(&file, &[d], Style::Plain, 80);
+        for shown in ["four", "six", "seven", "second cause"] {
+            assert!(full.contains(shown), "{full}");
+        }
     }
 
     #[test]

@@ -17,7 +17,7 @@ pub fn run<O: Write, E: Write>(path: &str, out_path: &str, output: &mut Output<O
     let (text, mut diagnostics) = crate::syntax::decode(&bytes);
     let (source, imported) = crate::knitout::import(&text);
     diagnostics.extend(imported);
-    output.diagnostics(&SourceFile::new(name, text), &diagnostics);
+    output.brief_diagnostics(&SourceFile::new(name, text), &diagnostics);
     match source {
         Some(source) if !has_errors(&diagnostics) => write_text(out_path, &source, output),
         _ => EXIT_ERRORS,

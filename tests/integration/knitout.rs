@@ -6,7 +6,7 @@
 use std::path::Path;
 use std::process::Command;
 
-use knitc::diagnostics::{Diagnostic, SourceFile, Style, has_errors, render};
+use knitc::diagnostics::{Diagnostic, Quoting, SourceFile, Style, has_errors, render_quoting};
 use knitc::diagram::{Bed, Diagram, EventKind};
 use knitc::relax::{RelaxOptions, relax};
 use proptest::prelude::*;
@@ -20,8 +20,15 @@ fn file_name(path: &Path) -> String {
     path.file_name().unwrap().to_string_lossy().into_owned()
 }
 
+/// As `knitc import` quotes them: the labelled lines only.
 fn rendered(name: &str, text: &str, diagnostics: &[Diagnostic]) -> String {
-    render(&SourceFile::new(name, text), diagnostics, Style::Plain, 100)
+    render_quoting(
+        &SourceFile::new(name, text),
+        diagnostics,
+        Style::Plain,
+        100,
+        Quoting::Brief,
+    )
 }
 
 fn example_paths() -> Vec<std::path::PathBuf> {
@@ -443,4 +450,33 @@ proptest! {
             assert_same_diagram("random program", &diagram, &again, Events::Every);
         }
     }
+}
+
+#[test]
+fn a_program_with_thousands_of_errors_prints_a_few_kilobytes_and_their_count() {
+    let mut program = String::from(";!knitout-2\n;;Carriers: 1\n");
+    for i in 0..3000 {
+        program.push_str(&format!("xfer f{i} f{}\n", i + 1));
+    }
+    let scratch = std::env::temp_dir().join(format!("knitc-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).unwrap();
+    let input = scratch.join("errors.k");
+    std::fs::write(&input, &program).unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_knitc"))
+        .args(["import", "--color", "never"])
+        .arg(&input)
+        .args(["-o", "-"])
+        .output()
+        .unwrap();
+    std::fs::remove_dir_all(&scratch).unwrap();
+    let stderr = String::from_utf8(output.stderr).unwrap();
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(stderr.len() < 5000, "{} bytes:\n{stderr}", stderr.len());
+    // The import keeps 200 diagnostics; five are shown, one line each.
+    assert_eq!(stderr.matches("stays on one bed").count(), 5, "{stderr}");
+    assert!(!stderr.contains("xfer f5 f6"), "{stderr}");
+    assert!(
+        stderr.ends_with("… and 195 more errors, not shown\n"),
+        "{stderr}"
+    );
 }

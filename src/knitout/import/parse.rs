@@ -64,7 +64,7 @@ impl Reader {
                 Diagnostic::warning(
                     "knitout::version",
                     "no `;!knitout-2` line: read as knitout-2",
-                    Span::new(start, start),
+                    span,
                 )
                 .with_label("the first line of a knitout program names its version")
                 .with_help("start the file with `;!knitout-2`"),
