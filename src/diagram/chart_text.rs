@@ -145,6 +145,15 @@ fn event_lines(out: &mut String, indent: &str, events: &[Event], after_last: boo
                 };
                 transfers.push(format!("{from}>{to}{stack}"));
             }
+            EventKind::Drop { needle, .. } => {
+                flush(&mut transfers, &mut lines, racking);
+                match lines.last_mut() {
+                    Some(line) if line.starts_with("drop ") => {
+                        line.push_str(&format!(" {needle}"));
+                    }
+                    _ => lines.push(format!("drop {needle}")),
+                }
+            }
         }
     }
     flush(&mut transfers, &mut lines, racking);
@@ -172,9 +181,14 @@ fn summary(out: &mut String, diagram: &Diagram) {
         .iter()
         .filter(|e| matches!(e.kind, EventKind::Transfer { .. }))
         .count();
+    let dropped = diagram.loops.iter().filter(|l| l.dropped).count();
+    let dropped = match dropped {
+        0 => String::new(),
+        n => format!(", {n} dropped"),
+    };
     let _ = writeln!(
         out,
-        "{loops} loops, {tucks} tucks ({open_tucks} never knitted off), {moved} held on another needle than they were formed on, {on_needles} loops left on the needles, {transfers} transfers"
+        "{loops} loops, {tucks} tucks ({open_tucks} never knitted off), {moved} held on another needle than they were formed on, {on_needles} loops left on the needles, {transfers} transfers{dropped}"
     );
 }
 

@@ -119,8 +119,11 @@ pub struct Loop {
     /// The needle it was formed on.
     pub formed: Needle,
     pub kind: StitchKind,
-    /// The needle holding it when it was knitted off (after transfers), or at the end.
+    /// The needle holding it when it was knitted off or dropped (after transfers), or at the
+    /// end.
     pub held: Needle,
+    /// Whether a `drop` took it off its needle: then no later loop knits it off.
+    pub dropped: bool,
     knitted_off_by: LoopId,
 }
 
@@ -151,7 +154,7 @@ pub fn column(needle: Needle) -> u32 {
 pub struct Event {
     /// The row this event happens before (`rows.len()` for events after the last row).
     pub before_row: u32,
-    /// The statement that caused it (an `xfer`, `rack` or `cable`).
+    /// The statement that caused it (an `xfer`, `drop`, `rack` or `cable`).
     pub span: Span,
     pub kind: EventKind,
 }
@@ -166,6 +169,11 @@ pub enum EventKind {
         /// Loops and tucks moved.
         loops: u32,
         racking: i32,
+    },
+    /// The loops of `needle` left it (`loops` of them, possibly none).
+    Drop {
+        needle: Needle,
+        loops: u32,
     },
 }
 

@@ -43,7 +43,24 @@ pub fn export(diagram: &Diagram) -> String {
             }
         }
     }
+    take_off(diagram, &mut out);
     out
+}
+
+/// The take-off: every needle that still holds loops drops them, front bed then back, left
+/// to right, so that the fabric leaves the machine as the program ends.
+fn take_off(diagram: &Diagram, out: &mut String) {
+    let mut held: Vec<Needle> = diagram
+        .loops
+        .iter()
+        .filter(|l| l.knitted_off_by().is_none() && !l.dropped)
+        .map(|l| l.held)
+        .collect();
+    held.sort();
+    held.dedup();
+    for needle in held {
+        let _ = writeln!(out, "drop {}", knitout(needle));
+    }
 }
 
 fn header(diagram: &Diagram, out: &mut String) {
@@ -159,6 +176,9 @@ impl PassWriter<'_> {
                 } => {
                     self.rack(map.knitout_racking(i64::from(racking)) as f64);
                     let _ = writeln!(self.out, "xfer {} {}", knitout(from), knitout(to));
+                }
+                EventKind::Drop { needle, .. } => {
+                    let _ = writeln!(self.out, "drop {}", knitout(needle));
                 }
             }
         }
@@ -309,6 +329,10 @@ mod tests {
                 "knit + b2 1",
                 "knit + f3 1",
                 "outhook 1",
+                "drop f1",
+                "drop f2",
+                "drop f3",
+                "drop b2",
             ]
         );
     }
@@ -333,6 +357,9 @@ mod tests {
                 "knit - f2 1",
                 "knit - f1 1",
                 "out 1",
+                "drop f1",
+                "drop f2",
+                "drop b2",
             ]
         );
     }
@@ -359,6 +386,10 @@ mod tests {
                 "knit - f3 1",
                 "out 1",
                 "out 2",
+                "drop f1",
+                "drop f2",
+                "drop f3",
+                "drop f4",
             ]
         );
     }

@@ -32,6 +32,11 @@ pub(super) enum Item {
         wales: Vec<u32>,
     },
     Rack(i64),
+    /// The needles of one bed whose loops are dropped.
+    Drop {
+        bed: Bed,
+        wales: Vec<u32>,
+    },
     Course(Vec<Item>),
 }
 
@@ -131,24 +136,10 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
             vec![line]
         }
         Item::Xfer { from, wales } => {
-            let mut line = "xfer".to_owned();
-            let letter = from.letter();
-            let mut i = 0;
-            while i < wales.len() {
-                let mut j = i;
-                while j + 1 < wales.len() && wales[j + 1] == wales[j] + 1 {
-                    j += 1;
-                }
-                if j == i {
-                    let _ = write!(line, " {letter}{}", wales[i]);
-                } else {
-                    let _ = write!(line, " {letter}{}..{letter}{}", wales[i], wales[j]);
-                }
-                i = j + 1;
-            }
-            let _ = write!(line, " -> {}", from.opposite().name());
-            vec![line]
+            let needles = needle_list(*from, wales);
+            vec![format!("xfer{needles} -> {}", from.opposite().name())]
         }
+        Item::Drop { bed, wales } => vec![format!("drop{}", needle_list(*bed, wales))],
         Item::Rack(r) => vec![format!("rack {r}")],
         Item::Course(items) => {
             let mut lines = vec!["course {".to_owned()];
@@ -163,6 +154,26 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
             lines
         }
     }
+}
+
+/// Needles of one bed as ` f1..f3 f5`: runs of neighbours as ranges.
+fn needle_list(bed: Bed, wales: &[u32]) -> String {
+    let mut list = String::new();
+    let letter = bed.letter();
+    let mut i = 0;
+    while i < wales.len() {
+        let mut j = i;
+        while j + 1 < wales.len() && wales[j + 1] == wales[j] + 1 {
+            j += 1;
+        }
+        if j == i {
+            let _ = write!(list, " {letter}{}", wales[i]);
+        } else {
+            let _ = write!(list, " {letter}{}..{letter}{}", wales[i], wales[j]);
+        }
+        i = j + 1;
+    }
+    list
 }
 
 /// A chart as a string literal, as a motif times a count when it is one.

@@ -166,6 +166,22 @@ fn a_stack_of_two_loops_knitted_off_together_gives_two_springs() {
 }
 
 #[test]
+fn a_dropped_loop_is_knitted_off_by_nothing_and_its_needle_starts_anew() {
+    let m =
+        model("wales 2\nyarn a\nrepeat 2 { row a front \"KK\" }\ndrop f1\nrow a front \"KK\"\n");
+    // Masses: row 1 f1 0, f2 1; row 2 f1 2, f2 3; row 3 f1 4, f2 5.
+    let intermesh = springs(&m, SpringKind::Intermesh);
+    assert!(has(&intermesh, 0, 2, 0.8, 1.0));
+    assert!(has(&intermesh, 1, 3, 0.8, 1.0));
+    assert!(has(&intermesh, 3, 5, 0.8, 1.0));
+    assert_eq!(
+        intermesh.len(),
+        3,
+        "the dropped loop 2 holds nothing and nothing holds it"
+    );
+}
+
+#[test]
 fn rib_gating_offsets_the_back_layer_by_half_a_pitch() {
     let m = model("gating rib\nwales 2\nyarn a\nrow a front \"K-\" back \"-K\"\n");
     assert_eq!(m.positions, [[0.0, 0.0, 0.0], [1.5, 0.0, -0.5]]);

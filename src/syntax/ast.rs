@@ -45,6 +45,10 @@ pub enum StatementKind {
         target: BedLit,
     },
     Rack(IntLit),
+    /// Extension: `drop f3..f5` takes every loop off the needles (see docs/language.md).
+    Drop {
+        needles: Vec<NeedleRange>,
+    },
     /// Extension: `cable f3..f4 over f5..f6` crosses two adjacent groups of needles by
     /// transfers and racking (see docs/language.md).
     Cable {
@@ -68,6 +72,7 @@ impl StatementKind {
             StatementKind::Repeat { .. } => "repeat",
             StatementKind::Xfer { .. } => "xfer",
             StatementKind::Rack(_) => "rack",
+            StatementKind::Drop { .. } => "drop",
             StatementKind::Cable { .. } => "cable",
         }
     }

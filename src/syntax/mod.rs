@@ -390,6 +390,12 @@ impl Builder<'_, '_> {
                     target: target?,
                 }
             }
+            Rule::drop_stmt => StatementKind::Drop {
+                needles: inner
+                    .filter(|part| part.as_rule() == Rule::needle_range)
+                    .map(|part| self.needle_range(part))
+                    .collect(),
+            },
             Rule::rack_stmt => StatementKind::Rack(self.integer(inner.next()?)),
             Rule::cable_stmt => {
                 let first = self.needle_range(inner.next()?);
@@ -595,6 +601,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_course
             | Rule::kw_repeat
             | Rule::kw_xfer
+            | Rule::kw_drop
             | Rule::kw_rack
             | Rule::kw_cable
     )
@@ -602,7 +609,8 @@ fn is_keyword(rule: Rule) -> bool {
 
 /// The statement keywords, for "did you mean" help.
 const STATEMENT_KEYWORDS: &[&str] = &[
-    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "rack", "cable",
+    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "drop", "rack",
+    "cable",
 ];
 
 fn describe(rule: Rule) -> Option<&'static str> {
@@ -643,6 +651,7 @@ fn is_statement_start(rule: Rule) -> bool {
             | Rule::course_block
             | Rule::repeat_block
             | Rule::xfer_stmt
+            | Rule::drop_stmt
             | Rule::rack_stmt
             | Rule::cable_stmt
             | Rule::kw_pattern
@@ -654,6 +663,7 @@ fn is_statement_start(rule: Rule) -> bool {
             | Rule::kw_course
             | Rule::kw_repeat
             | Rule::kw_xfer
+            | Rule::kw_drop
             | Rule::kw_rack
             | Rule::kw_cable
     )
@@ -732,7 +742,7 @@ fn pest_error(text: &str, offset: usize, error: pest::error::Error<Rule>) -> Dia
         diagnostic = diagnostic.with_help(format!("did you mean `{suggestion}`?"));
     } else if statement {
         diagnostic = diagnostic.with_help(
-            "statements start with pattern, gating, wales, yarn, set, row, course, repeat, xfer, rack or cable",
+            "statements start with pattern, gating, wales, yarn, set, row, course, repeat, xfer, drop, rack or cable",
         );
     }
     diagnostic
@@ -847,6 +857,18 @@ mod tests {
         assert_eq!(needles.len(), 2);
         assert_eq!(needles[0].last.as_ref().unwrap().1.value, Some(2));
         assert_eq!(target.bed, Bed::Back);
+    }
+
+    #[test]
+    fn drop_lists_needles_of_either_bed() {
+        let file = parse_ok("wales 4 drop f1..f2 b4\ndrop b1");
+        let StatementKind::Drop { needles } = &file.statements[1].kind else {
+            panic!()
+        };
+        assert_eq!(needles.len(), 2);
+        assert_eq!((needles[0].bed, needles[1].bed), (Bed::Front, Bed::Back));
+        assert_eq!(needles[1].first.value, Some(4));
+        assert_eq!(file.statements[2].kind.keyword(), "drop");
     }
 
     #[test]

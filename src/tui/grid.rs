@@ -9,7 +9,7 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
 use super::app::{App, GridCursor, GridLine, Pane};
-use crate::diagram::{Bed, Diagram, EventKind, Op, column};
+use crate::diagram::{Bed, Diagram, Event, EventKind, Op, column};
 
 /// Screen columns per needle: the front unit, the back unit, a gap.
 const CELL: u16 = 3;
@@ -219,12 +219,26 @@ fn draw_events(
         .iter()
         .filter_map(|e| match e.kind {
             EventKind::Rack(r) => Some(r.to_string()),
-            EventKind::Transfer { .. } => None,
+            EventKind::Transfer { .. } | EventKind::Drop { .. } => None,
         })
         .collect();
-    let transfers = events.len() - racks.len();
+    let count = |drop: bool| {
+        let counted = |e: &&Event| match e.kind {
+            EventKind::Transfer { .. } => !drop,
+            EventKind::Drop { .. } => drop,
+            EventKind::Rack(_) => false,
+        };
+        events.iter().filter(counted).count()
+    };
+    let (transfers, drops) = (count(false), count(true));
     let style = Style::new().fg(Color::Cyan);
-    let label = if transfers > 0 { "xfer" } else { "rack" };
+    let label = if transfers > 0 {
+        "xfer"
+    } else if drops > 0 {
+        "drop"
+    } else {
+        "rack"
+    };
     let width = margin(diagram) as usize;
     buffer.set_stringn(inner.x, y, format!("{label:>width$}"), width, style);
     let start = inner.x + margin(diagram);
@@ -242,10 +256,14 @@ fn draw_events(
         }
     };
     for event in events {
-        if let EventKind::Transfer { from, to, .. } = event.kind {
-            put(unit_x(to.index, to.bed), 'o', false);
-            let symbol = if column(to) > column(from) { '>' } else { '<' };
-            put(unit_x(from.index, from.bed), symbol, true);
+        match event.kind {
+            EventKind::Transfer { from, to, .. } => {
+                put(unit_x(to.index, to.bed), 'o', false);
+                let symbol = if column(to) > column(from) { '>' } else { '<' };
+                put(unit_x(from.index, from.bed), symbol, true);
+            }
+            EventKind::Drop { needle, .. } => put(unit_x(needle.index, needle.bed), 'x', true),
+            EventKind::Rack(_) => {}
         }
     }
     let end =
@@ -256,6 +274,9 @@ fn draw_events(
             "{transfers} transfer{}",
             if transfers == 1 { "" } else { "s" }
         ));
+    }
+    if drops > 0 {
+        summary.push(format!("{drops} drop{}", if drops == 1 { "" } else { "s" }));
     }
     if !racks.is_empty() {
         summary.push(format!("rack {}", racks.join(" → ")));

@@ -286,6 +286,47 @@ fn the_cmu_interlock_imports_in_courses_and_is_at_rest() {
     assert_at_rest(&source.unwrap(), 40, 20, false);
 }
 
+/// `drop` lines of a program or a `.knit` file, and the needles they name, in order.
+fn drops(text: &str) -> Vec<String> {
+    text.lines()
+        .filter_map(|line| line.trim().strip_prefix("drop "))
+        .flat_map(|needles| needles.split_whitespace().map(str::to_owned))
+        .collect()
+}
+
+/// The CMU intarsia drops its yarn-tail anchors (f49..f54) and knits those needles again: the
+/// drops stay drops in the diagram, and the export drops what the source dropped.
+#[test]
+fn the_cmu_intarsia_drops_loops_and_reuses_their_needles() {
+    let program = include_str!("../corpus/knitout-examples/intarsia.knitout");
+    let (source, diagnostics) = knitc::knitout::import(program);
+    assert!(!has_errors(&diagnostics), "{diagnostics:#?}");
+    let source = source.unwrap();
+    assert_eq!(drops(&source), ["f50..f55"; 3], "{source}");
+    let compiled = knitc::compile("intarsia.knit", source.as_bytes());
+    assert!(
+        !has_errors(&compiled.diagnostics),
+        "{:#?}",
+        compiled.diagnostics
+    );
+    let diagram = compiled.diagram.unwrap();
+    let dropped = diagram.loops.iter().filter(|l| l.dropped).count();
+    assert_eq!(dropped, 18, "six anchors dropped three times");
+    let exported = knitc::knitout::export(&diagram);
+    let mut source_drops = drops(program);
+    let mut exported_drops = drops(&exported);
+    assert_eq!(exported_drops.len(), 66);
+    // The same needles (shifted by the import's wale numbering: f49 is wale 50), the take-off
+    // in the export's order.
+    let shifted = |n: &String| format!("f{}", n[1..].parse::<i64>().unwrap() + 1);
+    source_drops.iter_mut().for_each(|n| *n = shifted(n));
+    source_drops.sort();
+    exported_drops.sort();
+    assert_eq!(source_drops, exported_drops);
+    let (again, _) = knitc::knitout::import(&exported);
+    assert_eq!(drops(&again.unwrap()), drops(&source));
+}
+
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
 /// a Python that has it; .ci/run sets that up in `target/kovenv`. Without it: a note, or a
 /// failure under `CI=true`.
@@ -307,6 +348,15 @@ fn exported_examples_run_in_knitout_interpreter() {
         std::fs::write(&out, program).unwrap();
         programs.push(out);
     }
+    // An imported program with drops in its middle, exported.
+    let intarsia = include_str!("../corpus/knitout-examples/intarsia.knitout");
+    let source = knitc::knitout::import(intarsia).0.unwrap();
+    let diagram = knitc::compile("intarsia.knit", source.as_bytes())
+        .diagram
+        .unwrap();
+    let out = dir.join("intarsia.k");
+    std::fs::write(&out, knitc::knitout::export(&diagram)).unwrap();
+    programs.push(out);
     const SCRIPT: &str = "\
 import sys, warnings
 from knitout_interpreter.run_knitout import run_knitout

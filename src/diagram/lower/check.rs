@@ -136,6 +136,18 @@ impl Checker<'_, '_> {
                     transfers: count.max(1),
                 }
             }
+            StatementKind::Drop { needles } => {
+                let mut count = 0u128;
+                for range in needles {
+                    if let Some((first, last)) = self.needle_range(range) {
+                        count += u128::from(last - first + 1);
+                    }
+                }
+                Cost {
+                    rows: 0,
+                    transfers: count.max(1),
+                }
+            }
             StatementKind::Rack(amount) => {
                 if let (Some(r), Some(wales)) = (amount.value, self.header.wales)
                     && r.unsigned_abs() >= u64::from(wales)

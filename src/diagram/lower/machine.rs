@@ -140,6 +140,27 @@ impl Machine {
                 over,
                 second,
             } => self.cable(first, *over, second, statement.span),
+            StatementKind::Drop { needles } => {
+                for range in needles {
+                    let (Some(first), Some(last)) = (
+                        range.first.value,
+                        range.last.as_ref().map_or(range.first.value, |l| l.1.value),
+                    ) else {
+                        continue;
+                    };
+                    let on_bed = |n: i64| (1..=i64::from(self.wales)).contains(&n);
+                    if !on_bed(first) || !on_bed(last) || first > last {
+                        continue; // reported by the static checks
+                    }
+                    for index in first as u32..=last as u32 {
+                        let needle = Needle {
+                            bed: range.bed,
+                            index,
+                        };
+                        self.drop(needle, statement.span);
+                    }
+                }
+            }
             _ => {}
         }
     }
@@ -217,6 +238,31 @@ impl Machine {
                 racking: self.racking as i32,
             },
         );
+    }
+
+    /// Takes every loop off `needle`: they are held by nothing, and no later loop on the
+    /// needle knits them off.
+    pub(super) fn drop(&mut self, needle: Needle, span: Span) {
+        let dropped =
+            std::mem::take(&mut self.stacks[needle.bed as usize][needle.index as usize - 1]);
+        for &id in &dropped {
+            let l = &mut self.diagram.loops[id as usize];
+            l.held = needle;
+            l.dropped = true;
+        }
+        if dropped.is_empty() {
+            self.report(
+                Diagnostic::warning(
+                    "knit::drop_empty",
+                    format!("drop of {needle}, which holds no loops"),
+                    span,
+                )
+                .with_label(format!("{needle} is empty here"))
+                .with_help("leave it out of the drop"),
+            );
+        }
+        let loops = dropped.len() as u32;
+        self.event(span, EventKind::Drop { needle, loops });
     }
 
     /// `cable A over B`: both groups to the other bed, then each back, racked onto the
@@ -393,6 +439,7 @@ impl Machine {
                     formed: needle,
                     kind,
                     held: needle,
+                    dropped: false,
                     knitted_off_by: NOT_KNITTED_OFF,
                 });
             }
@@ -444,7 +491,7 @@ impl Machine {
         }
         let mut tucks_by_row: Vec<(Span, u32, Needle)> = Vec::new();
         for l in &self.diagram.loops {
-            if l.kind == StitchKind::Tuck && l.knitted_off_by().is_none() {
+            if l.kind == StitchKind::Tuck && l.knitted_off_by().is_none() && !l.dropped {
                 let span = self.diagram.rows[l.row as usize].span;
                 match tucks_by_row.iter_mut().find(|t| t.0 == span) {
                     Some(entry) => entry.1 += 1,

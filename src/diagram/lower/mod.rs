@@ -124,6 +124,41 @@ mod tests {
     }
 
     #[test]
+    fn a_drop_takes_the_loops_off_and_the_next_knit_starts_anew() {
+        let text = "wales 3\nyarn a\nrow a front \"KTK\"\nxfer f3 -> back\ndrop f2 b3\n\
+                    row a front \"KKK\"\n";
+        let d = diagram(text);
+        let loop_on = |row, needle| &d.loops[d.loop_at(row, needle).unwrap() as usize];
+        for (needle, held) in [(f(2), f(2)), (f(3), b(3))] {
+            let l = loop_on(0, needle);
+            assert!(l.dropped && l.knitted_off_by().is_none(), "{l:?}");
+            assert_eq!(l.held, held);
+        }
+        let kept = loop_on(0, f(1));
+        assert!(!kept.dropped);
+        assert_eq!(kept.knitted_off_by(), d.loop_at(1, f(1)));
+        let drops: Vec<(Needle, u32)> = d
+            .events
+            .iter()
+            .filter_map(|e| match e.kind {
+                EventKind::Drop { needle, loops } => Some((needle, loops)),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(drops, [(f(2), 1), (b(3), 1)]);
+        // A dropped tuck is not one never knitted off.
+        assert_eq!(codes(text), Vec::<&str>::new());
+    }
+
+    #[test]
+    fn a_drop_of_an_empty_needle_warns_and_one_off_the_bed_is_an_error() {
+        let text = "wales 2\nyarn a\nrow a front \"K-\"\ndrop f2\n";
+        assert_eq!(codes(text), ["knit::drop_empty"]);
+        let text = "wales 2\nyarn a\nrow a front \"KK\"\ndrop f1..f3\n";
+        assert_eq!(codes(text), ["knit::needle_off_bed"]);
+    }
+
+    #[test]
     fn a_tuck_is_tied_to_the_next_loop_on_its_needle() {
         let d = diagram(
             "wales 3\nyarn a\nrow a front \"KKK\"\nrow a front \"KTK\"\nrow a front \"K-K\"\nrow a front \"KKK\"\n",
@@ -158,7 +193,7 @@ mod tests {
             .iter()
             .filter_map(|e| match e.kind {
                 EventKind::Transfer { from, to, .. } => Some((from, to)),
-                EventKind::Rack(_) => None,
+                EventKind::Rack(_) | EventKind::Drop { .. } => None,
             })
             .collect();
         assert_eq!(transfers, [(f(3), b(1)), (f(4), b(5))]);
@@ -221,7 +256,7 @@ mod tests {
             .rev()
             .find_map(|e| match e.kind {
                 EventKind::Transfer { from, .. } => Some(from),
-                EventKind::Rack(_) => None,
+                EventKind::Rack(_) | EventKind::Drop { .. } => None,
             })
             .unwrap();
         assert_eq!(last_transfer, b(3));

@@ -94,6 +94,11 @@ pub(super) enum Step {
         racking: i64,
         span: Span,
     },
+    /// A needle that held loops drops them.
+    Drop {
+        needle: KnitoutNeedle,
+        span: Span,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -141,8 +146,6 @@ pub(super) struct Reader {
     pub(super) hook: Vec<(usize, Span)>,
     /// Loops and tucks held per needle.
     pub(super) loops: HashMap<KnitoutNeedle, u32>,
-    /// Needles whose loops were dropped, where: the diagram cannot forget them.
-    pub(super) dropped: HashMap<KnitoutNeedle, Span>,
     pub(super) steps: Vec<Step>,
     pub(super) current: Option<Pass>,
     pub(super) pending_course: Option<u32>,
@@ -306,7 +309,6 @@ impl Reader {
             );
         }
         if stitch != Stitch::Miss {
-            self.use_needle(needle, span);
             let held = self.loops.entry(needle).or_insert(0);
             *held = if stitch == Stitch::Knit { 1 } else { *held + 1 };
         }
@@ -330,27 +332,6 @@ impl Reader {
                 stitch,
                 span,
             });
-        }
-    }
-
-    /// A needle whose loops were dropped still holds them in the diagram: using it again
-    /// would knit them off or stack onto them.
-    pub(super) fn use_needle(&mut self, needle: KnitoutNeedle, span: Span) {
-        if let Some(&at) = self.dropped.get(&needle) {
-            self.report(
-                Diagnostic::error(
-                    "knitout::drop",
-                    format!(
-                        "{needle} is used after its loops were dropped: a diagram cannot drop \
-                         loops"
-                    ),
-                    span,
-                )
-                .with_label("used again here")
-                .with_related(at, "dropped here")
-                .with_help("a diagram keeps every loop until a later loop knits it off"),
-            );
-            self.dropped.remove(&needle);
         }
     }
 
@@ -401,7 +382,6 @@ impl Reader {
         if moved == 0 {
             return; // nothing moves: a no-op on the machine and in the diagram
         }
-        self.use_needle(to, span);
         *self.loops.entry(to).or_insert(0) += moved;
         self.steps.push(Step::Xfer {
             from,
@@ -413,7 +393,7 @@ impl Reader {
     pub(super) fn drop(&mut self, needle: KnitoutNeedle, span: Span) {
         self.end_pass();
         if self.loops.remove(&needle).unwrap_or(0) > 0 {
-            self.dropped.insert(needle, span);
+            self.steps.push(Step::Drop { needle, span });
         }
     }
 

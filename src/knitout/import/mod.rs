@@ -201,6 +201,22 @@ mod tests {
     }
 
     #[test]
+    fn a_needle_dropped_and_used_again_is_a_drop_in_the_diagram() {
+        let text = program(
+            "in 1\nknit + f1 1\nknit + f2 1\nknit + f3 1\ndrop f2\ndrop f3\nknit - f2 1\n\
+             drop f1\ndrop f2\nout 1\n",
+        );
+        assert_eq!(
+            &body(&text)[2..],
+            [
+                "row c1 front \"K\" * 3",
+                "drop f2..f3",
+                "row c1 front \"-K-\""
+            ]
+        );
+    }
+
+    #[test]
     fn what_a_diagram_cannot_say_is_refused_at_its_line() {
         let cases = [
             ("in 1\nknit + f1 1\nsplit + f1 b1 1\n", "knitout::split", 5),
@@ -221,11 +237,6 @@ mod tests {
             (
                 "in 1\nknit + f1 1\nrack 0.25\nxfer f1 b1\n",
                 "knitout::xfer",
-                6,
-            ),
-            (
-                "in 1\nknit + f1 1\ndrop f1\nknit - f1 1\n",
-                "knitout::drop",
                 6,
             ),
             ("in 1\nknot + f1 1\n", "knitout::unknown", 4),

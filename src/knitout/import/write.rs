@@ -26,7 +26,7 @@ pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Optio
         .iter()
         .filter_map(|step| match step {
             Step::Pass(pass) => Some(pass),
-            Step::Xfer { .. } => None,
+            Step::Xfer { .. } | Step::Drop { .. } => None,
         })
         .collect();
     let knits = passes.iter().any(|p| p.stitches().next().is_some());
@@ -165,6 +165,7 @@ pub(super) fn layout(
                 let to = facing(from.bed, from.number, *racking);
                 include(from.bed.opposite(), to, *span);
             }
+            Step::Drop { needle, span } => include(needle.bed, needle.number, *span),
         }
     }
     let (low, high, widest) = extent?;
@@ -299,13 +300,21 @@ pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl>
     decls
 }
 
-/// The body: rows, transfers and the racks they need, with `;knitc course` groups as courses.
+/// The body: rows, transfers, drops and the racks they need, with `;knitc course` groups as
+/// courses. The drops after the last stitch and transfer are the take-off, which the export
+/// writes for every needle still holding loops: a diagram ends with its loops on the needles.
 pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Item> {
     let map = layout.map;
     let w = layout.wales as usize;
     let mut flat: Vec<(Item, Option<u32>)> = Vec::new();
     let mut racking = 0i64;
-    for step in &reader.steps {
+    let kept = reader
+        .steps
+        .iter()
+        .rposition(|step| !matches!(step, Step::Drop { .. }))
+        .map_or(0, |last| last + 1);
+    let steps = &reader.steps[..kept];
+    for step in steps {
         match step {
             Step::Pass(pass) => {
                 if racking != 0 {
@@ -357,10 +366,23 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     )),
                 }
             }
+            Step::Drop { needle, .. } => {
+                let wale = map.wale(needle.bed, needle.number) as u32;
+                match flat.last_mut() {
+                    Some((Item::Drop { bed, wales }, _)) if *bed == needle.bed => wales.push(wale),
+                    _ => flat.push((
+                        Item::Drop {
+                            bed: needle.bed,
+                            wales: vec![wale],
+                        },
+                        None,
+                    )),
+                }
+            }
         }
     }
     // Transfers at the very end leave the machine racked as the program left it.
-    if matches!(reader.steps.last(), Some(Step::Xfer { .. })) && reader.racking.fract() == 0.0 {
+    if matches!(steps.last(), Some(Step::Xfer { .. })) && reader.racking.fract() == 0.0 {
         let last = map.diagram_racking(reader.racking);
         if last != racking && last.unsigned_abs() < layout.wales as u64 {
             flat.push((Item::Rack(last), None));
