@@ -266,12 +266,16 @@ mod tests {
     fn machine_settings_are_ignored_with_one_warning_each() {
         let text = program(
             "x-speed-number 100\nx-speed-number 200\nstitch 10 20\nin 1\nknit + f1 1\n\
-             pause\npause\nout 1\n",
+             pause\npause\nkick + f3 1\nkick - f0 1\nout 1\n",
         );
         let (source, diagnostics) = import(&text);
         assert!(source.is_some());
         let ignored: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
-        assert_eq!(ignored, ["knitout::ignored"; 3]);
+        assert_eq!(ignored, ["knitout::ignored"; 4]);
+        assert!(
+            diagnostics[3].message.starts_with("`kick`"),
+            "{diagnostics:?}"
+        );
     }
 
     #[test]

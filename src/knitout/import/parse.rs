@@ -365,6 +365,13 @@ impl Reader {
                     .to_owned(),
                 span,
             ),
+            "kick" => self.ignored(
+                "kick",
+                "`kick` (carriers moved aside, a knitout extension) is ignored: it stitches \
+                 nothing"
+                    .to_owned(),
+                span,
+            ),
             "pause" => self.ignored(
                 "pause",
                 "`pause` is ignored: a diagram has no machine stops".to_owned(),
@@ -384,7 +391,7 @@ impl Reader {
                 .with_label("not an operation of knitout v0.6")
                 .with_help(
                     "operations: in inhook releasehook out outhook knit tuck miss split xfer \
-                     drop amiss rack stitch pause, and x- extensions",
+                     drop amiss rack stitch pause kick, and x- extensions",
                 ),
             ),
         }
