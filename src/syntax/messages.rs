@@ -12,7 +12,8 @@ pub(crate) use strsim::osa_distance as edit_distance;
 
 /// The statement keywords, for "did you mean" help.
 const STATEMENT_KEYWORDS: &[&str] = &[
-    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "rack", "cable",
+    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "drop", "rack",
+    "cable",
 ];
 
 fn describe(rule: Rule) -> Option<&'static str> {
@@ -53,6 +54,7 @@ fn is_statement_start(rule: Rule) -> bool {
             | Rule::course_block
             | Rule::repeat_block
             | Rule::xfer_stmt
+            | Rule::drop_stmt
             | Rule::rack_stmt
             | Rule::cable_stmt
             | Rule::kw_pattern
@@ -64,6 +66,7 @@ fn is_statement_start(rule: Rule) -> bool {
             | Rule::kw_course
             | Rule::kw_repeat
             | Rule::kw_xfer
+            | Rule::kw_drop
             | Rule::kw_rack
             | Rule::kw_cable
     )
@@ -142,7 +145,7 @@ pub(super) fn pest_error(text: &str, offset: usize, error: pest::error::Error<Ru
         diagnostic = diagnostic.with_help(format!("did you mean `{suggestion}`?"));
     } else if statement {
         diagnostic = diagnostic.with_help(
-            "statements start with pattern, gating, wales, yarn, set, row, course, repeat, xfer, rack or cable",
+            "statements start with pattern, gating, wales, yarn, set, row, course, repeat, xfer, drop, rack or cable",
         );
     }
     diagnostic

@@ -253,6 +253,18 @@ mod tests {
     }
 
     #[test]
+    fn drop_lists_needles_of_either_bed() {
+        let file = parse_ok("wales 4 drop f1..f2 b4\ndrop b1");
+        let StatementKind::Drop { needles } = &file.statements[1].kind else {
+            panic!()
+        };
+        assert_eq!(needles.len(), 2);
+        assert_eq!((needles[0].bed, needles[1].bed), (Bed::Front, Bed::Back));
+        assert_eq!(needles[1].first.value, Some(4));
+        assert_eq!(file.statements[2].kind.keyword(), "drop");
+    }
+
+    #[test]
     fn keywords_need_a_word_boundary() {
         let (_, diagnostics) = parse("rows 4\n");
         assert_eq!(diagnostics.len(), 1);

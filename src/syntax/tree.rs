@@ -145,6 +145,12 @@ impl Builder<'_, '_> {
                     target: target?,
                 }
             }
+            Rule::drop_stmt => StatementKind::Drop {
+                needles: inner
+                    .filter(|part| part.as_rule() == Rule::needle_range)
+                    .map(|part| self.needle_range(part))
+                    .collect(),
+            },
             Rule::rack_stmt => StatementKind::Rack(self.integer(inner.next()?)),
             Rule::cable_stmt => {
                 let first = self.needle_range(inner.next()?);
@@ -350,6 +356,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_course
             | Rule::kw_repeat
             | Rule::kw_xfer
+            | Rule::kw_drop
             | Rule::kw_rack
             | Rule::kw_cable
     )
