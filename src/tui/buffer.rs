@@ -6,7 +6,7 @@ use std::io::Write;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 
-use super::app::GridCursor;
+use super::grid::GridCursor;
 
 /// How a change joins the one before it in the undo history.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

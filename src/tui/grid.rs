@@ -1,15 +1,323 @@
-//! The stitch grid: the knitting rows bottom to top as a chart, the front and back unit of
-//! every needle side by side (one symbol each, coloured by the row's yarn), the transfers and
-//! racks marked on a line between rows, and brackets joining the rows of one pattern course.
+//! The stitch grid pane: its cursor and scroll state, its keys (moving, setting a stitch,
+//! showing a unit's symbol in the source) and its drawing — the knitting rows bottom to top as
+//! a chart, the front and back unit of every needle side by side (one symbol each, coloured by
+//! the row's yarn), the transfers and racks marked on a line between rows, and brackets joining
+//! the rows of one pattern course.
 
+use std::time::Instant;
+
+use crossterm::event::{KeyCode, KeyEvent};
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
-use super::app::{App, GridCursor, GridLine, Pane};
+use super::app::{App, Message, MessageKind, Pane};
+use super::buffer::ChangeKind;
+use super::locate::{Place, Symbol, new_chart};
+use super::source::Follow;
 use crate::diagram::{Bed, Diagram, EventKind, Op, column};
+
+/// A unit of the grid: a 0-based diagram row, a 1-based needle, a bed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GridCursor {
+    pub row: usize,
+    pub needle: u32,
+    pub bed: Bed,
+}
+
+/// A line of the grid, bottom to top: a knitting row, or the transfers and racks before one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GridLine {
+    Row(usize),
+    /// The events before this row (`rows.len()` for those after the last row).
+    Events(usize),
+}
+
+/// Scroll position of the grid: the top display line and the first needle shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GridView {
+    pub top: usize,
+    pub left: u32,
+    /// Scroll to the cursor at the next frame.
+    pub follow: bool,
+}
+
+/// The grid pane's own state.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GridPane {
+    pub cursor: GridCursor,
+    pub view: GridView,
+    /// Bottom to top.
+    pub lines: Vec<GridLine>,
+    /// Index in `lines` of each row.
+    row_lines: Vec<usize>,
+    /// The inner area in the last frame, for the mouse and the page size.
+    pub area: Rect,
+}
+
+impl Default for GridPane {
+    fn default() -> GridPane {
+        GridPane {
+            cursor: GridCursor {
+                row: 0,
+                needle: 1,
+                bed: Bed::Front,
+            },
+            view: GridView {
+                top: 0,
+                left: 1,
+                follow: true,
+            },
+            lines: Vec::new(),
+            row_lines: Vec::new(),
+            area: Rect::default(),
+        }
+    }
+}
+
+impl GridPane {
+    /// Takes the lines of a new diagram and keeps the cursor inside it.
+    pub fn set_diagram(&mut self, diagram: &Diagram) {
+        let mut lines = Vec::with_capacity(diagram.rows.len() + diagram.events.len());
+        let mut row_lines = Vec::with_capacity(diagram.rows.len());
+        for row in 0..=diagram.rows.len() {
+            if !diagram.events_before(row).is_empty() {
+                lines.push(GridLine::Events(row));
+            }
+            if row < diagram.rows.len() {
+                row_lines.push(lines.len());
+                lines.push(GridLine::Row(row));
+            }
+        }
+        self.lines = lines;
+        self.row_lines = row_lines;
+        let cursor = &mut self.cursor;
+        cursor.row = cursor.row.min(diagram.rows.len().saturating_sub(1));
+        cursor.needle = cursor.needle.clamp(1, diagram.wales.max(1));
+    }
+
+    /// Display line (0 = top) of a row in the grid.
+    pub fn row_display_line(&self, row: usize) -> usize {
+        let line = self.row_lines.get(row).copied().unwrap_or(0);
+        self.lines.len().saturating_sub(1 + line)
+    }
+
+    /// Scrolls by the mouse wheel.
+    pub fn scroll(&mut self, up: bool) {
+        self.view.top = if up {
+            self.view.top.saturating_sub(3)
+        } else {
+            self.view.top + 3
+        };
+        self.view.follow = false;
+    }
+}
+
+impl App {
+    pub(super) fn grid_key(&mut self, key: KeyEvent, now: Instant) {
+        let Some(diagram) = self.diagram.clone() else {
+            return;
+        };
+        let rows = diagram.rows.len();
+        if rows == 0 {
+            return;
+        }
+        let wales = diagram.wales;
+        let page = (self.grid.area.height as usize).saturating_sub(3).max(1);
+        let mut cursor = self.grid.cursor;
+        match key.code {
+            KeyCode::Left | KeyCode::Char('h') => match cursor.bed {
+                Bed::Back => cursor.bed = Bed::Front,
+                Bed::Front if cursor.needle > 1 => {
+                    cursor.needle -= 1;
+                    cursor.bed = Bed::Back;
+                }
+                Bed::Front => {}
+            },
+            KeyCode::Right | KeyCode::Char('l') => match cursor.bed {
+                Bed::Front => cursor.bed = Bed::Back,
+                Bed::Back if cursor.needle < wales => {
+                    cursor.needle += 1;
+                    cursor.bed = Bed::Front;
+                }
+                Bed::Back => {}
+            },
+            KeyCode::Up | KeyCode::Char('k') => cursor.row = (cursor.row + 1).min(rows - 1),
+            KeyCode::Down | KeyCode::Char('j') => cursor.row = cursor.row.saturating_sub(1),
+            KeyCode::PageUp => cursor.row = (cursor.row + page).min(rows - 1),
+            KeyCode::PageDown => cursor.row = cursor.row.saturating_sub(page),
+            KeyCode::Char('g') => cursor.row = 0,
+            KeyCode::Char('G') => cursor.row = rows - 1,
+            KeyCode::Home | KeyCode::Char('0') => {
+                cursor.needle = 1;
+                cursor.bed = Bed::Front;
+            }
+            KeyCode::End | KeyCode::Char('$') => {
+                cursor.needle = wales;
+                cursor.bed = Bed::Back;
+            }
+            KeyCode::Char('b') => cursor.bed = cursor.bed.opposite(),
+            KeyCode::Char(symbol @ ('K' | 'T' | '-')) => {
+                self.set_stitch(symbol, now);
+                return;
+            }
+            KeyCode::Enter => {
+                self.jump_to_unit();
+                return;
+            }
+            _ => return,
+        }
+        self.move_grid_cursor(cursor);
+    }
+
+    pub(super) fn move_grid_cursor(&mut self, cursor: GridCursor) {
+        self.grid.cursor = cursor;
+        self.grid.view.follow = true;
+        self.source.view.follow = Follow::Unit;
+    }
+
+    /// Puts the text cursor on the grid cursor's symbol and focuses the source.
+    fn jump_to_unit(&mut self) {
+        match self.cursor_place() {
+            Some(Place::Symbol(symbol)) => self.source.cursor = symbol.offset,
+            Some(Place::NoChart { insert_at, .. }) => self.source.cursor = insert_at,
+            None => {
+                self.say(
+                    MessageKind::Warning,
+                    "the grid is out of date: fix the errors first".to_owned(),
+                );
+                return;
+            }
+        }
+        self.source.goal_column = None;
+        self.focus(Pane::Source);
+    }
+
+    /// Sets the unit under the grid cursor to `symbol` by rewriting its one character.
+    fn set_stitch(&mut self, symbol: char, now: Instant) {
+        if self.check.generation != self.generation {
+            self.run_check();
+        }
+        let (Some(diagram), true) = (self.diagram.clone(), self.diagram_is_current()) else {
+            self.say(
+                MessageKind::Warning,
+                "the grid shows the last version without errors: fix the errors (Tab to the diagnostics) before editing stitches".to_owned(),
+            );
+            return;
+        };
+        let cursor = self.grid.cursor;
+        let unit = format!(
+            "row {} {}{}",
+            cursor.row + 1,
+            cursor.bed.letter(),
+            cursor.needle
+        );
+        match self.cursor_place() {
+            Some(Place::Symbol(place)) => {
+                let at = place.offset;
+                let current = self.buffer.text().get(at..).and_then(|t| t.chars().next());
+                if !matches!(current, Some('K' | 'T' | '-')) {
+                    self.say(
+                        MessageKind::Error,
+                        format!("cannot find the symbol of {unit} in the text"),
+                    );
+                    return;
+                }
+                if current == Some(symbol) {
+                    self.say(MessageKind::Info, format!("{unit} is already {symbol}"));
+                    return;
+                }
+                let mut text = [0u8; 4];
+                let text = symbol.encode_utf8(&mut text);
+                self.buffer
+                    .replace(at..at + 1, text, ChangeKind::Single, Some(cursor));
+                self.source.cursor = at;
+                let message = self.describe_change(&unit, &place);
+                self.message = Some(message);
+            }
+            Some(Place::NoChart { insert_at, repeats }) => {
+                if symbol == '-' {
+                    self.say(
+                        MessageKind::Info,
+                        format!(
+                            "{unit} is already a float (the row has no {} chart)",
+                            cursor.bed.name()
+                        ),
+                    );
+                    return;
+                }
+                let chart = new_chart(cursor.bed, diagram.wales, cursor.needle, symbol);
+                let line = self.buffer.position(insert_at).0 + 1;
+                self.buffer.replace(
+                    insert_at..insert_at,
+                    &chart,
+                    ChangeKind::Single,
+                    Some(cursor),
+                );
+                self.source.cursor = insert_at + chart.len();
+                let copies: i64 = repeats.iter().map(|r| r.count).product();
+                if copies > 1 {
+                    self.say(
+                        MessageKind::Warning,
+                        format!(
+                            "added a {} chart to the row on line {line}, inside a repeat: all {copies} copies change",
+                            cursor.bed.name()
+                        ),
+                    );
+                } else {
+                    self.say(
+                        MessageKind::Info,
+                        format!(
+                            "added a {} chart to the row on line {line}",
+                            cursor.bed.name()
+                        ),
+                    );
+                }
+            }
+            None => {
+                self.say(
+                    MessageKind::Error,
+                    format!("cannot find where {unit} is written"),
+                );
+                return;
+            }
+        }
+        self.source.view.follow = Follow::Unit;
+        self.edited(true, now);
+    }
+
+    /// The status message after a stitch was set: the line, and a warning when the one
+    /// character stands for several units.
+    fn describe_change(&self, unit: &str, place: &Symbol) -> Message {
+        let text = self.buffer.text();
+        let line = self.buffer.position(place.offset).0 + 1;
+        let copies = place.copies();
+        if copies <= 1 {
+            return Message {
+                kind: MessageKind::Info,
+                text: format!("{unit} set (line {line})"),
+            };
+        }
+        let mut sources = Vec::new();
+        if place.motif_times > 1 {
+            let term = text.get(place.term.range()).unwrap_or("");
+            sources.push(format!("the motif {term}"));
+        }
+        for repeat in &place.repeats {
+            let repeat_line = self.buffer.position(repeat.span.start as usize).0 + 1;
+            sources.push(format!("repeat {} on line {repeat_line}", repeat.count));
+        }
+        Message {
+            kind: MessageKind::Warning,
+            text: format!(
+                "{unit} comes from line {line}, through {}: all {copies} copies change",
+                sources.join(" and ")
+            ),
+        }
+    }
+}
 
 /// Screen columns per needle: the front unit, the back unit, a gap.
 const CELL: u16 = 3;
@@ -62,7 +370,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         .border_style(border(app.focus == Pane::Grid));
     let inner = block.inner(area);
     frame.render_widget(block, area);
-    app.areas.grid = inner;
+    app.grid.area = inner;
     let Some(diagram) = app.diagram.clone() else {
         let text = "No diagram yet: the file has errors (Tab to the diagnostics).";
         frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), inner);
@@ -75,10 +383,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
     let visible = ((inner.width - margin(&diagram)) / CELL) as u32;
     scroll(app, &diagram, body as usize, visible);
     let buffer = frame.buffer_mut();
-    header(buffer, inner, &diagram, app.grid_view.left, visible);
-    let lines = &app.grid_lines;
+    header(buffer, inner, &diagram, app.grid.view.left, visible);
+    let lines = &app.grid.lines;
     for i in 0..body {
-        let display = app.grid_view.top + i as usize;
+        let display = app.grid.view.top + i as usize;
         let Some(&line) = lines
             .len()
             .checked_sub(display + 1)
@@ -103,10 +411,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
 
 /// Keeps the cursor in view after it moved, and the view inside the grid.
 fn scroll(app: &mut App, diagram: &Diagram, body: usize, visible: u32) {
-    let cursor = app.grid_cursor;
-    let line = app.row_display_line(cursor.row);
-    let lines = app.grid_lines.len();
-    let view = &mut app.grid_view;
+    let cursor = app.grid.cursor;
+    let line = app.grid.row_display_line(cursor.row);
+    let lines = app.grid.lines.len();
+    let view = &mut app.grid.view;
     if view.follow {
         if line < view.top {
             view.top = line;
@@ -161,7 +469,7 @@ fn draw_row(buffer: &mut Buffer, inner: Rect, y: u16, diagram: &Diagram, row: us
         (false, false) => ' ',
     };
     let width = digits(rows.len().max(1)) as usize;
-    let cursor_row = app.grid_cursor.row == row;
+    let cursor_row = app.grid.cursor.row == row;
     let label_style = if cursor_row {
         Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD)
     } else {
@@ -175,7 +483,7 @@ fn draw_row(buffer: &mut Buffer, inner: Rect, y: u16, diagram: &Diagram, row: us
     );
     let color = yarn_color(diagram, rows[row].yarn);
     let start = inner.x + margin(diagram);
-    let left = app.grid_view.left;
+    let left = app.grid.view.left;
     let front = diagram.row_ops(row, Bed::Front);
     let back = diagram.row_ops(row, Bed::Back);
     for (i, needle) in (left..=diagram.wales).enumerate() {
@@ -194,7 +502,7 @@ fn draw_row(buffer: &mut Buffer, inner: Rect, y: u16, diagram: &Diagram, row: us
                 style = style.bg(Color::Rgb(38, 38, 44));
             }
             let here = GridCursor { row, needle, bed };
-            if app.grid_cursor == here {
+            if app.grid.cursor == here {
                 style = style.add_modifier(Modifier::REVERSED | Modifier::BOLD);
             }
             if let Some(cell) = buffer.cell_mut((x + offset, y)) {
@@ -228,7 +536,7 @@ fn draw_events(
     let width = margin(diagram) as usize;
     buffer.set_stringn(inner.x, y, format!("{label:>width$}"), width, style);
     let start = inner.x + margin(diagram);
-    let left = app.grid_view.left;
+    let left = app.grid.view.left;
     // The screen column of a unit, when it is on screen.
     let unit_x = |needle: u32, bed: Bed| {
         let dx = needle.checked_sub(left)? as u64 * u64::from(CELL) + u64::from(bed == Bed::Back);
@@ -275,17 +583,17 @@ fn draw_events(
 /// The unit under a screen position in the grid, if any.
 pub fn unit_at(app: &App, x: u16, y: u16) -> Option<GridCursor> {
     let diagram = app.diagram.as_ref()?;
-    let inner = app.areas.grid;
+    let inner = app.grid.area;
     if y <= inner.y || y + 1 >= inner.bottom() || x < inner.x + margin(diagram) {
         return None;
     }
-    let display = app.grid_view.top + (y - inner.y - 1) as usize;
-    let line = app.grid_lines.len().checked_sub(display + 1)?;
-    let GridLine::Row(row) = *app.grid_lines.get(line)? else {
+    let display = app.grid.view.top + (y - inner.y - 1) as usize;
+    let line = app.grid.lines.len().checked_sub(display + 1)?;
+    let GridLine::Row(row) = *app.grid.lines.get(line)? else {
         return None;
     };
     let offset = x - inner.x - margin(diagram);
-    let needle = app.grid_view.left + u32::from(offset / CELL);
+    let needle = app.grid.view.left + u32::from(offset / CELL);
     let bed = match offset % CELL {
         0 => Bed::Front,
         1 => Bed::Back,

@@ -1,7 +1,8 @@
-//! The preview of the relaxed state, seen from the front: every mass drawn in Braille at its
+//! The preview pane: its drawing mode, its key (`m` switches it), and the preview of the relaxed state, seen from the front: every mass drawn in Braille at its
 //! relaxed position (in its yarn's colour) over its nominal one (grey), or a heat map of how far
 //! the masses moved, at their nominal places; with the solver's state below.
 
+use crossterm::event::{KeyCode, KeyEvent};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
@@ -10,15 +11,52 @@ use ratatui::text::Line;
 use ratatui::widgets::canvas::{Canvas, Points};
 use ratatui::widgets::{Block, Paragraph};
 
-use super::app::{App, Pane, Preview, PreviewMode, RelaxState};
+use super::app::{App, Pane, Preview, RelaxState};
 use super::grid::{border, yarn_color};
+
+/// How the preview draws the relaxed state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PreviewMode {
+    /// Every mass at its relaxed position over its nominal one.
+    Masses,
+    /// The displacement of the masses at their nominal places, shaded.
+    HeatMap,
+}
+
+/// The preview pane's own state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PreviewPane {
+    pub mode: PreviewMode,
+    /// The inner area in the last frame.
+    pub area: Rect,
+}
+
+impl Default for PreviewPane {
+    fn default() -> PreviewPane {
+        PreviewPane {
+            mode: PreviewMode::Masses,
+            area: Rect::default(),
+        }
+    }
+}
+
+impl PreviewPane {
+    pub fn key(&mut self, key: KeyEvent) {
+        if key.code == KeyCode::Char('m') {
+            self.mode = match self.mode {
+                PreviewMode::Masses => PreviewMode::HeatMap,
+                PreviewMode::HeatMap => PreviewMode::Masses,
+            };
+        }
+    }
+}
 
 pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
     let stale = app
-        .preview
+        .relaxed
         .as_ref()
         .is_some_and(|p| p.generation != app.generation);
-    let what = match app.preview_mode {
+    let what = match app.preview.mode {
         PreviewMode::Masses => "relaxed masses",
         PreviewMode::HeatMap => "displacement",
     };
@@ -29,10 +67,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         .border_style(border(app.focus == Pane::Preview));
     let inner = block.inner(area);
     frame.render_widget(block, area);
-    app.areas.preview = inner;
+    app.preview.area = inner;
     let [picture, text] =
         Layout::vertical([Constraint::Min(1), Constraint::Length(2)]).areas(inner);
-    let Some(preview) = &app.preview else {
+    let Some(preview) = &app.relaxed else {
         let waiting = match app.relax {
             RelaxState::Blocked => "Nothing to relax: the file has errors.",
             RelaxState::Failed => "The model could not be relaxed (see the diagnostics).",
@@ -41,7 +79,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         frame.render_widget(Paragraph::new(waiting), inner);
         return;
     };
-    match app.preview_mode {
+    match app.preview.mode {
         PreviewMode::Masses => draw_masses(frame, picture, preview),
         PreviewMode::HeatMap => draw_heat_map(frame, picture, preview),
     }

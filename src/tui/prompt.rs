@@ -1,13 +1,18 @@
 //! The prompts: the `:` command line and its commands, and the questions asked before
-//! quitting with unsaved changes and when a recovery file is found.
+//! quitting with unsaved changes and when a recovery file is found; the keys they take and
+//! their drawing.
 
+use std::time::Instant;
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, BorderType, Clear, Paragraph, Wrap};
 
-use super::app::{App, Overlay};
+use super::app::{App, MessageKind, Overlay};
+use super::buffer::ChangeKind;
 
 /// The text typed after `:`, with a cursor (a character index).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -100,6 +105,78 @@ pub fn parse_command(line: &str) -> Result<Command, String> {
         other => Err(format!(
             "unknown command :{other} (w, q, q!, wq, export FILE, render FILE, help)"
         )),
+    }
+}
+
+impl App {
+    pub(super) fn overlay_key(&mut self, key: KeyEvent, now: Instant) {
+        let Some(overlay) = self.overlay.take() else {
+            return;
+        };
+        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
+        match overlay {
+            Overlay::Help => {}
+            Overlay::Command(mut line) => match key.code {
+                KeyCode::Enter => self.command(&line.text, now),
+                KeyCode::Esc => {}
+                KeyCode::Backspace => {
+                    if line.backspace() {
+                        self.overlay = Some(Overlay::Command(line));
+                    }
+                }
+                KeyCode::Left => {
+                    line.left();
+                    self.overlay = Some(Overlay::Command(line));
+                }
+                KeyCode::Right => {
+                    line.right();
+                    self.overlay = Some(Overlay::Command(line));
+                }
+                KeyCode::Char(c) if !ctrl => {
+                    line.insert(c);
+                    self.overlay = Some(Overlay::Command(line));
+                }
+                _ => self.overlay = Some(Overlay::Command(line)),
+            },
+            Overlay::Quit => match key.code {
+                KeyCode::Char('s') | KeyCode::Char('y') => {
+                    if self.save() {
+                        self.quit = true;
+                    }
+                }
+                KeyCode::Char('d') | KeyCode::Char('n') => self.quit = true,
+                KeyCode::Esc | KeyCode::Char('c') => {}
+                _ => self.overlay = Some(Overlay::Quit),
+            },
+            Overlay::Recover { path, text } => match key.code {
+                KeyCode::Char('r') | KeyCode::Char('y') => {
+                    let end = self.buffer.text().len();
+                    self.buffer.replace(0..end, &text, ChangeKind::Single, None);
+                    self.recovery_restored = true;
+                    self.source.cursor = 0;
+                    self.say(
+                        MessageKind::Info,
+                        format!(
+                            "restored {}: Ctrl-S saves it, Ctrl-Z goes back to the file",
+                            path.display()
+                        ),
+                    );
+                    self.edited(true, now);
+                }
+                KeyCode::Char('d') => match std::fs::remove_file(&path) {
+                    Ok(()) => self.say(MessageKind::Info, format!("deleted {}", path.display())),
+                    Err(error) => self.say(
+                        MessageKind::Error,
+                        format!("cannot delete {}: {error}", path.display()),
+                    ),
+                },
+                KeyCode::Esc | KeyCode::Char('n') => self.say(
+                    MessageKind::Warning,
+                    format!("kept {} (offered again next time)", path.display()),
+                ),
+                _ => self.overlay = Some(Overlay::Recover { path, text }),
+            },
+        }
     }
 }
 

@@ -13,7 +13,7 @@ use crate::diagnostics::count;
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
     let bar = Style::new().bg(Color::Rgb(30, 30, 40)).fg(Color::Gray);
     let modified = if app.buffer.is_modified() { " [+]" } else { "" };
-    let cursor = app.grid_cursor;
+    let cursor = app.grid.cursor;
     let all: Vec<_> = app.all_diagnostics().cloned().collect();
     let (errors, warnings) = count(&all);
     let spans = vec![
@@ -82,7 +82,7 @@ fn relaxation(app: &App) -> Span<'static> {
             };
             (text, Color::Cyan)
         }
-        RelaxState::Done => match &app.preview {
+        RelaxState::Done => match &app.relaxed {
             Some(p) if p.stats.converged => {
                 (format!("relaxed ✓ {} steps", p.stats.steps), Color::Green)
             }

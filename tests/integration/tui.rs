@@ -94,7 +94,7 @@ fn moving_and_setting_a_stitch_rewrites_one_character_and_undoes() {
     app.settle();
     insta::assert_snapshot!(screen(&mut app));
     // The relaxation after the edit started from the previous equilibrium.
-    let preview = app.preview.as_ref().unwrap();
+    let preview = app.relaxed.as_ref().unwrap();
     assert_eq!(preview.generation, app.generation);
     assert!(preview.warm_masses > 0);
     press(&mut app, KeyCode::Char('u'));
@@ -114,9 +114,9 @@ fn moving_the_text_cursor_onto_a_symbol_moves_the_grid_cursor() {
     press(&mut app, KeyCode::Right);
     assert_eq!(
         (
-            app.grid_cursor.row,
-            app.grid_cursor.needle,
-            app.grid_cursor.bed
+            app.grid.cursor.row,
+            app.grid.cursor.needle,
+            app.grid.cursor.bed
         ),
         (0, 3, Bed::Front)
     );
@@ -125,7 +125,7 @@ fn moving_the_text_cursor_onto_a_symbol_moves_the_grid_cursor() {
         press(&mut app, KeyCode::Right);
     }
     assert_eq!(
-        (app.grid_cursor.needle, app.grid_cursor.bed),
+        (app.grid.cursor.needle, app.grid.cursor.bed),
         (2, Bed::Back)
     );
 }
@@ -145,7 +145,7 @@ fn an_error_typed_in_the_source_appears_in_the_diagnostics() {
     insta::assert_snapshot!(screen(&mut app));
     // Enter on the diagnostic jumps to its place.
     press(&mut app, KeyCode::Enter);
-    let (line, _) = app.buffer.position(app.source_cursor);
+    let (line, _) = app.buffer.position(app.source.cursor);
     assert_eq!(
         app.buffer.line(line).trim(),
         "row main front \"x-KK-\" back \"K--K\""
@@ -155,7 +155,7 @@ fn an_error_typed_in_the_source_appears_in_the_diagnostics() {
 #[test]
 fn the_preview_shows_the_relaxed_masses_and_the_solver_state() {
     let mut app = open("examples/tuck_mesh.knit");
-    let preview = app.preview.as_ref().unwrap();
+    let preview = app.relaxed.as_ref().unwrap();
     assert!(preview.stats.converged, "{:?}", preview.stats);
     assert_eq!(preview.warm_masses, 0);
     insta::assert_snapshot!(screen(&mut app));
@@ -257,9 +257,9 @@ fn a_stitch_on_a_bed_without_a_chart_adds_one() {
 fn a_click_places_the_grid_cursor_and_the_wheel_scrolls() {
     let mut app = open("examples/tuck_mesh.knit");
     screen(&mut app);
-    let grid = app.areas.grid;
+    let grid = app.grid.area;
     // Row 2 is the second line from the bottom of the rows; needle 3's back unit.
-    let line = app.row_display_line(1) - app.grid_view.top;
+    let line = app.grid.row_display_line(1) - app.grid.view.top;
     let margin = 2 + 3;
     let x = grid.x + margin + 2 * 3 + 1;
     let y = grid.y + 1 + line as u16;
@@ -272,19 +272,19 @@ fn a_click_places_the_grid_cursor_and_the_wheel_scrolls() {
     app.handle_event(&Event::Mouse(click), Instant::now());
     assert_eq!(
         (
-            app.grid_cursor.row,
-            app.grid_cursor.needle,
-            app.grid_cursor.bed
+            app.grid.cursor.row,
+            app.grid.cursor.needle,
+            app.grid.cursor.bed
         ),
         (1, 3, Bed::Back)
     );
-    let top = app.grid_view.top;
+    let top = app.grid.view.top;
     let wheel = MouseEvent {
         kind: MouseEventKind::ScrollUp,
         ..click
     };
     app.handle_event(&Event::Mouse(wheel), Instant::now());
-    assert_eq!(app.grid_view.top, top.saturating_sub(3));
+    assert_eq!(app.grid.view.top, top.saturating_sub(3));
 }
 
 #[test]
