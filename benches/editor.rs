@@ -1,6 +1,6 @@
 //! The editor on a 100-wale × 100-row tuck mesh written row by row: keystroke to frame (the
 //! app's update and a full draw into a 120 × 40 `TestBackend`), and the relaxation after a
-//! one-stitch edit warm-started from the previous equilibrium against a cold one.
+//! one-stitch edit (the editor relaxes every text from its initial state, as `knitc relax`).
 //! Results: docs/performance.md.
 
 use std::hint::black_box;
@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
-use knitc::tui::worker::{Equilibrium, Job, process};
+use knitc::tui::worker::{Job, process};
 use knitc::tui::{App, Pipeline, draw};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -94,42 +94,28 @@ fn keystroke_to_frame(c: &mut Criterion) {
 
 fn relaxation_after_an_edit(c: &mut Criterion) {
     let text = pattern();
-    let before = job(&text, 1);
-    let first = process(&before, None, &mut |_| true);
-    let equilibrium = Equilibrium::new(first.model.as_ref().unwrap(), &first.positions);
     // Row 51, needle 51: a loop becomes a tuck (knitted off by the row above).
     let line_start: usize = text.split_inclusive('\n').take(4 + 50).map(str::len).sum();
     let at = line_start + text[line_start..].find('"').unwrap() + 51;
     let mut edited = text.clone();
     edited.replace_range(at..=at, "T");
     let after = job(&edited, 2);
-    let cold = process(&after, None, &mut |_| true);
-    let warm = process(&after, Some(&equilibrium), &mut |_| true);
-    for (name, run) in [("cold", &cold), ("warm", &warm)] {
-        let stats = run.stats.as_ref().unwrap();
-        eprintln!(
-            "{name}: {} masses, {} warm, {} steps, {} factorizations, {} Hessian products, residual {:.2e}, converged {}",
-            run.model.as_ref().unwrap().masses.len(),
-            run.warm_masses,
-            stats.steps,
-            stats.factorizations,
-            stats.hessian_products,
-            stats.residual,
-            stats.converged
-        );
-    }
+    let run = process(&after, &mut |_| true);
+    let stats = run.stats.as_ref().unwrap();
+    eprintln!(
+        "{} masses, {} steps, {} factorizations, {} Hessian products, residual {:.2e}, converged {}",
+        run.model.as_ref().unwrap().masses.len(),
+        stats.steps,
+        stats.factorizations,
+        stats.hessian_products,
+        stats.residual,
+        stats.converged
+    );
     let mut group = c.benchmark_group("editor_relaxation");
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(30));
-    group.bench_function("one_stitch_edit/cold", |b| {
-        b.iter(|| black_box(process(&after, None, &mut |_| true)))
-    });
-    group.bench_function("one_stitch_edit/warm", |b| {
-        b.iter(|| black_box(process(&after, Some(&equilibrium), &mut |_| true)))
-    });
-    // No edit at all: zero steps, so this is the fixed cost (model build, error estimate).
-    group.bench_function("no_edit/warm", |b| {
-        b.iter(|| black_box(process(&before, Some(&equilibrium), &mut |_| true)))
+    group.bench_function("one_stitch_edit", |b| {
+        b.iter(|| black_box(process(&after, &mut |_| true)))
     });
     group.finish();
 }

@@ -11,14 +11,15 @@ use crossterm::event::{
 };
 use ratatui::layout::Rect;
 
-use super::buffer::{Applied, Buffer, recovery_path, write_atomically};
+use super::buffer::{Applied, Buffer};
 use super::diagnostics::DiagnosticsPane;
+use super::file::{AUTOSAVE, Conflict, Known, recovery_path};
 use super::grid::GridPane;
 use super::locate::{Place, locate};
 use super::preview::PreviewPane;
-use super::prompt::{Command, CommandLine, parse_command};
+use super::prompt::CommandLine;
 use super::source::{Follow, SourcePane};
-use super::worker::{ExportRequest, Format, Job, Pipeline, Report};
+use super::worker::{Format, Job, Pipeline, Report};
 use super::{diagnostics, grid, source};
 use crate::diagnostics::{Diagnostic, SourceFile, has_errors};
 use crate::diagram::Diagram;
@@ -50,7 +51,10 @@ impl Pane {
 /// What is drawn over the panes and takes the keys.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Overlay {
-    Help,
+    /// The keys, scrolled to line `top`.
+    Help {
+        top: usize,
+    },
     Command(CommandLine),
     /// Quitting with unsaved changes.
     Quit,
@@ -58,6 +62,12 @@ pub enum Overlay {
     Recover {
         path: PathBuf,
         text: String,
+    },
+    /// A save would replace a read-only file, one changed on disk or an existing file.
+    Overwrite {
+        conflict: Conflict,
+        path: PathBuf,
+        then_quit: bool,
     },
 }
 
@@ -82,7 +92,10 @@ pub enum RelaxState {
     Waiting,
     /// The file has errors: nothing to relax.
     Blocked,
+    /// The last progress report: the solver (`auto` runs several, each counting its own steps
+    /// up to its own limit), its step and limit, the residual.
     Running {
+        solver: &'static str,
         step: u64,
         max_steps: u64,
         residual: f64,
@@ -102,7 +115,6 @@ pub struct Preview {
     pub model: Arc<Model>,
     pub positions: Arc<Vec<[f64; 3]>>,
     pub stats: RelaxStats,
-    pub warm_masses: usize,
 }
 
 /// The last check of the text.
@@ -135,7 +147,7 @@ pub struct App {
     pub generation: u64,
     check_due: Option<Instant>,
     relax_due: Option<Instant>,
-    pipeline: Pipeline,
+    pub(super) pipeline: Pipeline,
     pub relax: RelaxState,
     /// The relaxed state the preview draws and `:export` writes.
     pub relaxed: Option<Preview>,
@@ -143,9 +155,33 @@ pub struct App {
     pub pipeline_diagnostics: Vec<Diagnostic>,
     pub message: Option<Message>,
     pub overlay: Option<Overlay>,
+    /// An `:export` or `:render` waiting for the relaxation of the current text.
+    pub(super) pending_export: Option<(PathBuf, Format)>,
+    /// What the file held when it was read or last saved.
+    pub(super) known: Known,
+    /// When the recovery file is next written.
+    pub(super) autosave_due: Option<Instant>,
+    /// This editor wrote the recovery file (a save or a quit then removes it).
+    pub(super) recovery_written: bool,
     /// The recovery file was restored into the buffer (a save then removes it).
     pub(super) recovery_restored: bool,
     pub(super) quit: bool,
+}
+
+/// The message for a key that does nothing where it was pressed (`pane`): where it works, if
+/// somewhere else, so no key is silently ignored.
+pub fn no_such_key(key: KeyEvent, pane: &str) -> String {
+    let elsewhere = match key.code {
+        KeyCode::Char('m' | 'v') => " (it works in the preview: Tab there)",
+        KeyCode::Char('f') => " (it applies a fix in the diagnostics: Tab there)",
+        KeyCode::Char('K' | 'T' | '-') => " (it sets a stitch in the grid)",
+        _ => "",
+    };
+    let name = match key.code {
+        KeyCode::Char(c) => c.to_string(),
+        other => format!("{other:?}"),
+    };
+    format!("{name} does nothing in {pane}{elsewhere}; ? lists the keys")
 }
 
 /// The text a new file starts with.
@@ -173,7 +209,9 @@ impl App {
     /// schedules its relaxation. A recovery file beside it is offered for restoring.
     pub fn open(path: &Path, pipeline: Pipeline, now: Instant) -> Result<App, String> {
         let name = path.display().to_string();
-        let (text, saved, message) = match std::fs::read(path) {
+        let bytes = std::fs::read(path);
+        let known = Known::of_bytes(bytes.as_ref().ok().map(Vec::as_slice));
+        let (text, saved, message) = match bytes {
             Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(text) => (text, true, None),
                 Err(_) => {
@@ -232,6 +270,10 @@ impl App {
             pipeline_diagnostics: Vec::new(),
             message,
             overlay,
+            pending_export: None,
+            known,
+            autosave_due: None,
+            recovery_written: false,
             recovery_restored: false,
             quit: false,
         };
@@ -272,10 +314,10 @@ impl App {
 
     /// When the next debounced step is due, so the event loop can sleep until then.
     pub fn next_deadline(&self) -> Option<Instant> {
-        match (self.check_due, self.relax_due) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        [self.check_due, self.relax_due, self.autosave_due]
+            .into_iter()
+            .flatten()
+            .min()
     }
 
     /// Runs what is due at `now` and takes in the pipeline's reports; true when something
@@ -295,6 +337,13 @@ impl App {
             self.take_report(report);
             changed = true;
         }
+        if !self.relaxing()
+            && let Some((path, format)) = self.pending_export.take()
+        {
+            self.write_export(path, format);
+            changed = true;
+        }
+        self.autosave(now);
         changed
     }
 
@@ -308,6 +357,12 @@ impl App {
         }
         while let Some(report) = self.pipeline.poll() {
             self.take_report(report);
+        }
+        if let Some((path, format)) = self.pending_export.take() {
+            self.write_export(path, format);
+            while let Some(report) = self.pipeline.poll() {
+                self.take_report(report);
+            }
         }
     }
 
@@ -345,16 +400,20 @@ impl App {
         match key.code {
             KeyCode::Tab => self.focus(self.focus.next(1)),
             KeyCode::BackTab => self.focus(self.focus.next(-1)),
-            KeyCode::F(1) => self.overlay = Some(Overlay::Help),
+            KeyCode::F(1) => self.overlay = Some(Overlay::Help { top: 0 }),
             _ if self.focus == Pane::Source => self.source_key(key, now),
-            KeyCode::Char('?') => self.overlay = Some(Overlay::Help),
+            KeyCode::Char('?') => self.overlay = Some(Overlay::Help { top: 0 }),
             KeyCode::Char(':') => self.overlay = Some(Overlay::Command(CommandLine::default())),
             KeyCode::Char('u') => self.undo(now),
             KeyCode::Char('q') => self.request_quit(),
             _ => match self.focus {
                 Pane::Grid => self.grid_key(key, now),
                 Pane::Diagnostics => self.diagnostics_key(key, now),
-                Pane::Preview => self.preview.key(key),
+                Pane::Preview => {
+                    if !self.preview.key(key) {
+                        self.say(MessageKind::Info, no_such_key(key, "the preview"));
+                    }
+                }
                 Pane::Source => {}
             },
         }
@@ -370,109 +429,12 @@ impl App {
         }
     }
 
-    pub(super) fn command(&mut self, line: &str, now: Instant) {
-        match parse_command(line) {
-            Ok(Command::Save) => {
-                self.save();
-            }
-            Ok(Command::Quit) => self.request_quit(),
-            Ok(Command::QuitDiscarding) => self.quit = true,
-            Ok(Command::SaveAndQuit) => {
-                if self.save() {
-                    self.quit = true;
-                }
-            }
-            Ok(Command::Export(path)) => self.export(&path, false, now),
-            Ok(Command::Render(path)) => self.export(&path, true, now),
-            Ok(Command::Help) => self.overlay = Some(Overlay::Help),
-            Err(message) => self.say(MessageKind::Error, message),
-        }
-    }
-
-    fn export(&mut self, path: &str, picture: bool, now: Instant) {
-        let Some(format) = Format::of(path, picture) else {
-            let names = if picture {
-                ".png or .svg"
-            } else {
-                ".obj, .ply or .json"
-            };
-            self.say(
-                MessageKind::Error,
-                format!("cannot tell the format of {path}: name it {names}"),
-            );
-            return;
-        };
-        self.tick(now);
-        let Some(preview) = &self.relaxed else {
-            self.say(
-                MessageKind::Error,
-                "nothing to export yet: no relaxation has finished".to_owned(),
-            );
-            return;
-        };
-        let request = ExportRequest {
-            path: PathBuf::from(path),
-            format,
-            diagram: preview.diagram.clone(),
-            model: preview.model.clone(),
-            positions: preview.positions.clone(),
-        };
-        let note = if preview.generation == self.generation {
-            ""
-        } else {
-            " (the last relaxed state, of an earlier version of the text)"
-        };
-        self.say(MessageKind::Info, format!("writing {path}{note}…"));
-        self.pipeline.export(request);
-    }
-
     pub(super) fn request_quit(&mut self) {
         if self.buffer.is_modified() {
             self.overlay = Some(Overlay::Quit);
         } else {
             self.quit = true;
         }
-    }
-
-    /// Writes the buffer to the file atomically; false (with a message) when it could not.
-    pub fn save(&mut self) -> bool {
-        let text = self.buffer.text();
-        match write_atomically(&self.path, text.as_bytes()) {
-            Ok(()) => {
-                let bytes = text.len();
-                self.buffer.mark_saved();
-                if self.recovery_restored {
-                    let _ = std::fs::remove_file(recovery_path(&self.path));
-                    self.recovery_restored = false;
-                }
-                self.say(
-                    MessageKind::Info,
-                    format!("saved {} ({bytes} bytes)", self.name),
-                );
-                true
-            }
-            Err(error) => {
-                self.say(
-                    MessageKind::Error,
-                    format!("cannot save {}: {error}", self.name),
-                );
-                false
-            }
-        }
-    }
-
-    /// Writes the buffer to the recovery file beside the file (after a panic or a signal);
-    /// returns its path when the buffer had unsaved changes.
-    pub fn write_recovery(&self) -> Option<Result<PathBuf, String>> {
-        if !self.buffer.is_modified() {
-            return None;
-        }
-        let path = recovery_path(&self.path);
-        Some(
-            write_atomically(&path, self.buffer.text().as_bytes())
-                .map(|()| path.clone())
-                .map_err(|error| format!("cannot write {}: {error}", path.display())),
-        )
     }
 
     pub(super) fn undo(&mut self, now: Instant) {
@@ -494,6 +456,7 @@ impl App {
         self.source.goal_column = None;
         if let Some(cursor) = applied.grid {
             self.grid.cursor = cursor;
+            self.grid.events = None;
             self.grid.view.follow = true;
             self.source.view.follow = Follow::Unit;
         } else {
@@ -515,6 +478,7 @@ impl App {
         }
         self.relax_due = Some(now + DEBOUNCE);
         self.relax = RelaxState::Waiting;
+        self.autosave_due = Some(now + AUTOSAVE);
     }
 
     pub(super) fn run_check(&mut self) {
@@ -544,6 +508,7 @@ impl App {
         match (&self.diagram, self.check.clean && self.diagram_is_current()) {
             (Some(diagram), true) => {
                 self.relax = RelaxState::Running {
+                    solver: "",
                     step: 0,
                     max_steps: 0,
                     residual: f64::NAN,
@@ -566,6 +531,7 @@ impl App {
             } => {
                 if generation == self.generation {
                     self.relax = RelaxState::Running {
+                        solver: progress.solver.name(),
                         step: progress.step,
                         max_steps: progress.max_steps,
                         residual: progress.residual,
@@ -592,7 +558,6 @@ impl App {
                         model,
                         positions: Arc::new(finished.positions),
                         stats,
-                        warm_masses: finished.warm_masses,
                     });
                 }
             }

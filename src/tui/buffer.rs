@@ -1,10 +1,7 @@
 //! The text being edited: its lines, the undo and redo history, whether it differs from what was
-//! last saved, and the atomic file writes (save, recovery file, exports).
+//! last saved.
 
-use std::fs;
-use std::io::Write;
 use std::ops::Range;
-use std::path::{Path, PathBuf};
 
 use super::grid::GridCursor;
 
@@ -72,6 +69,11 @@ impl Buffer {
 
     pub fn text(&self) -> &str {
         &self.text
+    }
+
+    /// Numbers the states of the text: it changes with every edit, undo and redo.
+    pub fn revision(&self) -> u64 {
+        self.revision
     }
 
     /// True when the text differs from the file's last saved state.
@@ -248,52 +250,6 @@ fn line_starts(text: &str) -> Vec<usize> {
         .collect()
 }
 
-/// The recovery file of a file: `FILE.recover` beside it.
-pub fn recovery_path(path: &Path) -> PathBuf {
-    let mut name = path.as_os_str().to_owned();
-    name.push(".recover");
-    PathBuf::from(name)
-}
-
-/// Writes `bytes` to `path` so that the file is never half-written: a temporary file beside
-/// it is written and flushed to disk, then renamed over it. A symbolic link is followed, and an
-/// existing file keeps its permissions.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let target = fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
-    let directory = match target.parent() {
-        Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = target
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "file".to_owned());
-    let temporary = directory.join(format!(".{name}.knitc-{}.tmp", std::process::id()));
-    let written = (|| {
-        let mut file = fs::OpenOptions::new()
-            .write(true)
-            .create(true)
-            .truncate(true)
-            .open(&temporary)?;
-        if let Ok(metadata) = fs::metadata(&target) {
-            file.set_permissions(metadata.permissions())?;
-        }
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        drop(file);
-        fs::rename(&temporary, &target)
-    })();
-    if written.is_err() {
-        let _ = fs::remove_file(&temporary);
-        return written;
-    }
-    // The rename is durable once the directory is flushed too (not possible everywhere).
-    if let Ok(dir) = fs::File::open(&directory) {
-        let _ = dir.sync_all();
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -342,18 +298,5 @@ mod tests {
         assert_eq!(buffer.offset(2, 99), buffer.text().len());
         assert_eq!(buffer.previous_boundary(2), 0);
         assert_eq!(buffer.next_boundary(0), 2);
-    }
-
-    #[test]
-    fn an_atomic_write_replaces_the_file_and_leaves_no_temporary() {
-        let dir = std::env::temp_dir().join(format!("knitc-buffer-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("a.knit");
-        fs::write(&path, "old").unwrap();
-        write_atomically(&path, b"new").unwrap();
-        assert_eq!(fs::read_to_string(&path).unwrap(), "new");
-        assert_eq!(fs::read_dir(&dir).unwrap().count(), 1);
-        assert_eq!(recovery_path(&path), dir.join("a.knit.recover"));
-        fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -54,7 +54,10 @@ impl App {
             KeyCode::End | KeyCode::Char('G') => *selected = count - 1,
             KeyCode::Enter => self.jump_to_diagnostic(),
             KeyCode::Char('f') => self.apply_fix(now),
-            _ => {}
+            _ => self.say(
+                MessageKind::Info,
+                super::app::no_such_key(key, "the diagnostics"),
+            ),
         }
     }
 

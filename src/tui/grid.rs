@@ -15,6 +15,7 @@ use ratatui::widgets::{Block, Paragraph, Wrap};
 
 use super::app::{App, Message, MessageKind, Pane};
 use super::buffer::ChangeKind;
+use super::grid_rows::RowEdit;
 use super::locate::{Place, Symbol, new_chart};
 use super::source::Follow;
 use crate::diagram::{Bed, Diagram, EventKind, Op, column};
@@ -53,6 +54,9 @@ pub struct GridPane {
     pub lines: Vec<GridLine>,
     /// Index in `lines` of each row.
     row_lines: Vec<usize>,
+    /// The cursor is on the line of transfers and racks before this row (`rows.len()`: after
+    /// the last row) instead of on its unit.
+    pub events: Option<usize>,
     /// The inner area in the last frame, for the mouse and the page size.
     pub area: Rect,
 }
@@ -72,6 +76,7 @@ impl Default for GridPane {
             },
             lines: Vec::new(),
             row_lines: Vec::new(),
+            events: None,
             area: Rect::default(),
         }
     }
@@ -93,6 +98,12 @@ impl GridPane {
         }
         self.lines = lines;
         self.row_lines = row_lines;
+        if self
+            .events
+            .is_some_and(|before| diagram.events_before(before).is_empty())
+        {
+            self.events = None;
+        }
         let cursor = &mut self.cursor;
         cursor.row = cursor.row.min(diagram.rows.len().saturating_sub(1));
         cursor.needle = cursor.needle.clamp(1, diagram.wales.max(1));
@@ -102,6 +113,18 @@ impl GridPane {
     pub fn row_display_line(&self, row: usize) -> usize {
         let line = self.row_lines.get(row).copied().unwrap_or(0);
         self.lines.len().saturating_sub(1 + line)
+    }
+
+    /// Display line of the cursor: its row's, or its transfer line's.
+    fn cursor_display_line(&self) -> usize {
+        let events = self.events.and_then(|before| {
+            let line = self
+                .lines
+                .iter()
+                .position(|&l| l == GridLine::Events(before))?;
+            Some(self.lines.len().saturating_sub(1 + line))
+        });
+        events.unwrap_or_else(|| self.row_display_line(self.cursor.row))
     }
 
     /// Scrolls by the mouse wheel.
@@ -122,6 +145,9 @@ impl App {
         };
         let rows = diagram.rows.len();
         if rows == 0 {
+            return;
+        }
+        if self.grid_events_key(key, &diagram) {
             return;
         }
         let wales = diagram.wales;
@@ -164,25 +190,42 @@ impl App {
                 return;
             }
             KeyCode::Enter => {
-                self.jump_to_unit();
+                self.show_unit_in_source();
                 return;
             }
-            _ => return,
+            KeyCode::Char('o') => {
+                self.edit_row(RowEdit::AddAbove, now);
+                return;
+            }
+            KeyCode::Char('Y') => {
+                self.edit_row(RowEdit::Duplicate, now);
+                return;
+            }
+            KeyCode::Char('D') => {
+                self.edit_row(RowEdit::Delete, now);
+                return;
+            }
+            _ => {
+                self.say(MessageKind::Info, super::app::no_such_key(key, "the grid"));
+                return;
+            }
         }
         self.move_grid_cursor(cursor);
     }
 
     pub(super) fn move_grid_cursor(&mut self, cursor: GridCursor) {
         self.grid.cursor = cursor;
+        self.grid.events = None;
         self.grid.view.follow = true;
         self.source.view.follow = Follow::Unit;
     }
 
-    /// Puts the text cursor on the grid cursor's symbol and focuses the source.
-    fn jump_to_unit(&mut self) {
-        match self.cursor_place() {
-            Some(Place::Symbol(symbol)) => self.source.cursor = symbol.offset,
-            Some(Place::NoChart { insert_at, .. }) => self.source.cursor = insert_at,
+    /// Puts the text cursor on the grid cursor's symbol and says where it is; the focus stays
+    /// in the grid (a key that moved it silently made the next `T` a typed letter).
+    fn show_unit_in_source(&mut self) {
+        let offset = match self.cursor_place() {
+            Some(Place::Symbol(symbol)) => symbol.offset,
+            Some(Place::NoChart { insert_at, .. }) => insert_at,
             None => {
                 self.say(
                     MessageKind::Warning,
@@ -190,9 +233,19 @@ impl App {
                 );
                 return;
             }
-        }
+        };
+        self.source.cursor = offset;
         self.source.goal_column = None;
-        self.focus(Pane::Source);
+        self.source.view.follow = Follow::Unit;
+        let (line, column) = self.buffer.position(offset);
+        self.say(
+            MessageKind::Info,
+            format!(
+                "written on line {}, column {} (highlighted in the source; Tab there edits the text at it)",
+                line + 1,
+                column + 1
+            ),
+        );
     }
 
     /// Sets the unit under the grid cursor to `symbol` by rewriting its one character.
@@ -323,7 +376,11 @@ impl App {
 const CELL: u16 = 3;
 
 /// The legend on the grid's last line.
-const LEGEND: &str = "K loop  T tuck  · float  >< transfer  o lands  ┌│└ course";
+const LEGEND: &str =
+    "f front b back (shaded) · K loop T tuck · float >< transfer o lands ┌│└ course";
+
+/// The lines above the rows: the needle numbers, and `f b` over each needle's two units.
+pub const HEADER: u16 = 2;
 
 /// The width of the row labels: the row number, a course bracket, a space.
 fn margin(diagram: &Diagram) -> u16 {
@@ -376,10 +433,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), inner);
         return;
     };
-    if inner.height < 3 || inner.width <= margin(&diagram) + CELL {
+    if inner.height < HEADER + 2 || inner.width <= margin(&diagram) + CELL {
         return;
     }
-    let body = inner.height - 2;
+    let body = inner.height - HEADER - 1;
     let visible = ((inner.width - margin(&diagram)) / CELL) as u32;
     scroll(app, &diagram, body as usize, visible);
     let buffer = frame.buffer_mut();
@@ -394,7 +451,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         else {
             break;
         };
-        let y = inner.y + 1 + i;
+        let y = inner.y + HEADER + i;
         match line {
             GridLine::Row(row) => draw_row(buffer, inner, y, &diagram, row, app),
             GridLine::Events(before) => draw_events(buffer, inner, y, &diagram, before, app),
@@ -412,7 +469,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
 /// Keeps the cursor in view after it moved, and the view inside the grid.
 fn scroll(app: &mut App, diagram: &Diagram, body: usize, visible: u32) {
     let cursor = app.grid.cursor;
-    let line = app.grid.row_display_line(cursor.row);
+    let line = app.grid.cursor_display_line();
     let lines = app.grid.lines.len();
     let view = &mut app.grid.view;
     if view.follow {
@@ -435,7 +492,7 @@ fn scroll(app: &mut App, diagram: &Diagram, body: usize, visible: u32) {
 }
 
 /// Needle numbers: over every needle when they fit, else over the first and every 2nd, 5th,
-/// 10th, ... needle.
+/// 10th, ... needle; below them `f` and `b` over the front and back unit of every needle.
 fn header(buffer: &mut Buffer, inner: Rect, diagram: &Diagram, left: u32, visible: u32) {
     let style = Style::new().fg(Color::DarkGray);
     let start = inner.x + margin(diagram);
@@ -453,6 +510,14 @@ fn header(buffer: &mut Buffer, inner: Rect, diagram: &Diagram, left: u32, visibl
         let label = needle.to_string();
         if x + label.len() as u16 <= inner.right() {
             buffer.set_string(x, inner.y, &label, style);
+        }
+    }
+    let back = Style::new().fg(Color::DarkGray).bg(Color::Rgb(38, 38, 44));
+    for needle in left..last {
+        let x = start + (needle - left) as u16 * CELL;
+        if x + 1 < inner.right() {
+            buffer.set_string(x, inner.y + 1, "f", style);
+            buffer.set_string(x + 1, inner.y + 1, "b", back);
         }
     }
 }
@@ -502,7 +567,7 @@ fn draw_row(buffer: &mut Buffer, inner: Rect, y: u16, diagram: &Diagram, row: us
                 style = style.bg(Color::Rgb(38, 38, 44));
             }
             let here = GridCursor { row, needle, bed };
-            if app.grid.cursor == here {
+            if app.grid.cursor == here && app.grid.events.is_none() {
                 style = style.add_modifier(Modifier::REVERSED | Modifier::BOLD);
             }
             if let Some(cell) = buffer.cell_mut((x + offset, y)) {
@@ -534,7 +599,12 @@ fn draw_events(
     let style = Style::new().fg(Color::Cyan);
     let label = if transfers > 0 { "xfer" } else { "rack" };
     let width = margin(diagram) as usize;
-    buffer.set_stringn(inner.x, y, format!("{label:>width$}"), width, style);
+    let label_style = if app.grid.events == Some(before) {
+        style.add_modifier(Modifier::REVERSED | Modifier::BOLD)
+    } else {
+        style
+    };
+    buffer.set_stringn(inner.x, y, format!("{label:>width$}"), width, label_style);
     let start = inner.x + margin(diagram);
     let left = app.grid.view.left;
     // The screen column of a unit, when it is on screen.
@@ -584,10 +654,10 @@ fn draw_events(
 pub fn unit_at(app: &App, x: u16, y: u16) -> Option<GridCursor> {
     let diagram = app.diagram.as_ref()?;
     let inner = app.grid.area;
-    if y <= inner.y || y + 1 >= inner.bottom() || x < inner.x + margin(diagram) {
+    if y < inner.y + HEADER || y + 1 >= inner.bottom() || x < inner.x + margin(diagram) {
         return None;
     }
-    let display = app.grid.view.top + (y - inner.y - 1) as usize;
+    let display = app.grid.view.top + (y - inner.y - HEADER) as usize;
     let line = app.grid.lines.len().checked_sub(display + 1)?;
     let GridLine::Row(row) = *app.grid.lines.get(line)? else {
         return None;

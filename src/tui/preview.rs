@@ -1,6 +1,8 @@
-//! The preview pane: its drawing mode, its key (`m` switches it), and the preview of the relaxed state, seen from the front: every mass drawn in Braille at its
-//! relaxed position (in its yarn's colour) over its nominal one (grey), or a heat map of how far
-//! the masses moved, at their nominal places; with the solver's state below.
+//! The preview pane: its drawing mode and side (`m` and `v` switch them), and the preview of
+//! the relaxed state seen from the front or the back: every mass drawn in Braille at its relaxed
+//! position (in its yarn's colour, the near bed over the far one) over its nominal one (grey),
+//! or a heat map of how far the masses moved, at their nominal places; with the solver's state
+//! below.
 
 use crossterm::event::{KeyCode, KeyEvent};
 use ratatui::Frame;
@@ -13,6 +15,7 @@ use ratatui::widgets::{Block, Paragraph};
 
 use super::app::{App, Pane, Preview, RelaxState};
 use super::grid::{border, yarn_color};
+use crate::diagram::Bed;
 
 /// How the preview draws the relaxed state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -27,6 +30,8 @@ pub enum PreviewMode {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PreviewPane {
     pub mode: PreviewMode,
+    /// Seen from the back: mirrored left to right, the back bed in front.
+    pub back: bool,
     /// The inner area in the last frame.
     pub area: Rect,
 }
@@ -35,19 +40,26 @@ impl Default for PreviewPane {
     fn default() -> PreviewPane {
         PreviewPane {
             mode: PreviewMode::Masses,
+            back: false,
             area: Rect::default(),
         }
     }
 }
 
 impl PreviewPane {
-    pub fn key(&mut self, key: KeyEvent) {
-        if key.code == KeyCode::Char('m') {
-            self.mode = match self.mode {
-                PreviewMode::Masses => PreviewMode::HeatMap,
-                PreviewMode::HeatMap => PreviewMode::Masses,
-            };
+    /// `m` switches the mode, `v` the side; false for any other key.
+    pub fn key(&mut self, key: KeyEvent) -> bool {
+        match key.code {
+            KeyCode::Char('m') => {
+                self.mode = match self.mode {
+                    PreviewMode::Masses => PreviewMode::HeatMap,
+                    PreviewMode::HeatMap => PreviewMode::Masses,
+                };
+            }
+            KeyCode::Char('v') => self.back = !self.back,
+            _ => return false,
         }
+        true
     }
 }
 
@@ -60,8 +72,9 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         PreviewMode::Masses => "relaxed masses",
         PreviewMode::HeatMap => "displacement",
     };
-    let version = if stale { "previous version" } else { "front" };
-    let title = format!(" Preview · {what} · {version} · m switches ");
+    let side = if app.preview.back { "back" } else { "front" };
+    let version = if stale { " · previous version" } else { "" };
+    let title = format!(" Preview · {what} · {side}{version} · m v switch ");
     let block = Block::bordered()
         .title(title)
         .border_style(border(app.focus == Pane::Preview));
@@ -80,8 +93,8 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         return;
     };
     match app.preview.mode {
-        PreviewMode::Masses => draw_masses(frame, picture, preview),
-        PreviewMode::HeatMap => draw_heat_map(frame, picture, preview),
+        PreviewMode::Masses => draw_masses(frame, picture, preview, app.preview.back),
+        PreviewMode::HeatMap => draw_heat_map(frame, picture, preview, app.preview.back),
     }
     frame.render_widget(Paragraph::new(summary(preview)), text);
 }
@@ -110,20 +123,33 @@ fn bounds(area: Rect, points: &[(f64, f64)], pad: f64) -> Option<([f64; 2], [f64
     ))
 }
 
-fn draw_masses(frame: &mut Frame, area: Rect, preview: &Preview) {
+fn draw_masses(frame: &mut Frame, area: Rect, preview: &Preview, back: bool) {
     let model = &preview.model;
-    let nominal: Vec<(f64, f64)> = model.positions.iter().map(|p| (p[0], p[1])).collect();
-    let relaxed: Vec<(f64, f64)> = preview.positions.iter().map(|p| (p[0], p[1])).collect();
+    // Seen from the back, x runs the other way.
+    let mirror = if back { -1.0 } else { 1.0 };
+    let nominal: Vec<(f64, f64)> = model
+        .positions
+        .iter()
+        .map(|p| (mirror * p[0], p[1]))
+        .collect();
+    let relaxed: Vec<(f64, f64)> = preview
+        .positions
+        .iter()
+        .map(|p| (mirror * p[0], p[1]))
+        .collect();
     let mut all = nominal.clone();
     all.extend_from_slice(&relaxed);
     let Some((x_bounds, y_bounds)) = bounds(area, &all, 0.5 * model.params.wale_pitch) else {
         return;
     };
-    let mut by_yarn: Vec<Vec<(f64, f64)>> = vec![Vec::new(); preview.diagram.yarns.len().max(1)];
+    // The far bed's masses first, so the near bed's are drawn over them.
+    let near = if back { Bed::Back } else { Bed::Front };
+    let yarns = preview.diagram.yarns.len().max(1);
+    let mut by_yarn: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 2 * yarns];
     for (i, &point) in relaxed.iter().enumerate() {
-        let yarn = model.masses.yarn[i] as usize;
-        let last = by_yarn.len() - 1;
-        by_yarn[yarn.min(last)].push(point);
+        let yarn = (model.masses.yarn[i] as usize).min(yarns - 1);
+        let layer = usize::from(model.masses.bed[i] == near);
+        by_yarn[layer * yarns + yarn].push(point);
     }
     let canvas = Canvas::default()
         .marker(Marker::Braille)
@@ -135,10 +161,10 @@ fn draw_masses(frame: &mut Frame, area: Rect, preview: &Preview) {
                 color: Color::DarkGray,
             });
             context.layer();
-            for (yarn, points) in by_yarn.iter().enumerate() {
+            for (group, points) in by_yarn.iter().enumerate() {
                 context.draw(&Points {
                     coords: points,
-                    color: yarn_color(&preview.diagram, yarn as u32),
+                    color: yarn_color(&preview.diagram, (group % yarns) as u32),
                 });
             }
         });
@@ -151,7 +177,7 @@ const SHADES: [char; 5] = ['·', '░', '▒', '▓', '█'];
 /// A chart of displacement: the knitting rows bottom to top and the needles left to right,
 /// stretched over the area, each cell shaded by the largest displacement of the masses formed
 /// there relative to the largest of all; the scale on the last line.
-fn draw_heat_map(frame: &mut Frame, area: Rect, preview: &Preview) {
+fn draw_heat_map(frame: &mut Frame, area: Rect, preview: &Preview, back: bool) {
     let model = &preview.model;
     let masses = &model.masses;
     let (rows, wales) = (preview.diagram.rows.len(), preview.diagram.wales as usize);
@@ -192,7 +218,11 @@ fn draw_heat_map(frame: &mut Frame, area: Rect, preview: &Preview) {
     for line in 0..lines {
         let row_range = span(lines - 1 - line, lines, rows);
         for column in 0..columns {
-            let needles = span(column, columns, wales);
+            let needles = span(
+                if back { columns - 1 - column } else { column },
+                columns,
+                wales,
+            );
             let value = row_range
                 .clone()
                 .flat_map(|row| {
@@ -250,15 +280,6 @@ fn summary(preview: &Preview) -> Vec<Line<'static>> {
     } else {
         "not converged"
     };
-    let start = if preview.warm_masses > 0 {
-        format!(
-            "warm start {}/{} masses",
-            preview.warm_masses,
-            preview.model.masses.len()
-        )
-    } else {
-        format!("cold start, {} masses", preview.model.masses.len())
-    };
     let color = if stats.converged {
         Color::Green
     } else {
@@ -273,7 +294,11 @@ fn summary(preview: &Preview) -> Vec<Line<'static>> {
             Style::new().fg(color),
         ),
         Line::styled(
-            format!("moved up to {:.2} pitches · {start}", stats.displacement.0),
+            format!(
+                "moved up to {:.2} pitches · {} masses",
+                stats.displacement.0,
+                preview.model.masses.len()
+            ),
             Style::new().fg(Color::Gray),
         ),
     ]

@@ -13,6 +13,7 @@ use ratatui::widgets::{Block, BorderType, Clear, Paragraph, Wrap};
 
 use super::app::{App, MessageKind, Overlay};
 use super::buffer::ChangeKind;
+use super::help;
 
 /// The text typed after `:`, with a cursor (a character index).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -60,6 +61,8 @@ impl CommandLine {
 pub enum Command {
     /// `:w`
     Save,
+    /// `:w FILE`: save under a new name and go on editing that file.
+    SaveAs(String),
     /// `:q` (asks when there are unsaved changes)
     Quit,
     /// `:q!`
@@ -94,16 +97,19 @@ pub fn parse_command(line: &str) -> Result<Command, String> {
         }
     };
     match word {
-        "w" | "write" => no_argument(Command::Save),
+        "w" | "write" if rest.is_empty() => Ok(Command::Save),
+        "w" | "write" => Ok(Command::SaveAs(rest.to_owned())),
         "q" | "quit" => no_argument(Command::Quit),
         "q!" | "quit!" => no_argument(Command::QuitDiscarding),
         "wq" | "x" => no_argument(Command::SaveAndQuit),
         "export" => path("export", "obj|ply|json").map(Command::Export),
         "render" => path("render", "png|svg").map(Command::Render),
         "help" | "h" => no_argument(Command::Help),
-        "" => Err("type a command: w, q, q!, wq, export FILE, render FILE, help".to_owned()),
+        "" => {
+            Err("type a command: w, w FILE, q, q!, wq, export FILE, render FILE, help".to_owned())
+        }
         other => Err(format!(
-            "unknown command :{other} (w, q, q!, wq, export FILE, render FILE, help)"
+            "unknown command :{other} (w, w FILE, q, q!, wq, export FILE, render FILE, help)"
         )),
     }
 }
@@ -115,7 +121,11 @@ impl App {
         };
         let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
         match overlay {
-            Overlay::Help => {}
+            Overlay::Help { mut top } => {
+                if help::key(&mut top, key) {
+                    self.overlay = Some(Overlay::Help { top });
+                }
+            }
             Overlay::Command(mut line) => match key.code {
                 KeyCode::Enter => self.command(&line.text, now),
                 KeyCode::Esc => {}
@@ -140,7 +150,7 @@ impl App {
             },
             Overlay::Quit => match key.code {
                 KeyCode::Char('s') | KeyCode::Char('y') => {
-                    if self.save() {
+                    if self.request_save(None, true) {
                         self.quit = true;
                     }
                 }
@@ -172,9 +182,34 @@ impl App {
                 },
                 KeyCode::Esc | KeyCode::Char('n') => self.say(
                     MessageKind::Warning,
-                    format!("kept {} (offered again next time)", path.display()),
+                    format!(
+                        "kept {} (offered again next time, unless an edit here replaces it)",
+                        path.display()
+                    ),
                 ),
                 _ => self.overlay = Some(Overlay::Recover { path, text }),
+            },
+            Overlay::Overwrite {
+                conflict,
+                path,
+                then_quit,
+            } => match key.code {
+                KeyCode::Char('y') => {
+                    if self.write_file(&path) && then_quit {
+                        self.quit = true;
+                    }
+                }
+                KeyCode::Esc | KeyCode::Char('n') => self.say(
+                    MessageKind::Warning,
+                    format!("not saved: {} is as it was", path.display()),
+                ),
+                _ => {
+                    self.overlay = Some(Overlay::Overwrite {
+                        conflict,
+                        path,
+                        then_quit,
+                    })
+                }
             },
         }
     }
@@ -216,20 +251,21 @@ pub fn draw(frame: &mut Frame, app: &App, status_area: Rect) {
             ),
             "[r] restore it (then Ctrl-S saves it)   [d] delete it   [Esc] open the file as it is",
         ),
-        Some(Overlay::Help) | None => {}
+        Some(Overlay::Overwrite { conflict, path, .. }) => question(
+            frame,
+            " Save? ",
+            &conflict.question(&path.display().to_string()),
+            "[y] save anyway   [n] [Esc] do not save",
+        ),
+        Some(Overlay::Help { .. }) | None => {}
     }
 }
 
-/// A box in the middle of the screen with a question and its answers.
+/// A box in the middle of the screen with a question and its answers, as tall as its
+/// wrapped text (up to the screen's height).
 fn question(frame: &mut Frame, title: &str, text: &str, answers: &str) {
     let screen = frame.area();
     let width = screen.width.min(84);
-    let area = Rect {
-        x: screen.x + (screen.width - width) / 2,
-        y: screen.y + screen.height.saturating_sub(6) / 2,
-        width,
-        height: 6.min(screen.height),
-    };
     let block = Block::bordered()
         .border_type(BorderType::Double)
         .title(title)
@@ -239,11 +275,19 @@ fn question(frame: &mut Frame, title: &str, text: &str, answers: &str) {
         Line::raw(""),
         Line::styled(answers.to_owned(), Style::new().fg(Color::Yellow)),
     ];
+    let paragraph = Paragraph::new(body).wrap(Wrap { trim: true });
+    let lines = paragraph.line_count(width.saturating_sub(2));
+    let height = u16::try_from(lines + 2)
+        .unwrap_or(u16::MAX)
+        .min(screen.height);
+    let area = Rect {
+        x: screen.x + (screen.width - width) / 2,
+        y: screen.y + (screen.height - height) / 2,
+        width,
+        height,
+    };
     frame.render_widget(Clear, area);
-    frame.render_widget(
-        Paragraph::new(body).block(block).wrap(Wrap { trim: true }),
-        area,
-    );
+    frame.render_widget(paragraph.block(block), area);
 }
 
 #[cfg(test)]
@@ -267,7 +311,11 @@ mod tests {
                 .unwrap_err()
                 .contains("needs a file name")
         );
-        assert!(parse_command("w now").is_err());
+        assert_eq!(
+            parse_command("w copy.knit"),
+            Ok(Command::SaveAs("copy.knit".to_owned()))
+        );
+        assert!(parse_command("q now").is_err());
         assert!(parse_command("frobnicate").unwrap_err().contains("unknown"));
     }
 

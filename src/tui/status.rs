@@ -7,7 +7,7 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use super::app::{App, MessageKind, RelaxState};
+use super::app::{App, MessageKind, Pane, RelaxState};
 use crate::diagnostics::count;
 
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
@@ -22,12 +22,15 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
             Style::new().add_modifier(Modifier::BOLD).fg(Color::White),
         ),
         Span::raw("│ "),
-        Span::raw(format!(
-            "row {} · needle {} · {} ",
-            cursor.row + 1,
-            cursor.needle,
-            cursor.bed.name()
-        )),
+        Span::raw(match app.grid.events {
+            Some(before) => format!("transfers before row {} ", before + 1),
+            None => format!(
+                "row {} · needle {} · {} ",
+                cursor.row + 1,
+                cursor.needle,
+                cursor.bed.name()
+            ),
+        }),
         Span::raw("│ "),
         Span::styled(
             format!("{errors} E "),
@@ -57,13 +60,22 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
             };
             Span::styled(format!(" {}", message.text), Style::new().fg(color))
         }
-        None => Span::styled(
-            " ? help · Tab next pane · K T - set a stitch · Ctrl-S save · Ctrl-Q quit",
-            Style::new().fg(Color::DarkGray),
-        ),
+        None => Span::styled(hint(app.focus), Style::new().fg(Color::DarkGray)),
     };
     let lines = vec![Line::from(spans), Line::from(message)];
     frame.render_widget(Paragraph::new(lines).style(bar), area);
+}
+
+/// The keys of the focused pane, when there is no message.
+fn hint(focus: Pane) -> &'static str {
+    match focus {
+        Pane::Grid => {
+            " K T - set · arrows move · b bed · Enter find in source · : command · ? help"
+        }
+        Pane::Source => " typing edits · Esc to the grid, then : for commands · Tab next pane",
+        Pane::Diagnostics => " ↑ ↓ select · Enter go to its place · f apply its [f] fix · ? help",
+        Pane::Preview => " m masses / heat map · v front / back · Tab next pane · ? help",
+    }
 }
 
 fn relaxation(app: &App) -> Span<'static> {
@@ -71,6 +83,7 @@ fn relaxation(app: &App) -> Span<'static> {
         RelaxState::Waiting => ("relax: waiting for edits".to_owned(), Color::Gray),
         RelaxState::Blocked => ("relax: errors in the file".to_owned(), Color::LightRed),
         RelaxState::Running {
+            solver,
             step,
             max_steps,
             residual,
@@ -78,7 +91,7 @@ fn relaxation(app: &App) -> Span<'static> {
             let text = if *max_steps == 0 {
                 "relaxing…".to_owned()
             } else {
-                format!("relaxing {step}/{max_steps} r={residual:.1e}")
+                format!("relaxing: {solver} step {step}/{max_steps} r={residual:.1e}")
             };
             (text, Color::Cyan)
         }

@@ -1,72 +1,29 @@
 //! The editor's pipeline off the UI thread: building the model of a clean diagram and relaxing
-//! it, warm-started from the previous equilibrium, cancelled as soon as a newer edit exists;
-//! and the `:export` / `:render` files. [`Pipeline::inline`] runs the same work synchronously
-//! (tests, benchmarks).
+//! it as `knitc relax` does (the same options, from the model's initial state, so the preview
+//! is a function of the text and not of the edit history), cancelled as soon as a newer edit
+//! exists; and the `:export` / `:render` files. [`Pipeline::inline`] runs the same work
+//! synchronously (tests, benchmarks).
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
 
 use crate::diagnostics::{Diagnostic, has_errors};
-use crate::diagram::{Bed, Diagram};
+use crate::diagram::Diagram;
 use crate::export::{self, SvgOptions, View};
 use crate::geometry::{self, GeometryOptions, Side};
 use crate::model::Model;
 use crate::relax::{self, Progress, RelaxOptions, RelaxStats};
 
-use super::buffer::write_atomically;
-
-/// Most time steps one preview relaxation takes, so the preview stays live on big patterns.
-pub const MAX_PREVIEW_STEPS: u64 = 50_000;
+use super::file::write_atomically;
 
 /// A clean diagram to model and relax; `generation` numbers the edits.
 #[derive(Clone, Debug)]
 pub struct Job {
     pub generation: u64,
     pub diagram: Arc<Diagram>,
-}
-
-/// A relaxed state kept for the next warm start: each mass's position by (row, bed, needle).
-#[derive(Clone, Debug, Default)]
-pub struct Equilibrium {
-    positions: HashMap<(u32, Bed, u32), [f64; 3]>,
-}
-
-impl Equilibrium {
-    pub fn new(model: &Model, positions: &[[f64; 3]]) -> Equilibrium {
-        let masses = &model.masses;
-        let positions = (0..masses.len())
-            .map(|i| {
-                (
-                    (masses.row[i], masses.bed[i], masses.needle[i]),
-                    positions[i],
-                )
-            })
-            .collect();
-        Equilibrium { positions }
-    }
-
-    /// Start positions for `model`: the kept position of every mass with the same row, bed and
-    /// needle, the initial position for the others; and how many were matched.
-    pub fn start(&self, model: &Model) -> (Vec<[f64; 3]>, usize) {
-        let masses = &model.masses;
-        let mut matched = 0;
-        let start = (0..masses.len())
-            .map(|i| {
-                let key = (masses.row[i], masses.bed[i], masses.needle[i]);
-                match self.positions.get(&key) {
-                    Some(&p) => {
-                        matched += 1;
-                        p
-                    }
-                    None => model.positions[i],
-                }
-            })
-            .collect();
-        (start, matched)
-    }
 }
 
 /// The result of one job.
@@ -80,8 +37,6 @@ pub struct Finished {
     pub stats: Option<RelaxStats>,
     /// From building the model and from the relaxation.
     pub diagnostics: Vec<Diagnostic>,
-    /// Masses started from the previous equilibrium (0 for a cold start).
-    pub warm_masses: usize,
 }
 
 /// What the pipeline tells the editor.
@@ -101,13 +56,9 @@ pub enum Report {
     },
 }
 
-/// Builds the model of `job` and relaxes it from `previous` (or cold), calling `keep_going`
-/// with progress; it returns false to stop the relaxation (a newer edit exists).
-pub fn process(
-    job: &Job,
-    previous: Option<&Equilibrium>,
-    keep_going: &mut dyn FnMut(&Progress) -> bool,
-) -> Finished {
+/// Builds the model of `job` and relaxes it as `knitc relax` does, calling `keep_going` with
+/// progress; it returns false to stop the relaxation (a newer edit exists).
+pub fn process(job: &Job, keep_going: &mut dyn FnMut(&Progress) -> bool) -> Finished {
     let built = crate::model::build(&job.diagram);
     let mut diagnostics = built.diagnostics;
     let model = match built.model {
@@ -120,22 +71,18 @@ pub fn process(
                 positions: Vec::new(),
                 stats: None,
                 diagnostics,
-                warm_masses: 0,
             };
         }
     };
-    let (start, warm_masses) = match previous {
-        Some(equilibrium) => equilibrium.start(&model),
-        None => (model.positions.clone(), 0),
-    };
-    let options = RelaxOptions {
-        max_steps: Some(model.params.max_steps.min(MAX_PREVIEW_STEPS)),
-        // The preview needs the shape, not an accuracy figure: skip the closing Newton solve.
-        estimate_error: false,
-        warm: previous.is_some(),
-        ..RelaxOptions::default()
-    };
-    let relaxed = relax::relax_from(&model, &options, &start, keep_going);
+    // `knitc relax`'s defaults (the file's `set max_steps` included) from the initial state: a
+    // warm start from the last equilibrium made the preview depend on the edit history (a
+    // 0.9° turn after an edit and its undo) and could be 30 times slower than this.
+    let relaxed = relax::relax_from(
+        &model,
+        &RelaxOptions::default(),
+        &model.positions,
+        keep_going,
+    );
     diagnostics.extend(relaxed.diagnostics);
     Finished {
         generation: job.generation,
@@ -144,7 +91,6 @@ pub fn process(
         positions: relaxed.positions,
         stats: Some(relaxed.stats),
         diagnostics,
-        warm_masses,
     }
 }
 
@@ -255,7 +201,6 @@ enum Mode {
         report_sender: Sender<Report>,
     },
     Inline {
-        equilibrium: Option<Equilibrium>,
         reports: VecDeque<Report>,
     },
 }
@@ -290,7 +235,6 @@ impl Pipeline {
     pub fn inline() -> Pipeline {
         Pipeline {
             mode: Mode::Inline {
-                equilibrium: None,
                 reports: VecDeque::new(),
             },
             latest: Arc::new(AtomicU64::new(0)),
@@ -312,12 +256,8 @@ impl Pipeline {
                     ));
                 }
             }
-            Mode::Inline {
-                equilibrium,
-                reports,
-            } => {
-                let finished = process(&job, equilibrium.as_ref(), &mut |_| true);
-                keep_equilibrium(equilibrium, &finished);
+            Mode::Inline { reports } => {
+                let finished = process(&job, &mut |_| true);
                 reports.push_back(Report::Finished(Box::new(finished)));
             }
         }
@@ -370,14 +310,13 @@ impl Pipeline {
 /// The worker thread: the newest job first, progress while relaxing, a panic reported and
 /// survived.
 fn work(jobs: &Receiver<Job>, reports: &Sender<Report>, latest: &AtomicU64) {
-    let mut equilibrium: Option<Equilibrium> = None;
     while let Ok(mut job) = jobs.recv() {
         while let Ok(newer) = jobs.try_recv() {
             job = newer;
         }
         let generation = job.generation;
         let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            process(&job, equilibrium.as_ref(), &mut |progress| {
+            process(&job, &mut |progress| {
                 let _ = reports.send(Report::Progress {
                     generation,
                     progress: *progress,
@@ -386,24 +325,12 @@ fn work(jobs: &Receiver<Job>, reports: &Sender<Report>, latest: &AtomicU64) {
             })
         }));
         let report = match run {
-            Ok(finished) => {
-                keep_equilibrium(&mut equilibrium, &finished);
-                Report::Finished(Box::new(finished))
-            }
+            Ok(finished) => Report::Finished(Box::new(finished)),
             Err(panic) => Report::Crashed(panic_message(panic.as_ref())),
         };
         if reports.send(report).is_err() {
             return;
         }
-    }
-}
-
-/// Keeps a finished relaxation's state for the next warm start, unless it failed.
-fn keep_equilibrium(equilibrium: &mut Option<Equilibrium>, finished: &Finished) {
-    if let (Some(model), Some(_)) = (&finished.model, &finished.stats)
-        && !has_errors(&finished.diagnostics)
-    {
-        *equilibrium = Some(Equilibrium::new(model, &finished.positions));
     }
 }
 
@@ -440,27 +367,19 @@ mod tests {
     }
 
     #[test]
-    fn a_warm_start_keeps_matched_masses_and_starts_new_ones_cold() {
-        let before = job(
-            "wales 2\nyarn a\nrow a front \"KK\"\nrow a front \"KK\"\n",
-            1,
-        );
-        let first = process(&before, None, &mut |_| true);
-        assert_eq!(first.warm_masses, 0);
-        let equilibrium = Equilibrium::new(first.model.as_ref().unwrap(), &first.positions);
-        let after = job(
-            "wales 2\nyarn a\nrow a front \"KK\"\nrow a front \"KK\"\nrow a front \"KK\"\n",
-            2,
-        );
-        let second = process(&after, Some(&equilibrium), &mut |_| true);
-        assert_eq!(second.warm_masses, 4);
-        assert_eq!(second.model.unwrap().masses.len(), 6);
+    fn the_preview_relaxes_as_knitc_relax_does() {
+        let text = include_str!("../../examples/tiny_cable.knit");
+        let finished = process(&job(text, 1), &mut |_| true);
+        let model = finished.model.unwrap();
+        let cli = relax::relax(&model, &RelaxOptions::default());
+        assert_eq!(finished.positions, cli.positions);
+        assert_eq!(finished.stats.unwrap().steps, cli.stats.steps);
     }
 
     #[test]
     fn a_relaxation_stops_at_the_first_progress_report_that_says_so() {
         let text = include_str!("../../examples/tiny_cable.knit");
-        let finished = process(&job(text, 1), None, &mut |_| false);
+        let finished = process(&job(text, 1), &mut |_| false);
         let stats = finished.stats.unwrap();
         assert!(stats.cancelled && !stats.converged, "{stats:?}");
         // Newton reports before each step, Verlet every 128 steps.

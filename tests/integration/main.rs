@@ -14,6 +14,8 @@ mod paths;
 mod properties;
 mod relax;
 mod tui;
+mod tui_files;
+mod tui_layout;
 mod well_posed;
 
 use std::io::Write;

@@ -511,9 +511,19 @@ fn a_warm_start_after_an_edit_reaches_the_cold_equilibrium_in_a_few_factorizatio
     let first = relax::relax(&before, &RelaxOptions::default());
     assert!(first.stats.converged);
     let after = model_of(&mesh(Some((15, 16, 'T'))));
-    let equilibrium = knitc::tui::worker::Equilibrium::new(&before, &first.positions);
-    let (start, matched) = equilibrium.start(&after);
-    assert_eq!(matched, after.masses.len());
+    // Each mass starts where the mass of the same row, bed and needle ended.
+    let ended: std::collections::HashMap<_, _> = (0..before.masses.len())
+        .map(|i| {
+            let m = &before.masses;
+            ((m.row[i], m.bed[i], m.needle[i]), first.positions[i])
+        })
+        .collect();
+    let start: Vec<[f64; 3]> = (0..after.masses.len())
+        .map(|i| {
+            let m = &after.masses;
+            ended[&(m.row[i], m.bed[i], m.needle[i])]
+        })
+        .collect();
     let warm = relax::relax_from(
         &after,
         &RelaxOptions {

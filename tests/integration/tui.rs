@@ -10,44 +10,44 @@ use crossterm::event::{
     Event, KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
 use knitc::diagram::{Bed, Op};
-use knitc::tui::app::{MessageKind, Overlay, RelaxState};
+use knitc::tui::app::{MessageKind, Overlay, Pane, RelaxState};
 use knitc::tui::locate::{Place, locate};
 use knitc::tui::{App, Pipeline, draw};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
 /// Opens a file with the synchronous pipeline and runs the check and relaxation.
-fn open(path: &str) -> App {
+pub(crate) fn open(path: &str) -> App {
     let mut app = App::open(Path::new(path), Pipeline::inline(), Instant::now()).unwrap();
     app.settle();
     app
 }
 
 /// The screen at 120 × 40 as text.
-fn screen(app: &mut App) -> String {
+pub(crate) fn screen(app: &mut App) -> String {
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
     terminal.draw(|frame| draw(frame, app)).unwrap();
     terminal.backend().to_string()
 }
 
-fn press(app: &mut App, code: KeyCode) {
+pub(crate) fn press(app: &mut App, code: KeyCode) {
     let event = Event::Key(KeyEvent::new(code, KeyModifiers::NONE));
     app.handle_event(&event, Instant::now());
 }
 
-fn ctrl(app: &mut App, c: char) {
+pub(crate) fn ctrl(app: &mut App, c: char) {
     let event = Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL));
     app.handle_event(&event, Instant::now());
 }
 
-fn keys(app: &mut App, text: &str) {
+pub(crate) fn keys(app: &mut App, text: &str) {
     for c in text.chars() {
         press(app, KeyCode::Char(c));
     }
 }
 
 /// A fresh directory for files a test writes.
-fn scratch(name: &str) -> PathBuf {
+pub(crate) fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("knitc-tui-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -55,7 +55,7 @@ fn scratch(name: &str) -> PathBuf {
 }
 
 /// The one byte where two texts of equal length differ.
-fn single_difference(before: &str, after: &str) -> usize {
+pub(crate) fn single_difference(before: &str, after: &str) -> usize {
     assert_eq!(before.len(), after.len(), "the length changed");
     let differences: Vec<usize> = before
         .bytes()
@@ -79,8 +79,9 @@ fn opening_an_example_shows_grid_source_diagnostics_and_preview() {
 fn moving_and_setting_a_stitch_rewrites_one_character_and_undoes() {
     let mut app = open("examples/tiny_cable.knit");
     let before = app.buffer.text().to_owned();
-    // Row 4 (after the cable crossing), needle 1, front: a float.
-    keys(&mut app, "kkk");
+    // Row 4 (after the cable crossing, whose transfer line the cursor visits), needle 1,
+    // front: a float.
+    keys(&mut app, "kkkk");
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Left);
     keys(&mut app, "K");
@@ -93,10 +94,9 @@ fn moving_and_setting_a_stitch_rewrites_one_character_and_undoes() {
     assert!(message.text.contains("all 3 copies change"), "{message:?}");
     app.settle();
     insta::assert_snapshot!(screen(&mut app));
-    // The relaxation after the edit started from the previous equilibrium.
+    // The relaxation after the edit is of the edited text.
     let preview = app.relaxed.as_ref().unwrap();
     assert_eq!(preview.generation, app.generation);
-    assert!(preview.warm_masses > 0);
     press(&mut app, KeyCode::Char('u'));
     assert_eq!(app.buffer.text(), before);
     assert!(!app.buffer.is_modified());
@@ -109,7 +109,9 @@ fn moving_and_setting_a_stitch_rewrites_one_character_and_undoes() {
 #[test]
 fn moving_the_text_cursor_onto_a_symbol_moves_the_grid_cursor() {
     let mut app = open("examples/tiny_cable.knit");
+    // Enter finds the unit's symbol; Tab goes to the source, at it.
     press(&mut app, KeyCode::Enter);
+    press(&mut app, KeyCode::Tab);
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Right);
     assert_eq!(
@@ -133,8 +135,9 @@ fn moving_the_text_cursor_onto_a_symbol_moves_the_grid_cursor() {
 #[test]
 fn an_error_typed_in_the_source_appears_in_the_diagnostics() {
     let mut app = open("examples/tiny_cable.knit");
-    // Enter jumps to the cursor unit's symbol in the source; type a bad symbol there.
+    // Enter finds the cursor unit's symbol in the source, Tab goes there; type a bad symbol.
     press(&mut app, KeyCode::Enter);
+    press(&mut app, KeyCode::Tab);
     keys(&mut app, "x");
     app.settle();
     assert!(app.check.diagnostics.iter().any(|d| d.is_error()));
@@ -157,7 +160,6 @@ fn the_preview_shows_the_relaxed_masses_and_the_solver_state() {
     let mut app = open("examples/tuck_mesh.knit");
     let preview = app.relaxed.as_ref().unwrap();
     assert!(preview.stats.converged, "{:?}", preview.stats);
-    assert_eq!(preview.warm_masses, 0);
     insta::assert_snapshot!(screen(&mut app));
     // Tab to the preview; m switches to the displacement heat map.
     for _ in 0..3 {
@@ -171,7 +173,7 @@ fn the_preview_shows_the_relaxed_masses_and_the_solver_state() {
 fn help_lists_every_key() {
     let mut app = open("examples/tiny_cable.knit");
     press(&mut app, KeyCode::Char('?'));
-    assert_eq!(app.overlay, Some(Overlay::Help));
+    assert_eq!(app.overlay, Some(Overlay::Help { top: 0 }));
     insta::assert_snapshot!(screen(&mut app));
     press(&mut app, KeyCode::Esc);
     assert_eq!(app.overlay, None);
@@ -262,7 +264,7 @@ fn a_click_places_the_grid_cursor_and_the_wheel_scrolls() {
     let line = app.grid.row_display_line(1) - app.grid.view.top;
     let margin = 2 + 3;
     let x = grid.x + margin + 2 * 3 + 1;
-    let y = grid.y + 1 + line as u16;
+    let y = grid.y + knitc::tui::grid::HEADER + line as u16;
     let click = MouseEvent {
         kind: MouseEventKind::Down(MouseButton::Left),
         column: x,
@@ -414,7 +416,7 @@ fn export_and_render_commands_write_the_relaxed_state() {
 }
 
 /// tmux, or a note that the test is skipped (a failure under `CI=true`).
-fn tmux_available() -> bool {
+pub(crate) fn tmux_available() -> bool {
     let available = Command::new("tmux")
         .arg("-V")
         .output()
@@ -426,7 +428,7 @@ fn tmux_available() -> bool {
 }
 
 /// Starts `knitc edit FILE` in a detached tmux session `edit` of 120 × 40 on `socket`.
-fn start_editor(socket: &str, path: &Path) {
+pub(crate) fn start_editor(socket: &str, path: &Path) {
     let command = format!(
         "'{}' edit '{}'",
         env!("CARGO_BIN_EXE_knitc"),
@@ -450,7 +452,7 @@ fn start_editor(socket: &str, path: &Path) {
 }
 
 /// Runs tmux on a private server.
-fn tmux(socket: &str, args: &[&str]) -> std::process::Output {
+pub(crate) fn tmux(socket: &str, args: &[&str]) -> std::process::Output {
     Command::new("tmux")
         .args(["-L", socket, "-f", "/dev/null"])
         .args(args)
@@ -459,7 +461,7 @@ fn tmux(socket: &str, args: &[&str]) -> std::process::Output {
 }
 
 /// Waits until the pane shows `text`; the last screen when it never does.
-fn wait_for_screen(socket: &str, text: &str) -> Result<String, String> {
+pub(crate) fn wait_for_screen(socket: &str, text: &str) -> Result<String, String> {
     let deadline = Instant::now() + Duration::from_secs(20);
     loop {
         let shown = tmux(socket, &["capture-pane", "-p", "-t", "edit"]);
@@ -563,4 +565,134 @@ fn the_real_editor_killed_by_a_signal_keeps_the_unsaved_text_for_next_time() {
     let again = open(path.to_str().unwrap());
     assert!(matches!(again.overlay, Some(Overlay::Recover { .. })));
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn no_key_moves_the_focus_or_does_nothing_silently() {
+    let mut app = open("examples/tiny_cable.knit");
+    let before = app.buffer.text().to_owned();
+    // Enter says where the unit is written and keeps the focus: the next K sets a stitch.
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.focus, Pane::Grid);
+    let message = app.message.clone().unwrap();
+    assert!(message.text.starts_with("written on line "), "{message:?}");
+    keys(&mut app, "K");
+    assert_eq!(app.focus, Pane::Grid);
+    assert_eq!(
+        app.buffer.text().len(),
+        before.len(),
+        "a stitch, not a typed letter"
+    );
+    // A key of another pane says where it works.
+    keys(&mut app, "m");
+    let message = app.message.clone().unwrap();
+    assert!(message.text.contains("preview"), "{message:?}");
+    // The hint bar follows the focus.
+    app.message = None;
+    let grid_hint = screen(&mut app);
+    assert!(grid_hint.contains("K T - set"), "{grid_hint}");
+    press(&mut app, KeyCode::Tab);
+    let source_hint = screen(&mut app);
+    assert!(source_hint.contains("then : for commands"), "{source_hint}");
+}
+
+#[test]
+fn the_preview_shows_the_back_mirrored_with_v() {
+    let mut app = open("examples/tiny_cable.knit");
+    for _ in 0..3 {
+        press(&mut app, KeyCode::Tab);
+    }
+    assert_eq!(app.focus, Pane::Preview);
+    let front = screen(&mut app);
+    assert!(front.contains("· front ·"), "{front}");
+    keys(&mut app, "v");
+    assert!(app.preview.back);
+    let back = screen(&mut app);
+    assert!(back.contains("· back ·"), "{back}");
+    insta::assert_snapshot!("preview_back", back);
+    keys(&mut app, "v");
+    assert_eq!(screen(&mut app), front);
+}
+
+#[test]
+fn rows_are_added_duplicated_and_deleted_from_the_grid_as_whole_lines() {
+    let mut app = open("examples/tiny_tuck.knit");
+    let before = app.buffer.text().to_owned();
+    let count = |app: &App, line: &str| app.buffer.text().matches(line).count();
+    // Row 2 ("KTKK") duplicated: the copy is row 3, and the cursor is on it.
+    keys(&mut app, "kY");
+    app.settle();
+    assert_eq!(count(&app, "row main front \"KTKK\"\n"), 3);
+    assert_eq!(app.diagram.as_ref().unwrap().rows.len(), 5);
+    assert_eq!(app.grid.cursor.row, 2);
+    // Deleting it gives the text back, byte for byte.
+    keys(&mut app, "D");
+    assert_eq!(app.buffer.text(), before);
+    assert_eq!(app.grid.cursor.row, 1);
+    // A plain row above row 2.
+    keys(&mut app, "o");
+    app.settle();
+    let diagram = app.diagram.clone().unwrap();
+    assert_eq!(diagram.rows.len(), 5);
+    assert!(
+        diagram
+            .row_ops(2, Bed::Front)
+            .iter()
+            .all(|&op| op == Op::Knit),
+        "the new row 3 is all loops"
+    );
+    assert_eq!(count(&app, "row main front \"KKKK\"\n"), 3);
+    let message = app.message.clone().unwrap();
+    assert!(message.text.contains("added a row"), "{message:?}");
+    press(&mut app, KeyCode::Char('u'));
+    assert_eq!(app.buffer.text(), before);
+}
+
+#[test]
+fn the_cursor_visits_the_transfer_lines_and_says_what_happens_there() {
+    let mut app = open("examples/tiny_cable.knit");
+    let diagram = app.diagram.clone().unwrap();
+    let before = (1..=diagram.rows.len())
+        .find(|&row| !diagram.events_before(row).is_empty())
+        .expect("the tiny cable has transfers");
+    for _ in 0..before {
+        press(&mut app, KeyCode::Up);
+    }
+    assert_eq!(
+        app.grid.events,
+        Some(before),
+        "stopped on the transfer line"
+    );
+    assert_eq!(app.grid.cursor.row, before - 1);
+    let message = app.message.clone().unwrap();
+    assert!(
+        message
+            .text
+            .starts_with(&format!("before row {}: ", before + 1))
+            && message.text.contains(" → "),
+        "{message:?}"
+    );
+    insta::assert_snapshot!("transfer_line", screen(&mut app));
+    let text = app.buffer.text().to_owned();
+    keys(&mut app, "K");
+    assert_eq!(app.buffer.text(), text, "no stitch on a transfer line");
+    assert!(
+        app.message
+            .clone()
+            .unwrap()
+            .text
+            .contains("transfers and racks")
+    );
+    press(&mut app, KeyCode::Enter);
+    assert!(
+        app.message
+            .clone()
+            .unwrap()
+            .text
+            .starts_with("written from line")
+    );
+    press(&mut app, KeyCode::Up);
+    assert_eq!((app.grid.events, app.grid.cursor.row), (None, before));
+    press(&mut app, KeyCode::Down);
+    assert_eq!(app.grid.events, Some(before));
 }
