@@ -104,6 +104,7 @@ fn with_flag_advice(mut diagnostic: Diagnostic) -> Diagnostic {
         None => {}
     }
     diagnostic
+}
 
 /// The line that counts the diagnostics not printed.
 fn left_out(list: &[Diagnostic], shown_errors: usize, shown_warnings: usize) -> String {

@@ -235,17 +235,9 @@ fn scratch<T: ComplexField>(symbolic: &SymbolicCholesky<u32>) -> Option<MemBuffe
     MemBuffer::try_new(factorization.or(one_column)).ok()
 }
 
-/// Above this many masses a Laplacian is factored in f32. From there `auto` holds no other
-/// factor on a wide flat fabric (its descent and polish need only this one), so the
-/// Laplacian's factorization is the run's peak of memory (530 bytes per mass at 10⁶ masses for
-/// an f64 factor) and its solves, bound by reading the factor, most of the run's time. It
-/// serves as the descent's step and CG's preconditioner, whose fixed points do not depend on
-/// it. Measured (docs/performance.md): at 10⁶ masses the run took 86 s with an f64 factor, 72 s
-/// with it rounded to f32, and faer's f32 factorization 1.8 s instead of 3.1 s; at 35 200 and
-/// 101 490 masses 1.60 and 4.95 s instead of 1.65 and 5.5 s, peak 622 and 637 bytes per mass
-/// instead of 800 and 818. A descent on an f32 factor creeps below ρ ≈ 2e-11 (340²): `auto`
-/// stops it at `DESCENT_FLOOR` and polishes; `--solver anderson` asked for less stalls there
-/// and hands over to Verlet.
+/// Above this many masses a Laplacian is factored in f32: there its factor is the descent's
+/// peak of memory and reading it most of the descent's time, and the descent's fixed point
+/// does not depend on it (figures in docs/decisions.md, "Sparse factors").
 pub const NARROW_LAPLACIAN_MASSES: usize = 20_000;
 
 /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,

@@ -20,9 +20,8 @@ pub const PARALLEL_THRESHOLD: usize = 20_000;
 const CHUNK: usize = 4096;
 /// Above this many masses the per-mass loops (forces, time steps) run on
 /// rayon's threads, in tasks of `MAP_CHUNK` masses. Each mass's result is computed the same
-/// way wherever it runs, so these may be chosen for speed alone. Measured on the 108 × 108
-/// tuck pattern (10 314 masses, docs/performance.md): 2 threads take a force evaluation from
-/// 776 to 448 µs.
+/// way wherever it runs, so these may be chosen for speed alone (docs/performance.md, "Force
+/// kernel").
 pub const MAP_PARALLEL_THRESHOLD: usize = 4_000;
 const MAP_CHUNK: usize = 1024;
 
@@ -302,8 +301,8 @@ impl<'m> Kernel<'m> {
 
 impl ForceReport {
     /// Counts mass `i`'s force `value` in (the zero-length ends are counted by the forces'
-    /// first pass). While the masses are counted, `max_force` holds the largest |F|²: the square root is taken once,
-    /// at the end, not per mass (measured: 11 % of a force evaluation). The square root never
+    /// first pass). While the masses are counted, `max_force` holds the largest |F|²: the square
+    /// root is taken once, at the end, not per mass. The square root never
     /// decreases, so the largest force is the same number either way; of two masses whose |F|
     /// round to the same number, the one with the larger |F|² is the worst.
     #[inline(always)]

@@ -151,8 +151,10 @@ pub(super) fn pest_error(text: &str, offset: usize, error: pest::error::Error<Ru
     diagnostic
 }
 
+/// The keyword within two edits of `word`, if `word` is not a keyword itself (then a
+/// neighbour such as `drop` for `row` would mislead).
 fn closest_keyword(word: &str, candidates: &[&'static str]) -> Option<&'static str> {
-    if word.is_empty() || word.len() > 12 {
+    if word.is_empty() || word.len() > 12 || candidates.contains(&word) {
         return None;
     }
     candidates
