@@ -41,12 +41,7 @@ fn export_file<O: Write, E: Write>(args: &ExportArgs, output: &mut Output<O, E>)
             return Err(EXIT_ERRORS);
         }
     };
-    let (scene, region, relaxation) = scene::prepare(
-        &args.scene.file,
-        args.scene.region.as_ref(),
-        args.scene.undeformed,
-        output,
-    )?;
+    let (scene, region, relaxation) = scene::prepare(&args.scene, output)?;
     let positions = relaxation
         .as_ref()
         .map_or(&scene.model.positions, |r| &r.positions);

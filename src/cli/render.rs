@@ -59,12 +59,7 @@ fn render<O: Write, E: Write>(args: &RenderArgs, output: &mut Output<O, E>) -> R
             return Err(EXIT_ERRORS);
         }
     };
-    let (scene, region, relaxation) = scene::prepare(
-        &args.scene.file,
-        args.scene.region.as_ref(),
-        args.scene.undeformed,
-        output,
-    )?;
+    let (scene, region, relaxation) = scene::prepare(&args.scene, output)?;
     let (side, view) = match args.side {
         Face::Front => (Side::Front, View::Front),
         Face::Back => (Side::Back, View::Back),

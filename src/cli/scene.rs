@@ -52,17 +52,15 @@ pub fn load<O: Write, E: Write>(file: &str, output: &mut Output<O, E>) -> Result
 /// What `render` and `export` both start with: the scene, the `--region` asked for, and the
 /// relaxation unless `--undeformed` (which never relaxes).
 pub fn prepare<O: Write, E: Write>(
-    file: &str,
-    region_arg: Option<&RegionArg>,
-    undeformed: bool,
+    args: &SceneArgs,
     output: &mut Output<O, E>,
 ) -> Result<(Scene, Option<Region>, Option<Relaxation>), u8> {
-    let scene = load(file, output)?;
-    let region = region(region_arg, &scene.diagram).map_err(|message| {
+    let scene = load(&args.file, output)?;
+    let region = region(args.region.as_ref(), &scene.diagram).map_err(|message| {
         let _ = writeln!(output.err, "error: {message}");
         EXIT_ERRORS
     })?;
-    let relaxation = if undeformed {
+    let relaxation = if args.undeformed {
         None
     } else {
         Some(relax(&scene, output)?)
