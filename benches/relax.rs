@@ -1,5 +1,6 @@
 //! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
-//! threads, the energy on one thread, and time to a residual of 1e-6
+//! threads, for the springs alone and for the whole version 2 field (springs, hinges, the
+//! planar projection), the energy on one thread, and time to a residual of 1e-6
 //! for Verlet and auto on a 100 × 100 tuck pattern, and for auto on a 96 × 96 refolding
 //! ("KT") pattern.
 //! Results: docs/performance.md.
@@ -8,7 +9,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use knitc::relax::{Kernel, RelaxOptions, Solver, relax};
+use knitc::relax::{ForceField, Kernel, RelaxOptions, Solver, relax};
 
 #[path = "common/patterns.rs"]
 mod patterns;
@@ -33,6 +34,39 @@ fn kernel(c: &mut Criterion) {
             group.bench_with_input(id, &model.positions, |b, positions| {
                 pool.install(|| {
                     b.iter(|| black_box(kernel.forces(black_box(positions), &mut forces)))
+                })
+            });
+        }
+    }
+    group.finish();
+}
+
+/// The version 2 forces (springs, hinges, planar projection), counted in spring ends as the
+/// spring kernel is, so that the two throughputs compare.
+fn field(c: &mut Criterion) {
+    let mut group = c.benchmark_group("force_field");
+    group.sample_size(20);
+    group.measurement_time(Duration::from_secs(5));
+    for side in [108, 340, 1076] {
+        let model = tuck_pattern(side, side);
+        let field = ForceField::new(&model);
+        let mut forces = vec![[0.0; 3]; model.masses.len()];
+        group.throughput(Throughput::Elements(field.springs().ends() as u64));
+        eprintln!(
+            "{} masses, {} spring ends, {} hinges",
+            model.masses.len(),
+            field.springs().ends(),
+            field.hinge_count()
+        );
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let id = BenchmarkId::new(format!("{threads}_threads"), model.masses.len());
+            group.bench_with_input(id, &model.positions, |b, positions| {
+                pool.install(|| {
+                    b.iter(|| black_box(field.forces(black_box(positions), &mut forces)))
                 })
             });
         }
@@ -108,5 +142,12 @@ fn refolding(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, kernel, other_kernels, time_to_tolerance, refolding);
+criterion_group!(
+    benches,
+    kernel,
+    field,
+    other_kernels,
+    time_to_tolerance,
+    refolding
+);
 criterion_main!(benches);

@@ -11,10 +11,15 @@ use rayon::prelude::*;
 
 use crate::model::Model;
 
-/// Hinges evaluated per chunk on rayon's threads above this many; the sums into the masses
-/// are made in hinge order either way, so the numbers do not depend on the thread count.
-const PARALLEL_HINGES: usize = 20_000;
+/// Hinges evaluated per chunk on rayon's threads above this many. Each hinge's terms are
+/// computed on their own and every mass sums its hinges in hinge order, so the numbers do not
+/// depend on the thread count.
+const PARALLEL_HINGES: usize = 4_000;
 const CHUNK: usize = 4096;
+
+/// A mass's place in one of its hinges: the hinge's index times 4 plus 0 for a, 1 for b, 2
+/// for c (one u32 per incidence, read in order by the mass's gather).
+const ROLE_BITS: u32 = 2;
 
 /// One hinge's in-plane gradient and its terms at some positions.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -35,6 +40,10 @@ pub(crate) struct HingeKernel {
     rest: Vec<[f64; 2]>,
     /// Edges shorter than this leave the hinge without force (MODEL.md §4: 1e-12·p).
     tiny: f64,
+    /// Every mass's hinges in hinge order: `incident[incident_start[i]..incident_start[i + 1]]`
+    /// (hinge << ROLE_BITS | role).
+    incident_start: Vec<u32>,
+    incident: Vec<u32>,
     /// Per hinge, scratch for the forces' first pass: k·sin φ times the gradient.
     scratch: std::sync::Mutex<Vec<[[f64; 2]; 2]>>,
 }
@@ -42,11 +51,15 @@ pub(crate) struct HingeKernel {
 impl HingeKernel {
     pub fn new(model: &Model) -> HingeKernel {
         let h = &model.hinges;
+        let masses: Vec<[u32; 3]> = (0..h.len()).map(|i| [h.a[i], h.b[i], h.c[i]]).collect();
+        let (incident_start, incident) = incidences(&masses, model.masses.len());
         HingeKernel {
-            masses: (0..h.len()).map(|i| [h.a[i], h.b[i], h.c[i]]).collect(),
+            masses,
             k: h.k.clone(),
             rest: h.angle.iter().map(|&t| [t.cos(), t.sin()]).collect(),
             tiny: 1e-12 * model.params.wale_pitch,
+            incident_start,
+            incident,
             scratch: std::sync::Mutex::new(Vec::new()),
         }
     }
@@ -105,9 +118,21 @@ impl HingeKernel {
         (0..self.len()).map(|h| self.energy_of(h, positions)).sum()
     }
 
-    /// Adds every hinge's force to `forces` (x and y), in hinge order; returns the hinges
-    /// skipped for a collapsed edge.
+    /// Adds every hinge's force to `forces` (x and y); returns the hinges skipped for a
+    /// collapsed edge. (`ForceField::forces` does the same inside its one pass over the masses.)
+    #[cfg(test)]
     pub fn add_forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> usize {
+        let (terms, skipped) = self.terms(positions);
+        super::kernel::for_each_mass(forces, |i, force| self.gather(i, &terms, force));
+        skipped
+    }
+
+    /// Every hinge's force terms k·sin φ·∂θ/∂x_a and k·sin φ·∂θ/∂x_c (computed in parallel
+    /// chunks, each on its own), and the count of hinges skipped for a collapsed edge.
+    pub fn terms(
+        &self,
+        positions: &[[f64; 3]],
+    ) -> (std::sync::MutexGuard<'_, Vec<[[f64; 2]; 2]>>, usize) {
         let mut scratch = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         scratch.resize(self.len(), [[0.0; 2]; 2]);
         let fill = |(chunk, out): (usize, &mut [[[f64; 2]; 2]])| {
@@ -135,15 +160,23 @@ impl HingeKernel {
         } else {
             scratch.par_chunks_mut(CHUNK).enumerate().map(fill).sum()
         };
-        for (masses, [ga, gc]) in self.masses.iter().zip(scratch.iter()) {
-            let [a, b, c] = masses.map(|m| m as usize);
-            for d in 0..2 {
-                forces[a][d] -= ga[d];
-                forces[c][d] -= gc[d];
-                forces[b][d] += ga[d] + gc[d];
+        (scratch, skipped)
+    }
+
+    /// Adds mass `i`'s hinges' `terms` to its force, in hinge order: the same additions in
+    /// the same order as adding each hinge's terms to its three masses hinge after hinge, so
+    /// the per-mass pass parallelises without a scatter and without changing a bit.
+    #[inline]
+    pub fn gather(&self, i: usize, terms: &[[[f64; 2]; 2]], force: &mut [f64; 3]) {
+        let range = self.incident_start[i] as usize..self.incident_start[i + 1] as usize;
+        for &code in &self.incident[range] {
+            let [ga, gc] = terms[(code >> ROLE_BITS) as usize];
+            match code & ((1 << ROLE_BITS) - 1) {
+                0 => (0..2).for_each(|d| force[d] -= ga[d]),
+                1 => (0..2).for_each(|d| force[d] += ga[d] + gc[d]),
+                _ => (0..2).for_each(|d| force[d] -= gc[d]),
             }
         }
-        skipped
     }
 
     /// Hinge `h`'s Hessian as 2 × 2 blocks [aa, ab, ac, bb, bc, cc] (row mass first); None
@@ -207,6 +240,28 @@ impl HingeKernel {
     }
 }
 
+/// Every mass's (hinge, role) codes in hinge order, as start offsets and one list.
+fn incidences(masses: &[[u32; 3]], mass_count: usize) -> (Vec<u32>, Vec<u32>) {
+    let mut start = vec![0u32; mass_count + 1];
+    for hinge in masses {
+        for &m in hinge {
+            start[m as usize + 1] += 1;
+        }
+    }
+    for i in 0..mass_count {
+        start[i + 1] += start[i];
+    }
+    let mut next = start.clone();
+    let mut incident = vec![0u32; start[mass_count] as usize];
+    for (h, hinge) in masses.iter().enumerate() {
+        for (role, &m) in hinge.iter().enumerate() {
+            incident[next[m as usize] as usize] = (h as u32) << ROLE_BITS | role as u32;
+            next[m as usize] += 1;
+        }
+    }
+    (start, incident)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -234,11 +289,14 @@ mod tests {
                     let mut fp = vec![[0.0; 3]; 3];
                     let mut fm = vec![[0.0; 3]; 3];
                     let local = |p: &[[f64; 3]]| masses.map(|x| p[x as usize]).to_vec();
+                    let (incident_start, incident) = incidences(&[[0, 1, 2]], 3);
                     let single = HingeKernel {
                         masses: vec![[0, 1, 2]],
                         k: vec![kernel.k[h]],
                         rest: vec![kernel.rest[h]],
                         tiny: kernel.tiny,
+                        incident_start,
+                        incident,
                         scratch: Default::default(),
                     };
                     single.add_forces(&local(&plus), &mut fp);
@@ -275,5 +333,50 @@ mod tests {
         let mut forces = vec![[0.0; 3]; model.positions.len()];
         kernel.add_forces(&model.positions, &mut forces);
         assert!(forces.iter().flatten().all(|f| f.abs() < 1e-12));
+    }
+
+    /// The per-mass gather adds the same terms in the same order as adding every hinge's
+    /// terms to its three masses in hinge order: the forces are those bits, on 1 and 2 threads.
+    #[test]
+    fn the_gather_is_the_scatter_in_hinge_order() {
+        let text = "wales 96\nyarn a\nyarn b\nrepeat 24 {\n  row a front \"K\" * 96\n  row b front \"KKKT\" * 24\n}\n";
+        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+        let model = crate::model::build(&diagram).model.unwrap();
+        let kernel = HingeKernel::new(&model);
+        assert!(
+            kernel.len() >= PARALLEL_HINGES,
+            "the parallel paths are taken"
+        );
+        let positions = test_support::perturbed(&model);
+        let mut scattered = vec![[0.5; 3]; positions.len()];
+        for (h, &[a, b, c]) in kernel.masses.iter().enumerate() {
+            let Some(s) = kernel.state(h, &positions) else {
+                continue;
+            };
+            let t = kernel.k[h] * s.sin;
+            let ga = [t * s.grad_a[0], t * s.grad_a[1]];
+            let gc = [t * s.grad_c[0], t * s.grad_c[1]];
+            for d in 0..2 {
+                scattered[a as usize][d] -= ga[d];
+                scattered[c as usize][d] -= gc[d];
+                scattered[b as usize][d] += ga[d] + gc[d];
+            }
+        }
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut gathered = vec![[0.5; 3]; positions.len()];
+            pool.install(|| kernel.add_forces(&positions, &mut gathered));
+            assert!(
+                gathered
+                    .iter()
+                    .flatten()
+                    .zip(scattered.iter().flatten())
+                    .all(|(g, s)| g.to_bits() == s.to_bits()),
+                "{threads} threads"
+            );
+        }
     }
 }

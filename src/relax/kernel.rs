@@ -177,19 +177,7 @@ impl<'m> Kernel<'m> {
     ) -> ForceReport {
         let n = self.masses();
         assert!(out.is_empty() || out.len() == n, "one output per mass");
-        let merge = |a: ForceReport, b: ForceReport| ForceReport {
-            max_force: if worse(b.max_force, a.max_force) {
-                b.max_force
-            } else {
-                a.max_force
-            },
-            worst_mass: if worse(b.max_force, a.max_force) {
-                b.worst_mass
-            } else {
-                a.worst_mass
-            },
-            zero_length: a.zero_length + b.zero_length,
-        };
+        let merge = ForceReport::merge;
         let measured = self.measure(positions);
         let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
             let report = self.sum_tensions_in(&measured, start, positions, forces);
@@ -299,7 +287,49 @@ impl<'m> Kernel<'m> {
     }
 }
 
+/// `update(i, &mut forces[i])` for every mass, then the largest of the updated forces, on
+/// rayon's threads from `MAP_PARALLEL_THRESHOLD` masses: each mass on its own, and the chunks'
+/// reports merged in mass order, so the split cannot change a number.
+pub(crate) fn update_forces(
+    forces: &mut [[f64; 3]],
+    update: impl Fn(usize, &mut [f64; 3]) + Sync,
+) -> ForceReport {
+    let chunk = |(c, out): (usize, &mut [[f64; 3]])| {
+        let mut report = ForceReport::default();
+        for (k, force) in out.iter_mut().enumerate() {
+            update(c * MAP_CHUNK + k, force);
+            report.note(c * MAP_CHUNK + k, *force);
+        }
+        report
+    };
+    let mut report = if forces.len() < MAP_PARALLEL_THRESHOLD {
+        forces
+            .chunks_mut(MAP_CHUNK)
+            .enumerate()
+            .map(chunk)
+            .fold(ForceReport::default(), ForceReport::merge)
+    } else {
+        forces
+            .par_chunks_mut(MAP_CHUNK)
+            .enumerate()
+            .map(chunk)
+            .reduce(ForceReport::default, ForceReport::merge)
+    };
+    report.max_force = report.max_force.sqrt();
+    report
+}
+
 impl ForceReport {
+    /// Two chunks' reports, the earlier masses' first (largest |F|² kept as in `note`).
+    fn merge(a: ForceReport, b: ForceReport) -> ForceReport {
+        let later = worse(b.max_force, a.max_force);
+        ForceReport {
+            max_force: if later { b.max_force } else { a.max_force },
+            worst_mass: if later { b.worst_mass } else { a.worst_mass },
+            zero_length: a.zero_length + b.zero_length,
+        }
+    }
+
     /// Counts mass `i`'s force `value` in (the zero-length ends are counted by the forces'
     /// first pass). While the masses are counted, `max_force` holds the largest |F|²: the square
     /// root is taken once, at the end, not per mass. The square root never

@@ -15,6 +15,7 @@ mod descent;
 mod direct;
 mod dots;
 mod exact_newton;
+mod field;
 mod folds;
 mod hessian;
 mod hinges;
@@ -31,6 +32,7 @@ use crate::model::Model;
 #[doc(hidden)]
 pub use compare::{VERLET_REFERENCE_TOLERANCE, rigid_distance, verlet_reference_options};
 pub use direct::LaplacianSolves;
+pub use field::{FieldReport, ForceField};
 pub use folds::{FoldMetrics, fold_metrics};
 use hinges::HingeKernel;
 pub use kernel::{ForceReport, Kernel, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
@@ -245,9 +247,8 @@ pub fn relax_from(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Relaxed {
     let clock = Instant::now();
-    let kernel = Kernel::new(model);
-    let hinges = HingeKernel::new(model);
-    let mut run = Run::new(model, &kernel, &hinges, options, start);
+    let field = ForceField::new(model);
+    let mut run = Run::new(model, &field, options, start);
     let mut diagnostics = Vec::new();
     let dt = run.time_step(options, &mut diagnostics);
     if let Some(dt) = dt {
@@ -305,6 +306,7 @@ fn descent_then_verlet(
 
 pub(crate) struct Run<'a> {
     pub model: &'a Model,
+    field: &'a ForceField<'a>,
     pub kernel: &'a Kernel<'a>,
     pub hinges: &'a HingeKernel,
     /// Every mass keeps its layer's z (MODEL.md §4: the forces' z is dropped).
@@ -334,8 +336,7 @@ pub(crate) struct Run<'a> {
 impl<'a> Run<'a> {
     fn new(
         model: &'a Model,
-        kernel: &'a Kernel<'a>,
-        hinges: &'a HingeKernel,
+        field: &'a ForceField<'a>,
         options: &RelaxOptions,
         start: &[[f64; 3]],
     ) -> Run<'a> {
@@ -353,10 +354,11 @@ impl<'a> Run<'a> {
         }
         let mut run = Run {
             model,
-            hinges,
+            field,
+            hinges: field.hinges(),
             planar: p.planar,
             collapsed_hinges: 0,
-            kernel,
+            kernel: field.springs(),
             forces: vec![[0.0; 3]; positions.len()],
             positions,
             report: ForceReport::default(),
@@ -417,7 +419,7 @@ impl<'a> Run<'a> {
     ) {
         let positions = &self.positions;
         self.force_evaluations += 1;
-        if self.hinges.is_empty() && !self.planar {
+        if self.field.springs_only() {
             self.report = self
                 .kernel
                 .forces_then(positions, &mut self.forces, out, |i, f, o| {
@@ -425,28 +427,10 @@ impl<'a> Run<'a> {
                 });
             return;
         }
-        // Version 2: the springs' forces, the hinges', then the planar projection, before
-        // any mass is updated.
-        let springs = self.kernel.forces(positions, &mut self.forces);
-        self.collapsed_hinges = self.hinges.add_forces(positions, &mut self.forces);
-        if self.planar {
-            self.forces.iter_mut().for_each(|f| f[2] = 0.0);
-        }
-        let mut report = ForceReport {
-            zero_length: springs.zero_length,
-            ..ForceReport::default()
-        };
-        for (i, f) in self.forces.iter().enumerate() {
-            let size = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
-            if size.is_nan() || size > report.max_force {
-                report.max_force = size;
-                report.worst_mass = i;
-                if size.is_nan() {
-                    break;
-                }
-            }
-        }
-        self.report = report;
+        // Version 2: every force is made before any mass is updated.
+        let report = self.field.forces(positions, &mut self.forces);
+        self.report = report.springs;
+        self.collapsed_hinges = report.collapsed_hinges;
         if !out.is_empty() {
             let forces = &self.forces;
             kernel::for_each_mass(out, |i, o| then(i, &positions[i], &forces[i], o));
