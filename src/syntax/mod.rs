@@ -7,6 +7,7 @@
 pub mod ast;
 mod messages;
 mod recovery;
+pub mod rewrite;
 mod tree;
 
 use pest::Parser as _;

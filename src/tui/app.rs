@@ -12,6 +12,7 @@ use crossterm::event::{
 use ratatui::layout::Rect;
 
 use super::buffer::{Applied, Buffer};
+use super::copies::GridEdit;
 use super::diagnostics::DiagnosticsPane;
 use super::file::{AUTOSAVE, Conflict, Known, recovery_path};
 use super::grid::GridPane;
@@ -62,6 +63,12 @@ pub enum Overlay {
     Recover {
         path: PathBuf,
         text: String,
+    },
+    /// A grid edit to a unit or row that is one of several copies: all of them, or this one?
+    Copies {
+        edit: GridEdit,
+        copies: i64,
+        question: String,
     },
     /// A save would replace a read-only file, one changed on disk or an existing file.
     Overwrite {

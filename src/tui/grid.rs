@@ -13,12 +13,14 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
-use super::app::{App, Message, MessageKind, Pane};
+use super::app::{App, MessageKind, Pane};
 use super::buffer::ChangeKind;
+use super::copies::{GridEdit, Scope};
 use super::grid_rows::RowEdit;
-use super::locate::{Place, Symbol, new_chart};
+use super::locate::{Place, new_chart, repeat_copies};
 use super::source::Follow;
 use crate::diagram::{Bed, Diagram, Event, EventKind, Op, column};
+use crate::syntax::rewrite::Edit;
 
 /// A unit of the grid: a 0-based diagram row, a 1-based needle, a bed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -186,7 +188,7 @@ impl App {
             }
             KeyCode::Char('b') => cursor.bed = cursor.bed.opposite(),
             KeyCode::Char(symbol @ ('K' | 'T' | '-')) => {
-                self.set_stitch(symbol, now);
+                self.set_stitch(symbol, None, now);
                 return;
             }
             KeyCode::Enter => {
@@ -194,15 +196,15 @@ impl App {
                 return;
             }
             KeyCode::Char('o') => {
-                self.edit_row(RowEdit::AddAbove, now);
+                self.edit_row(RowEdit::AddAbove, None, now);
                 return;
             }
             KeyCode::Char('Y') => {
-                self.edit_row(RowEdit::Duplicate, now);
+                self.edit_row(RowEdit::Duplicate, None, now);
                 return;
             }
             KeyCode::Char('D') => {
-                self.edit_row(RowEdit::Delete, now);
+                self.edit_row(RowEdit::Delete, None, now);
                 return;
             }
             _ => {
@@ -248,8 +250,10 @@ impl App {
         );
     }
 
-    /// Sets the unit under the grid cursor to `symbol` by rewriting its one character.
-    fn set_stitch(&mut self, symbol: char, now: Instant) {
+    /// Sets the unit under the grid cursor to `symbol` by rewriting its one character (or
+    /// adding a chart for its bed); `scope` says which copies change, `None` asks when the unit
+    /// is one of several.
+    pub(super) fn set_stitch(&mut self, symbol: char, scope: Option<Scope>, now: Instant) {
         if self.check.generation != self.generation {
             self.run_check();
         }
@@ -267,9 +271,16 @@ impl App {
             cursor.bed.letter(),
             cursor.needle
         );
-        match self.cursor_place() {
-            Some(Place::Symbol(place)) => {
-                let at = place.offset;
+        let Some(place) = self.cursor_place() else {
+            self.say(
+                MessageKind::Error,
+                format!("cannot find where {unit} is written"),
+            );
+            return;
+        };
+        let (edit, copies, what) = match &place {
+            Place::Symbol(symbol_place) => {
+                let at = symbol_place.offset;
                 let current = self.buffer.text().get(at..).and_then(|t| t.chars().next());
                 if !matches!(current, Some('K' | 'T' | '-')) {
                     self.say(
@@ -282,15 +293,13 @@ impl App {
                     self.say(MessageKind::Info, format!("{unit} is already {symbol}"));
                     return;
                 }
-                let mut text = [0u8; 4];
-                let text = symbol.encode_utf8(&mut text);
-                self.buffer
-                    .replace(at..at + 1, text, ChangeKind::Single, Some(cursor));
-                self.source.cursor = at;
-                let message = self.describe_change(&unit, &place);
-                self.message = Some(message);
+                let edit = Edit {
+                    range: at..at + 1,
+                    text: symbol.to_string(),
+                };
+                (edit, symbol_place.copies(), format!("{unit} set"))
             }
-            Some(Place::NoChart { insert_at, repeats }) => {
+            Place::NoChart { insert_at, repeats } => {
                 if symbol == '-' {
                     self.say(
                         MessageKind::Info,
@@ -301,74 +310,46 @@ impl App {
                     );
                     return;
                 }
-                let chart = new_chart(cursor.bed, diagram.wales, cursor.needle, symbol);
-                let line = self.buffer.position(insert_at).0 + 1;
-                self.buffer.replace(
-                    insert_at..insert_at,
-                    &chart,
-                    ChangeKind::Single,
-                    Some(cursor),
-                );
-                self.source.cursor = insert_at + chart.len();
-                let copies: i64 = repeats.iter().map(|r| r.count).product();
-                if copies > 1 {
-                    self.say(
-                        MessageKind::Warning,
-                        format!(
-                            "added a {} chart to the row on line {line}, inside a repeat: all {copies} copies change",
-                            cursor.bed.name()
-                        ),
-                    );
-                } else {
-                    self.say(
-                        MessageKind::Info,
-                        format!(
-                            "added a {} chart to the row on line {line}",
-                            cursor.bed.name()
-                        ),
-                    );
-                }
+                let edit = Edit {
+                    range: *insert_at..*insert_at,
+                    text: new_chart(cursor.bed, diagram.wales, cursor.needle, symbol),
+                };
+                let what = format!("added a {} chart to the row of {unit}", cursor.bed.name());
+                (edit, repeat_copies(repeats), what)
             }
-            None => {
-                self.say(
-                    MessageKind::Error,
-                    format!("cannot find where {unit} is written"),
-                );
+        };
+        let edit = match scope {
+            None if copies > 1 => {
+                self.ask_copies(GridEdit::Stitch(symbol), &unit, &place, copies);
                 return;
             }
-        }
+            Some(Scope::One) if copies > 1 => match self.only_this_copy(&place, edit, true) {
+                Ok(edit) => edit,
+                Err(message) => {
+                    self.say(MessageKind::Error, message);
+                    return;
+                }
+            },
+            _ => edit,
+        };
+        let line = self.buffer.position(edit.range.start).0 + 1;
+        let text = if copies <= 1 {
+            format!("{what} (line {line})")
+        } else if scope == Some(Scope::One) {
+            format!("{what} in this copy only, written on its own from line {line} (u undoes)")
+        } else {
+            format!("{what} in all {copies} copies (line {line}; u undoes)")
+        };
+        self.buffer.replace(
+            edit.range.clone(),
+            &edit.text,
+            ChangeKind::Single,
+            Some(cursor),
+        );
+        self.source.cursor = edit.range.start;
+        self.say(MessageKind::Info, text);
         self.source.view.follow = Follow::Unit;
         self.edited(true, now);
-    }
-
-    /// The status message after a stitch was set: the line, and a warning when the one
-    /// character stands for several units.
-    fn describe_change(&self, unit: &str, place: &Symbol) -> Message {
-        let text = self.buffer.text();
-        let line = self.buffer.position(place.offset).0 + 1;
-        let copies = place.copies();
-        if copies <= 1 {
-            return Message {
-                kind: MessageKind::Info,
-                text: format!("{unit} set (line {line})"),
-            };
-        }
-        let mut sources = Vec::new();
-        if place.motif_times > 1 {
-            let term = text.get(place.term.range()).unwrap_or("");
-            sources.push(format!("the motif {term}"));
-        }
-        for repeat in &place.repeats {
-            let repeat_line = self.buffer.position(repeat.span.start as usize).0 + 1;
-            sources.push(format!("repeat {} on line {repeat_line}", repeat.count));
-        }
-        Message {
-            kind: MessageKind::Warning,
-            text: format!(
-                "{unit} comes from line {line}, through {}: all {copies} copies change",
-                sources.join(" and ")
-            ),
-        }
     }
 }
 

@@ -1,14 +1,16 @@
 //! The grid's row edits: `o` adds a plain row above the cursor's, `Y` duplicates the cursor's
 //! row, `D` deletes it. Each rewrites whole lines of the source (the row statement's, with its
-//! indent) as one undoable edit, and says when the row is inside a `repeat` (every copy
-//! changes).
+//! indent) as one undoable edit; a row inside a `repeat` asks first whether every copy
+//! changes or only this one.
 
 use std::time::Instant;
 
 use super::app::{App, MessageKind};
 use super::buffer::ChangeKind;
-use super::locate::{Place, locate};
+use super::copies::{GridEdit, Scope};
+use super::locate::{locate, repeat_copies};
 use super::source::Follow;
+use crate::syntax::rewrite::Edit;
 
 /// What a row key does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,7 +22,8 @@ pub enum RowEdit {
 }
 
 impl App {
-    pub(super) fn edit_row(&mut self, edit: RowEdit, now: Instant) {
+    /// `scope` says which copies of a repeated row change; `None` asks.
+    pub(super) fn edit_row(&mut self, edit: RowEdit, scope: Option<Scope>, now: Instant) {
         if self.check.generation != self.generation {
             self.run_check();
         }
@@ -36,17 +39,14 @@ impl App {
         let Some(row) = diagram.rows.get(cursor.row) else {
             return;
         };
-        let repeats = match locate(
+        let place = locate(
             &self.check.syntax,
             &diagram,
             cursor.row,
             cursor.bed,
             cursor.needle,
-        ) {
-            Some(Place::Symbol(symbol)) => symbol.repeats,
-            Some(Place::NoChart { repeats, .. }) => repeats,
-            None => Vec::new(),
-        };
+        );
+        let copies = place.as_ref().map_or(1, |p| repeat_copies(p.repeats()));
         // The statement's whole lines, with the line break after them.
         let text = self.buffer.text();
         let first = self.buffer.position(row.span.start as usize).0;
@@ -68,6 +68,7 @@ impl App {
             .get(row.yarn as usize)
             .map_or("main", |y| y.name.as_str());
         let number = cursor.row + 1;
+        let edit_kind = edit;
         let (range, inserted, what, moved_to) = match edit {
             RowEdit::AddAbove => {
                 let new = format!(
@@ -99,23 +100,45 @@ impl App {
                 cursor.row.saturating_sub(1),
             ),
         };
-        let line = self.buffer.position(range.start).0 + 1;
-        self.buffer
-            .replace(range.clone(), &inserted, ChangeKind::Single, Some(cursor));
-        self.source.cursor = range.start.min(self.buffer.text().len());
+        let mut edit = Edit {
+            range,
+            text: inserted,
+        };
+        if let Some(place) = place.as_ref().filter(|_| copies > 1) {
+            match scope {
+                None => {
+                    let what = format!("row {number}");
+                    self.ask_copies(GridEdit::Row(edit_kind), &what, place, copies);
+                    return;
+                }
+                Some(Scope::One) => match self.only_this_copy(place, edit, false) {
+                    Ok(one) => edit = one,
+                    Err(message) => {
+                        self.say(MessageKind::Error, message);
+                        return;
+                    }
+                },
+                Some(Scope::All) => {}
+            }
+        }
+        let line = self.buffer.position(edit.range.start).0 + 1;
+        self.buffer.replace(
+            edit.range.clone(),
+            &edit.text,
+            ChangeKind::Single,
+            Some(cursor),
+        );
+        self.source.cursor = edit.range.start.min(self.buffer.text().len());
         self.source.goal_column = None;
         self.source.view.follow = Follow::Cursor;
         self.grid.cursor.row = moved_to;
         self.grid.view.follow = true;
-        let copies: i64 = repeats.iter().map(|r| r.count).product();
-        if copies > 1 {
-            self.say(
-                MessageKind::Warning,
-                format!("{what} (line {line}), inside a repeat: in all {copies} copies (u undoes)"),
-            );
-        } else {
-            self.say(MessageKind::Info, format!("{what} (line {line}; u undoes)"));
-        }
+        let text = match scope {
+            Some(Scope::One) => format!("{what} in this copy only (from line {line}; u undoes)"),
+            Some(Scope::All) => format!("{what} in all {copies} copies (line {line}; u undoes)"),
+            None => format!("{what} (line {line}; u undoes)"),
+        };
+        self.say(MessageKind::Info, text);
         self.edited(true, now);
     }
 }

@@ -63,6 +63,7 @@ const RIGHT: &[Entry] = &[
     ("", "Questions"),
     ("s d Esc", "quit: save, discard, cancel"),
     ("r d Esc", "recovery: restore, delete, keep"),
+    ("a o Esc", "repeated: all copies, this one, cancel"),
     ("", "FILE is read from the edited file's folder."),
     ("", "↑ ↓ PgUp PgDn scroll; other keys close."),
 ];

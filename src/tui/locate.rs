@@ -3,18 +3,11 @@
 
 use crate::diagnostics::Span;
 use crate::diagram::{Bed, Diagram};
-use crate::syntax::ast::{Chart, File, RowStmt, Statement, StatementKind};
-
-/// A `repeat` block around a row statement.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct EnclosingRepeat {
-    /// The `repeat` statement.
-    pub span: Span,
-    pub count: i64,
-}
+use crate::syntax::ast::{Chart, ChartTerm, File, RowStmt, Statement, StatementKind};
+use crate::syntax::rewrite::RepeatCopy;
 
 /// The symbol of one unit in the source.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Symbol {
     /// Byte offset of the symbol character.
     pub offset: usize,
@@ -23,22 +16,28 @@ pub struct Symbol {
     /// The `"..." * N` count of the term the symbol is in (1 without `*`).
     pub motif_times: i64,
     /// The motif term holding the symbol.
-    pub term: Span,
-    /// `repeat` blocks around the row statement, outermost first.
-    pub repeats: Vec<EnclosingRepeat>,
+    pub term: ChartTerm,
+    /// Which copy of the term's motif the unit is (0-based).
+    pub term_copy: i64,
+    /// `repeat` blocks around the row statement, outermost first, with the unit's copy.
+    pub repeats: Vec<RepeatCopy>,
 }
 
 impl Symbol {
     /// How many units the one character stands for (motif count times the enclosing repeats).
     pub fn copies(&self) -> i64 {
-        self.repeats
-            .iter()
-            .fold(self.motif_times, |n, r| n.saturating_mul(r.count))
+        self.motif_times
+            .saturating_mul(repeat_copies(&self.repeats))
     }
 }
 
+/// How many times the repeats run their bodies, together.
+pub fn repeat_copies(repeats: &[RepeatCopy]) -> i64 {
+    repeats.iter().fold(1, |n, r| n.saturating_mul(r.count))
+}
+
 /// What the grid can rewrite for a unit.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Place {
     /// One character of a chart.
     Symbol(Symbol),
@@ -46,8 +45,17 @@ pub enum Place {
     /// `insert_at`, the end of the row's last chart.
     NoChart {
         insert_at: usize,
-        repeats: Vec<EnclosingRepeat>,
+        repeats: Vec<RepeatCopy>,
     },
+}
+
+impl Place {
+    pub fn repeats(&self) -> &[RepeatCopy] {
+        match self {
+            Place::Symbol(symbol) => &symbol.repeats,
+            Place::NoChart { repeats, .. } => repeats,
+        }
+    }
 }
 
 /// Finds where the unit (0-based diagram `row`, `bed`, 1-based `needle`) is written. `None`
@@ -56,25 +64,36 @@ pub fn locate(file: &File, diagram: &Diagram, row: usize, bed: Bed, needle: u32)
     let span = diagram.rows.get(row)?.span;
     let mut repeats = Vec::new();
     let statement = find_row(&file.statements, span, &mut repeats)?;
+    // Each run of the statement is one diagram row, inner repeats counting fastest.
+    let mut run = diagram.rows[..row]
+        .iter()
+        .filter(|r| r.span == span)
+        .count() as i64;
+    for repeat in repeats.iter_mut().rev() {
+        let count = repeat.count.max(1);
+        repeat.copy = run % count;
+        run /= count;
+    }
     let Some((_, chart)) = statement.charts.iter().find(|(b, _)| b.bed == bed) else {
         let insert_at = statement.charts.last()?.1.span.end as usize;
         return Some(Place::NoChart { insert_at, repeats });
     };
-    let (offset, motif_times, term) = symbol_offset(chart, needle)?;
+    let (offset, term, term_copy) = symbol_offset(chart, needle)?;
     Some(Place::Symbol(Symbol {
         offset,
         chart: chart.span,
-        motif_times,
-        term,
+        motif_times: term.times.as_ref().map_or(Some(1), |t| t.value)?,
+        term: term.clone(),
+        term_copy,
         repeats,
     }))
 }
 
-/// The row statement with this span, and the repeats around it.
+/// The row statement with this span, and the repeats around it (their copy not yet known).
 fn find_row<'a>(
     statements: &'a [Statement],
     span: Span,
-    repeats: &mut Vec<EnclosingRepeat>,
+    repeats: &mut Vec<RepeatCopy>,
 ) -> Option<&'a RowStmt> {
     for statement in statements {
         if statement.span.start > span.start || statement.span.end < span.end {
@@ -83,11 +102,8 @@ fn find_row<'a>(
         match &statement.kind {
             StatementKind::Row(row) if statement.span == span => return Some(row),
             StatementKind::Course(block) => return find_row(&block.body, span, repeats),
-            StatementKind::Repeat { count, block } => {
-                repeats.push(EnclosingRepeat {
-                    span: statement.span,
-                    count: count.value.unwrap_or(1),
-                });
+            StatementKind::Repeat { block, .. } => {
+                repeats.push(RepeatCopy::new(statement, 0)?);
                 return find_row(&block.body, span, repeats);
             }
             _ => {}
@@ -96,9 +112,9 @@ fn find_row<'a>(
     None
 }
 
-/// Byte offset of needle `needle`'s symbol in a chart, the motif count of its term, and the
-/// term.
-fn symbol_offset(chart: &Chart, needle: u32) -> Option<(usize, i64, Span)> {
+/// Byte offset of needle `needle`'s symbol in a chart, the term holding it, and which copy of
+/// the term's motif it is.
+fn symbol_offset(chart: &Chart, needle: u32) -> Option<(usize, &ChartTerm, i64)> {
     let mut index = u64::from(needle.checked_sub(1)?);
     for term in &chart.terms {
         let motif = &term.motif;
@@ -115,7 +131,8 @@ fn symbol_offset(chart: &Chart, needle: u32) -> Option<(usize, i64, Span)> {
                 .char_indices()
                 .filter(|&(_, c)| c != ' ')
                 .nth(k)?;
-            return Some((motif.content.start as usize + at, times, term.span));
+            let copy = i64::try_from(index / symbols).ok()?;
+            return Some((motif.content.start as usize + at, term, copy));
         }
         index -= width;
     }
@@ -211,11 +228,13 @@ mod tests {
         assert_eq!(symbol.offset, text.find("K -").unwrap() + 2);
         assert_eq!(symbol.motif_times, 2);
         assert_eq!(symbol.repeats.len(), 1);
+        assert_eq!((symbol.repeats[0].copy, symbol.term_copy), (1, 1));
         assert_eq!(symbol.copies(), 4);
         let Some(Place::Symbol(symbol)) = place(text, 0, Bed::Front, 5) else {
             panic!("no symbol");
         };
         assert_eq!(symbol.offset, text.find("TK").unwrap());
+        assert_eq!((symbol.repeats[0].copy, symbol.term_copy), (0, 0));
         assert_eq!(symbol.copies(), 2);
     }
 

@@ -11,6 +11,7 @@
 pub mod app;
 pub mod buffer;
 pub mod commands;
+pub mod copies;
 pub mod diagnostics;
 pub mod file;
 pub mod grid;

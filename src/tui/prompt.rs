@@ -1,5 +1,6 @@
 //! The prompts: the `:` command line and its commands, and the questions asked before
-//! quitting with unsaved changes and when a recovery file is found; the keys they take and
+//! quitting with unsaved changes, when a recovery file is found and before an edit to a
+//! repeated unit; the keys they take and
 //! their drawing.
 
 use std::time::Instant;
@@ -189,6 +190,7 @@ impl App {
                 ),
                 _ => self.overlay = Some(Overlay::Recover { path, text }),
             },
+            copies @ Overlay::Copies { .. } => self.copies_key(key, copies, now),
             Overlay::Overwrite {
                 conflict,
                 path,
@@ -236,13 +238,13 @@ pub fn draw(frame: &mut Frame, app: &App, status_area: Rect) {
             frame
                 .set_cursor_position((x.min(status_area.right().saturating_sub(1)), status_area.y));
         }
-        Some(Overlay::Quit) => question(
+        Some(Overlay::Quit) => question_box(
             frame,
             " Unsaved changes ",
             &format!("{} has changes that are not saved.", app.name),
             "[s] save and quit   [d] discard them and quit   [Esc] keep editing",
         ),
-        Some(Overlay::Recover { path, .. }) => question(
+        Some(Overlay::Recover { path, .. }) => question_box(
             frame,
             " Recovery file ",
             &format!(
@@ -251,11 +253,19 @@ pub fn draw(frame: &mut Frame, app: &App, status_area: Rect) {
             ),
             "[r] restore it (then Ctrl-S saves it)   [d] delete it   [Esc] open the file as it is",
         ),
-        Some(Overlay::Overwrite { conflict, path, .. }) => question(
+        Some(Overlay::Overwrite { conflict, path, .. }) => question_box(
             frame,
             " Save? ",
             &conflict.question(&path.display().to_string()),
             "[y] save anyway   [n] [Esc] do not save",
+        ),
+        Some(Overlay::Copies {
+            copies, question, ..
+        }) => question_box(
+            frame,
+            " Repeated ",
+            question,
+            &format!("[a] change all {copies}   [o] only this one   [Esc] cancel"),
         ),
         Some(Overlay::Help { .. }) | None => {}
     }
@@ -263,7 +273,7 @@ pub fn draw(frame: &mut Frame, app: &App, status_area: Rect) {
 
 /// A box in the middle of the screen with a question and its answers, as tall as its
 /// wrapped text (up to the screen's height).
-fn question(frame: &mut Frame, title: &str, text: &str, answers: &str) {
+fn question_box(frame: &mut Frame, title: &str, text: &str, answers: &str) {
     let screen = frame.area();
     let width = screen.width.min(84);
     let block = Block::bordered()

@@ -14,6 +14,7 @@ mod paths;
 mod properties;
 mod relax;
 mod tui;
+mod tui_copies;
 mod tui_files;
 mod tui_layout;
 mod well_posed;

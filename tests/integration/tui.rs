@@ -84,14 +84,25 @@ fn moving_and_setting_a_stitch_rewrites_one_character_and_undoes() {
     keys(&mut app, "kkkk");
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Left);
+    // The row is one of 3 copies (`repeat 3`): asked, then all of them.
     keys(&mut app, "K");
+    assert!(matches!(
+        app.overlay,
+        Some(Overlay::Copies { copies: 3, .. })
+    ));
+    assert_eq!(
+        app.buffer.text(),
+        before,
+        "nothing changes before the answer"
+    );
+    keys(&mut app, "a");
     let at = single_difference(&before, app.buffer.text());
     let second_block = before.rfind("row main front \"-KK-\"").unwrap();
     assert_eq!(at, second_block + "row main front \"".len());
     assert_eq!(&app.buffer.text()[at..=at], "K");
     let message = app.message.clone().unwrap();
-    assert_eq!(message.kind, MessageKind::Warning, "{message:?}");
-    assert!(message.text.contains("all 3 copies change"), "{message:?}");
+    assert_eq!(message.kind, MessageKind::Info, "{message:?}");
+    assert!(message.text.contains("in all 3 copies"), "{message:?}");
     app.settle();
     insta::assert_snapshot!(screen(&mut app));
     // The relaxation after the edit is of the edited text.
@@ -182,7 +193,7 @@ fn help_lists_every_key() {
 #[test]
 fn quitting_with_unsaved_changes_asks_first() {
     let mut app = open("examples/tiny_cable.knit");
-    keys(&mut app, "T");
+    keys(&mut app, "Ta");
     ctrl(&mut app, 'q');
     assert_eq!(app.overlay, Some(Overlay::Quit));
     assert!(!app.should_quit());
@@ -244,14 +255,30 @@ fn a_stitch_on_a_bed_without_a_chart_adds_one() {
     std::fs::copy("examples/jersey.knit", &path).unwrap();
     let mut app = open(path.to_str().unwrap());
     press(&mut app, KeyCode::Char('b'));
-    keys(&mut app, "K");
+    let before = app.buffer.text().to_owned();
+    let with_chart = "row main front \"K\" * 24 back \"K-----------------------\"";
+    // Every copy of the repeated row, or only this one (the repeat split around it).
+    keys(&mut app, "Ka");
     assert!(
         app.buffer
             .text()
-            .contains("row main front \"K\" * 24 back \"K-----------------------\"")
+            .contains(&format!("repeat 30 {{\n  {with_chart}\n}}"))
     );
     app.settle();
     assert!(app.check.clean);
+    ctrl(&mut app, 'z');
+    keys(&mut app, "Ko");
+    assert!(
+        app.buffer.text().ends_with(&format!(
+            "\n{with_chart}\nrepeat 29 {{\n  row main front \"K\" * 24\n}}\n"
+        )),
+        "{}",
+        app.buffer.text()
+    );
+    app.settle();
+    assert!(app.check.clean);
+    ctrl(&mut app, 'z');
+    assert_eq!(app.buffer.text(), before);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -296,7 +323,7 @@ fn saving_is_atomic_and_a_recovery_file_is_offered_back() {
     std::fs::copy("examples/tiny_cable.knit", &path).unwrap();
     let original = std::fs::read_to_string(&path).unwrap();
     let mut app = open(path.to_str().unwrap());
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     let edited = app.buffer.text().to_owned();
     // A crash or a signal writes the buffer beside the file, which is left alone.
     let recovery = app.write_recovery().unwrap().unwrap();
@@ -490,6 +517,8 @@ fn the_real_editor_in_tmux_sets_a_float_to_a_loop_saves_and_quits() {
     let steps = (|| {
         wait_for_screen(&socket, "row 1 · needle 1 · front")?;
         tmux(&socket, &["send-keys", "-t", "edit", "-l", "K"]);
+        wait_for_screen(&socket, "[a] change all 3")?;
+        tmux(&socket, &["send-keys", "-t", "edit", "-l", "a"]);
         wait_for_screen(&socket, "[+]")?;
         tmux(&socket, &["send-keys", "-t", "edit", "C-s"]);
         wait_for_screen(&socket, "saved")?;
@@ -532,6 +561,8 @@ fn the_real_editor_killed_by_a_signal_keeps_the_unsaved_text_for_next_time() {
     let steps = (|| {
         wait_for_screen(&socket, "row 1 · needle 1 · front")?;
         tmux(&socket, &["send-keys", "-t", "edit", "-l", "T"]);
+        wait_for_screen(&socket, "[a] change all 3")?;
+        tmux(&socket, &["send-keys", "-t", "edit", "-l", "a"]);
         wait_for_screen(&socket, "[+]")?;
         let pid = tmux(
             &socket,
@@ -576,7 +607,7 @@ fn no_key_moves_the_focus_or_does_nothing_silently() {
     assert_eq!(app.focus, Pane::Grid);
     let message = app.message.clone().unwrap();
     assert!(message.text.starts_with("written on line "), "{message:?}");
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     assert_eq!(app.focus, Pane::Grid);
     assert_eq!(
         app.buffer.text().len(),

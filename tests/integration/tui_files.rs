@@ -24,7 +24,7 @@ fn a_save_asks_before_replacing_a_changed_or_read_only_file_and_keeps_its_mode()
     std::fs::copy("examples/tiny_cable.knit", &path).unwrap();
     std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
     let mut app = open(path.to_str().unwrap());
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     let edited = app.buffer.text().to_owned();
     std::fs::write(&path, "# another program's version\n").unwrap();
     ctrl(&mut app, 's');
@@ -52,7 +52,7 @@ fn a_save_asks_before_replacing_a_changed_or_read_only_file_and_keeps_its_mode()
     assert_eq!(mode, 0o640, "{mode:o}");
     // A read-only file: asked again, and it stays read-only after the save.
     std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o444)).unwrap();
-    keys(&mut app, "T");
+    keys(&mut app, "Ta");
     ctrl(&mut app, 's');
     assert!(matches!(
         &app.overlay,
@@ -76,7 +76,7 @@ fn save_as_writes_beside_the_file_and_goes_on_editing_the_copy() {
     std::fs::copy("examples/tiny_cable.knit", &path).unwrap();
     let original = std::fs::read_to_string(&path).unwrap();
     let mut app = open(path.to_str().unwrap());
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     press(&mut app, KeyCode::Char(':'));
     keys(&mut app, "w copy.knit");
     press(&mut app, KeyCode::Enter);
@@ -113,7 +113,7 @@ fn unsaved_text_is_autosaved_to_the_recovery_file_a_few_seconds_after_an_edit() 
     let recovery = dir.join("cable.knit.recover");
     let mut app = open(path.to_str().unwrap());
     let edited_at = Instant::now();
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     app.settle();
     app.tick(edited_at + AUTOSAVE / 2);
     assert!(!recovery.exists(), "not before the quiet time");
@@ -126,7 +126,7 @@ fn unsaved_text_is_autosaved_to_the_recovery_file_a_few_seconds_after_an_edit() 
     ctrl(&mut app, 'z');
     app.tick(Instant::now() + AUTOSAVE + Duration::from_millis(100));
     assert!(!recovery.exists());
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     app.tick(Instant::now() + AUTOSAVE + Duration::from_millis(100));
     assert!(recovery.exists());
     ctrl(&mut app, 's');
@@ -148,7 +148,7 @@ fn an_edit_and_its_undo_give_the_cold_relaxation_of_knitc_relax() {
     // Row 9, needle 4: a tuck of the band becomes a loop (as in the issue: K, then Ctrl-Z).
     keys(&mut app, &"k".repeat(8));
     keys(&mut app, &"l".repeat(6));
-    keys(&mut app, "K");
+    keys(&mut app, "Ka");
     app.settle();
     let edited = app.relaxed.clone().unwrap();
     assert_ne!(
@@ -211,6 +211,8 @@ fn the_real_editor_hung_up_in_tmux_keeps_the_text_and_offers_it_back() {
         );
         let pid = String::from_utf8_lossy(&pid.stdout).trim().to_owned();
         tmux(&socket, &["send-keys", "-t", "edit", "-l", "T"]);
+        wait_for_screen(&socket, "[a] change all 3")?;
+        tmux(&socket, &["send-keys", "-t", "edit", "-l", "a"]);
         wait_for_screen(&socket, "[+]")?;
         // Closing the terminal: the editor gets SIGHUP and its input ends.
         tmux(&socket, &["kill-session", "-t", "edit"]);

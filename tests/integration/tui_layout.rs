@@ -9,7 +9,7 @@ use ratatui::backend::TestBackend;
 
 use super::tui::{ctrl, keys, open, press};
 
-fn small_screen(app: &mut knitc::tui::App) -> String {
+pub(crate) fn small_screen(app: &mut knitc::tui::App) -> String {
     let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
     terminal.draw(|frame| draw(frame, app)).unwrap();
     terminal.backend().to_string()
@@ -63,7 +63,7 @@ fn the_help_scrolls_at_80_by_24_to_its_last_line() {
 }
 
 /// The rows of the question box on a screen, its directory written DIR.
-fn question_box(screen: &str, dir: &std::path::Path) -> String {
+pub(crate) fn question_box(screen: &str, dir: &std::path::Path) -> String {
     let rows: Vec<&str> = screen.lines().collect();
     let top = rows.iter().position(|r| r.contains('╔')).unwrap();
     let bottom = rows.iter().position(|r| r.contains('╚')).unwrap();
