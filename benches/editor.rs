@@ -51,6 +51,7 @@ fn job(text: &str, generation: u64) -> Job {
     Job {
         generation,
         diagram: Arc::new(diagram),
+        dots: knitc::tui::yarns::DEFAULT_DOTS,
     }
 }
 

@@ -20,7 +20,8 @@ use super::locate::{Place, locate};
 use super::preview::PreviewPane;
 use super::prompt::CommandLine;
 use super::source::{Follow, SourcePane};
-use super::worker::{Format, Job, Pipeline, Report};
+use super::worker::{Format, Job, Pipeline, Report, YarnRequest};
+use super::yarns::{DEFAULT_DOTS, Yarns};
 use super::{diagnostics, grid, source};
 use crate::diagnostics::{Diagnostic, SourceFile, has_errors};
 use crate::diagram::Diagram;
@@ -122,6 +123,8 @@ pub struct Preview {
     pub model: Arc<Model>,
     pub positions: Arc<Vec<[f64; 3]>>,
     pub stats: RelaxStats,
+    /// The yarns the preview draws (absent for a relaxation stopped by an edit).
+    pub yarns: Option<Arc<Yarns>>,
 }
 
 /// The last check of the text.
@@ -162,6 +165,8 @@ pub struct App {
     pub pipeline_diagnostics: Vec<Diagnostic>,
     pub message: Option<Message>,
     pub overlay: Option<Overlay>,
+    /// The yarns are being sampled again for the preview's size.
+    pub(super) resampling: bool,
     /// An `:export` or `:render` waiting for the relaxation of the current text.
     pub(super) pending_export: Option<(PathBuf, Format)>,
     /// What the file held when it was read or last saved.
@@ -179,7 +184,7 @@ pub struct App {
 /// somewhere else, so no key is silently ignored.
 pub fn no_such_key(key: KeyEvent, pane: &str) -> String {
     let elsewhere = match key.code {
-        KeyCode::Char('m' | 'v') => " (it works in the preview: Tab there)",
+        KeyCode::Char('v') => " (it works in the preview: Tab there)",
         KeyCode::Char('f') => " (it applies a fix in the diagnostics: Tab there)",
         KeyCode::Char('K' | 'T' | '-') => " (it sets a stitch in the grid)",
         _ => "",
@@ -277,6 +282,7 @@ impl App {
             pipeline_diagnostics: Vec::new(),
             message,
             overlay,
+            resampling: false,
             pending_export: None,
             known,
             autosave_due: None,
@@ -344,6 +350,7 @@ impl App {
             self.take_report(report);
             changed = true;
         }
+        self.resample_yarns();
         if !self.relaxing()
             && let Some((path, format)) = self.pending_export.take()
         {
@@ -362,6 +369,10 @@ impl App {
         if self.relax_due.take().is_some() {
             self.start_relaxation();
         }
+        while let Some(report) = self.pipeline.poll() {
+            self.take_report(report);
+        }
+        self.resample_yarns();
         while let Some(report) = self.pipeline.poll() {
             self.take_report(report);
         }
@@ -428,6 +439,8 @@ impl App {
 
     pub(super) fn focus(&mut self, pane: Pane) {
         self.focus = pane;
+        // A full-screen preview gives the screen back to the panes it leaves for.
+        self.preview.full &= pane == Pane::Preview;
         self.buffer.seal();
         match pane {
             Pane::Source => self.source.view.follow = Follow::Cursor,
@@ -523,11 +536,38 @@ impl App {
                 let job = Job {
                     generation: self.generation,
                     diagram: diagram.clone(),
+                    dots: self.preview_dots().unwrap_or(DEFAULT_DOTS),
                 };
                 self.pipeline.submit(job);
             }
             _ => self.relax = RelaxState::Blocked,
         }
+    }
+
+    /// The Braille dots of the preview's picture in the last frame (none before the first).
+    fn preview_dots(&self) -> Option<(u32, u32)> {
+        let area = self.preview.area;
+        (area.width > 0 && area.height > 2)
+            .then(|| (2 * u32::from(area.width), 4 * u32::from(area.height - 2)))
+    }
+
+    /// Samples the shown yarns again when they were sampled for another preview size.
+    fn resample_yarns(&mut self) {
+        let (Some(dots), Some(preview)) = (self.preview_dots(), &self.relaxed) else {
+            return;
+        };
+        if self.resampling || preview.yarns.as_ref().is_none_or(|y| y.dots == dots) {
+            return;
+        }
+        self.resampling = true;
+        let request = YarnRequest {
+            generation: preview.generation,
+            diagram: preview.diagram.clone(),
+            model: preview.model.clone(),
+            positions: preview.positions.clone(),
+            dots,
+        };
+        self.pipeline.resample(request);
     }
 
     fn take_report(&mut self, report: Report) {
@@ -565,6 +605,7 @@ impl App {
                         model,
                         positions: Arc::new(finished.positions),
                         stats,
+                        yarns: finished.yarns,
                     });
                 }
             }
@@ -574,6 +615,13 @@ impl App {
                     format!("the relaxation failed (a bug): {message}; your text is safe"),
                 );
                 self.relax = RelaxState::Crashed;
+            }
+            Report::Yarns { generation, yarns } => {
+                self.resampling = false;
+                if let Some(preview) = self.relaxed.as_mut().filter(|p| p.generation == generation)
+                {
+                    preview.yarns = Some(yarns);
+                }
             }
             Report::Exported { message, ok } => {
                 let kind = if ok {
@@ -608,7 +656,7 @@ impl App {
             (Pane::Preview, self.preview.area),
         ]
         .into_iter()
-        .find(|&(_, area)| inside(area))
+        .find(|&(_, area)| area.width > 0 && inside(area))
         .map(|(pane, _)| pane);
         let Some(pane) = pane else {
             return;

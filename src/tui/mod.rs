@@ -24,6 +24,7 @@ pub mod prompt;
 pub mod source;
 pub mod status;
 pub mod worker;
+pub mod yarns;
 
 use std::io::{IsTerminal, Stdout};
 use std::path::{Path, PathBuf};
@@ -39,7 +40,7 @@ use crossterm::terminal::{
 use ratatui::Frame;
 use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
-use ratatui::layout::{Constraint, Layout};
+use ratatui::layout::{Constraint, Layout, Rect};
 use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
 use signal_hook::iterator::Signals;
 
@@ -68,10 +69,18 @@ pub fn draw(frame: &mut Frame, app: &mut App) {
         Layout::vertical([Constraint::Min(5), Constraint::Length(problems + 2)]).areas(left);
     let [source_area, preview_area] =
         Layout::vertical([Constraint::Percentage(55), Constraint::Percentage(45)]).areas(right);
-    grid::draw(frame, grid_area, app);
-    source::draw(frame, source_area, app);
-    diagnostics::draw(frame, diagnostics_area, app);
-    preview::draw(frame, preview_area, app);
+    if app.preview.full {
+        // Only the preview: the other panes take no clicks.
+        app.grid.area = Rect::default();
+        app.source.area = Rect::default();
+        app.diagnostics.area = Rect::default();
+        preview::draw(frame, main, app);
+    } else {
+        grid::draw(frame, grid_area, app);
+        source::draw(frame, source_area, app);
+        diagnostics::draw(frame, diagnostics_area, app);
+        preview::draw(frame, preview_area, app);
+    }
     status::draw(frame, status_area, app);
     if let Some(Overlay::Help { top }) = &mut app.overlay {
         help::draw(frame, top);

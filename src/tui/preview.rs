@@ -1,6 +1,7 @@
-//! The preview pane: its drawing mode and side (`m` and `v` switch them), and the preview of
-//! the relaxed state seen from the front or the back: every mass drawn in Braille at its relaxed
-//! position (in its yarn's colour, the near bed over the far one) over its nominal one (grey),
+//! The preview pane: its drawing mode, side and size (`h`, `v` and `z` switch them), and the
+//! preview of
+//! the relaxed state seen from the front or the back: the yarns (the geometry stage's curves,
+//! [`super::yarns`]) rasterised in Braille in their colours, the near layer over the far one,
 //! or a heat map of how far the masses moved, at their nominal places; with the solver's state
 //! below.
 
@@ -10,18 +11,18 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::Line;
-use ratatui::widgets::canvas::{Canvas, Points};
+use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 use ratatui::widgets::{Block, Paragraph};
 
 use super::app::{App, Pane, Preview, RelaxState};
 use super::grid::{border, yarn_color};
-use crate::diagram::Bed;
+use super::yarns::{DEPTH_LEVELS, YarnPicture};
 
 /// How the preview draws the relaxed state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PreviewMode {
-    /// Every mass at its relaxed position over its nominal one.
-    Masses,
+    /// The yarns of the relaxed state.
+    Yarns,
     /// The displacement of the masses at their nominal places, shaded.
     HeatMap,
 }
@@ -32,6 +33,8 @@ pub struct PreviewPane {
     pub mode: PreviewMode,
     /// Seen from the back: mirrored left to right, the back bed in front.
     pub back: bool,
+    /// The pane fills the screen (above the status bar), for more dots per stitch.
+    pub full: bool,
     /// The inner area in the last frame.
     pub area: Rect,
 }
@@ -39,24 +42,27 @@ pub struct PreviewPane {
 impl Default for PreviewPane {
     fn default() -> PreviewPane {
         PreviewPane {
-            mode: PreviewMode::Masses,
+            mode: PreviewMode::Yarns,
             back: false,
+            full: false,
             area: Rect::default(),
         }
     }
 }
 
 impl PreviewPane {
-    /// `m` switches the mode, `v` the side; false for any other key.
+    /// `h` switches the mode (yarns, heat map), `v` the side, `z` the size; false for any
+    /// other key.
     pub fn key(&mut self, key: KeyEvent) -> bool {
         match key.code {
-            KeyCode::Char('m') => {
+            KeyCode::Char('h') => {
                 self.mode = match self.mode {
-                    PreviewMode::Masses => PreviewMode::HeatMap,
-                    PreviewMode::HeatMap => PreviewMode::Masses,
+                    PreviewMode::Yarns => PreviewMode::HeatMap,
+                    PreviewMode::HeatMap => PreviewMode::Yarns,
                 };
             }
             KeyCode::Char('v') => self.back = !self.back,
+            KeyCode::Char('z') => self.full = !self.full,
             _ => return false,
         }
         true
@@ -69,12 +75,12 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         .as_ref()
         .is_some_and(|p| p.generation != app.generation);
     let what = match app.preview.mode {
-        PreviewMode::Masses => "relaxed masses",
+        PreviewMode::Yarns => "yarns",
         PreviewMode::HeatMap => "displacement",
     };
     let side = if app.preview.back { "back" } else { "front" };
     let version = if stale { " · previous version" } else { "" };
-    let title = format!(" Preview · {what} · {side}{version} · m v switch ");
+    let title = format!(" Preview · {what} · {side}{version} · h v z switch ");
     let block = Block::bordered()
         .title(title)
         .border_style(border(app.focus == Pane::Preview));
@@ -93,7 +99,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         return;
     };
     match app.preview.mode {
-        PreviewMode::Masses => draw_masses(frame, picture, preview, app.preview.back),
+        PreviewMode::Yarns => draw_yarns(frame, picture, preview, app.preview.back),
         PreviewMode::HeatMap => draw_heat_map(frame, picture, preview, app.preview.back),
     }
     frame.render_widget(Paragraph::new(summary(preview)), text);
@@ -123,52 +129,59 @@ fn bounds(area: Rect, points: &[(f64, f64)], pad: f64) -> Option<([f64; 2], [f64
     ))
 }
 
-fn draw_masses(frame: &mut Frame, area: Rect, preview: &Preview, back: bool) {
-    let model = &preview.model;
-    // Seen from the back, x runs the other way.
-    let mirror = if back { -1.0 } else { 1.0 };
-    let nominal: Vec<(f64, f64)> = model
-        .positions
-        .iter()
-        .map(|p| (mirror * p[0], p[1]))
-        .collect();
-    let relaxed: Vec<(f64, f64)> = preview
-        .positions
-        .iter()
-        .map(|p| (mirror * p[0], p[1]))
-        .collect();
-    let mut all = nominal.clone();
-    all.extend_from_slice(&relaxed);
-    let Some((x_bounds, y_bounds)) = bounds(area, &all, 0.5 * model.params.wale_pitch) else {
+/// The yarns from the chosen side, each segment a Braille line in its yarn's colour; the
+/// segments come far to near, so a cell takes the colour of the nearest yarn in it.
+fn draw_yarns(frame: &mut Frame, area: Rect, preview: &Preview, back: bool) {
+    let Some(yarns) = &preview.yarns else {
+        frame.render_widget(Paragraph::new("Drawing the yarns…"), area);
         return;
     };
-    // The far bed's masses first, so the near bed's are drawn over them.
-    let near = if back { Bed::Back } else { Bed::Front };
-    let yarns = preview.diagram.yarns.len().max(1);
-    let mut by_yarn: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 2 * yarns];
-    for (i, &point) in relaxed.iter().enumerate() {
-        let yarn = (model.masses.yarn[i] as usize).min(yarns - 1);
-        let layer = usize::from(model.masses.bed[i] == near);
-        by_yarn[layer * yarns + yarn].push(point);
-    }
+    let picture: &YarnPicture = if back { &yarns.back } else { &yarns.front };
+    let corners = [
+        (picture.low[0], picture.low[1]),
+        (picture.high[0], picture.high[1]),
+    ];
+    let pad = 0.25 * preview.model.params.wale_pitch;
+    let Some((x_bounds, y_bounds)) = bounds(area, &corners, pad) else {
+        return;
+    };
+    // Per yarn and depth level: the far side darker.
+    let levels = usize::from(DEPTH_LEVELS);
+    let colors: Vec<Color> = (0..preview.diagram.yarns.len().max(1))
+        .flat_map(|yarn| {
+            let color = yarn_color(&preview.diagram, yarn as u32);
+            (0..levels)
+                .map(move |level| shaded(color, 0.45 + 0.55 * level as f64 / (levels - 1) as f64))
+        })
+        .collect();
     let canvas = Canvas::default()
         .marker(Marker::Braille)
         .x_bounds(x_bounds)
         .y_bounds(y_bounds)
         .paint(|context| {
-            context.draw(&Points {
-                coords: &nominal,
-                color: Color::DarkGray,
-            });
-            context.layer();
-            for (group, points) in by_yarn.iter().enumerate() {
-                context.draw(&Points {
-                    coords: points,
-                    color: yarn_color(&preview.diagram, (group % yarns) as u32),
+            for segment in &picture.segments {
+                context.draw(&CanvasLine {
+                    x1: f64::from(segment.from[0]),
+                    y1: f64::from(segment.from[1]),
+                    x2: f64::from(segment.to[0]),
+                    y2: f64::from(segment.to[1]),
+                    color: colors[(segment.yarn as usize * levels + usize::from(segment.shade))
+                        .min(colors.len() - 1)],
                 });
             }
         });
     frame.render_widget(canvas, area);
+}
+
+/// A colour darkened by `factor` (1: as it is).
+fn shaded(color: Color, factor: f64) -> Color {
+    match color {
+        Color::Rgb(r, g, b) => {
+            let scale = |c: u8| (f64::from(c) * factor).round() as u8;
+            Color::Rgb(scale(r), scale(g), scale(b))
+        }
+        other => other,
+    }
 }
 
 /// Shades from no displacement to the largest.

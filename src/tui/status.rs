@@ -74,7 +74,7 @@ fn hint(focus: Pane) -> &'static str {
         }
         Pane::Source => " typing edits · Esc to the grid, then : for commands · Tab next pane",
         Pane::Diagnostics => " ↑ ↓ select · Enter go to its place · f apply its [f] fix · ? help",
-        Pane::Preview => " m masses / heat map · v front / back · Tab next pane · ? help",
+        Pane::Preview => " h yarns / heat map · v front / back · z full screen · Tab next pane",
     }
 }
 

@@ -1,7 +1,8 @@
 //! The editor's pipeline off the UI thread: building the model of a clean diagram and relaxing
 //! it as `knitc relax` does (the same options, from the model's initial state, so the preview
 //! is a function of the text and not of the edit history), cancelled as soon as a newer edit
-//! exists; and the `:export` / `:render` files. [`Pipeline::inline`] runs the same work
+//! exists, then the yarn curves the preview draws (sampled again when the preview changes size);
+//! and the `:export` / `:render` files. [`Pipeline::inline`] runs the same work
 //! synchronously (tests, benchmarks).
 
 use std::collections::VecDeque;
@@ -18,12 +19,15 @@ use crate::model::Model;
 use crate::relax::{self, Progress, RelaxOptions, RelaxStats};
 
 use super::file::write_atomically;
+use super::yarns::{Yarns, yarns};
 
 /// A clean diagram to model and relax; `generation` numbers the edits.
 #[derive(Clone, Debug)]
 pub struct Job {
     pub generation: u64,
     pub diagram: Arc<Diagram>,
+    /// The preview's size in Braille dots, which the yarns are sampled for.
+    pub dots: (u32, u32),
 }
 
 /// The result of one job.
@@ -35,6 +39,8 @@ pub struct Finished {
     pub model: Option<Arc<Model>>,
     pub positions: Vec<[f64; 3]>,
     pub stats: Option<RelaxStats>,
+    /// The yarns of the relaxed state (not drawn for a relaxation stopped by an edit).
+    pub yarns: Option<Arc<Yarns>>,
     /// From building the model and from the relaxation.
     pub diagnostics: Vec<Diagnostic>,
 }
@@ -49,6 +55,11 @@ pub enum Report {
     Finished(Box<Finished>),
     /// A job or an export failed in a way that is a bug (a panic), with its message.
     Crashed(String),
+    /// The yarns of a relaxed state sampled again, for a preview of another size.
+    Yarns {
+        generation: u64,
+        yarns: Arc<Yarns>,
+    },
     /// An export finished: the message for the status bar, and whether it worked.
     Exported {
         message: String,
@@ -57,7 +68,8 @@ pub enum Report {
 }
 
 /// Builds the model of `job` and relaxes it as `knitc relax` does, calling `keep_going` with
-/// progress; it returns false to stop the relaxation (a newer edit exists).
+/// progress (it returns false to stop the relaxation: a newer edit exists), then the yarns the
+/// preview draws.
 pub fn process(job: &Job, keep_going: &mut dyn FnMut(&Progress) -> bool) -> Finished {
     let built = crate::model::build(&job.diagram);
     let mut diagnostics = built.diagnostics;
@@ -70,6 +82,7 @@ pub fn process(job: &Job, keep_going: &mut dyn FnMut(&Progress) -> bool) -> Fini
                 model: None,
                 positions: Vec::new(),
                 stats: None,
+                yarns: None,
                 diagnostics,
             };
         }
@@ -84,12 +97,15 @@ pub fn process(job: &Job, keep_going: &mut dyn FnMut(&Progress) -> bool) -> Fini
         keep_going,
     );
     diagnostics.extend(relaxed.diagnostics);
+    let yarns = (!relaxed.stats.cancelled)
+        .then(|| Arc::new(yarns(&job.diagram, &model, &relaxed.positions, job.dots)));
     Finished {
         generation: job.generation,
         diagram: job.diagram.clone(),
         model: Some(Arc::new(model)),
         positions: relaxed.positions,
         stats: Some(relaxed.stats),
+        yarns,
         diagnostics,
     }
 }
@@ -104,6 +120,34 @@ pub struct ExportRequest {
     pub diagram: Arc<Diagram>,
     pub model: Arc<Model>,
     pub positions: Arc<Vec<[f64; 3]>>,
+}
+
+/// A relaxed state whose yarns are wanted for a preview of `dots` Braille dots.
+#[derive(Clone, Debug)]
+pub struct YarnRequest {
+    pub generation: u64,
+    pub diagram: Arc<Diagram>,
+    pub model: Arc<Model>,
+    pub positions: Arc<Vec<[f64; 3]>>,
+    pub dots: (u32, u32),
+}
+
+fn yarn_report(request: &YarnRequest) -> Report {
+    let run = std::panic::catch_unwind(|| {
+        yarns(
+            &request.diagram,
+            &request.model,
+            &request.positions,
+            request.dots,
+        )
+    });
+    match run {
+        Ok(yarns) => Report::Yarns {
+            generation: request.generation,
+            yarns: Arc::new(yarns),
+        },
+        Err(panic) => Report::Crashed(panic_message(panic.as_ref())),
+    }
 }
 
 /// Writes the geometry of a state as the CLI's `export` and `render` do; the message says
@@ -251,6 +295,27 @@ impl Pipeline {
         }
     }
 
+    /// Samples the yarns of a relaxed state again (the preview changed size), on a thread of
+    /// its own.
+    pub fn resample(&mut self, request: YarnRequest) {
+        match &mut self.mode {
+            Mode::Threaded { report_sender, .. } => {
+                let sender = report_sender.clone();
+                let spawned = std::thread::Builder::new()
+                    .name("knitc-yarns".to_owned())
+                    .spawn(move || {
+                        let _ = sender.send(yarn_report(&request));
+                    });
+                if let Err(error) = spawned {
+                    self.push(Report::Crashed(format!(
+                        "cannot start drawing the yarns: {error}"
+                    )));
+                }
+            }
+            Mode::Inline { reports, .. } => reports.push_back(yarn_report(&request)),
+        }
+    }
+
     /// The next report, if one is waiting.
     pub fn poll(&mut self) -> Option<Report> {
         match &mut self.mode {
@@ -331,6 +396,7 @@ mod tests {
         Job {
             generation,
             diagram: Arc::new(compiled.diagram.expect("valid")),
+            dots: (80, 40),
         }
     }
 
@@ -342,6 +408,7 @@ mod tests {
         let cli = relax::relax(&model, &RelaxOptions::default());
         assert_eq!(finished.positions, cli.positions);
         assert_eq!(finished.stats.unwrap().steps, cli.stats.steps);
+        assert!(!finished.yarns.unwrap().front.segments.is_empty());
     }
 
     #[test]
@@ -352,5 +419,9 @@ mod tests {
         assert!(stats.cancelled && !stats.converged, "{stats:?}");
         // Newton reports before each step, Verlet every 128 steps.
         assert!(stats.steps <= 128, "{}", stats.steps);
+        assert!(
+            finished.yarns.is_none(),
+            "no yarns for a stopped relaxation"
+        );
     }
 }

@@ -17,6 +17,7 @@ mod tui;
 mod tui_copies;
 mod tui_files;
 mod tui_layout;
+mod tui_preview;
 mod well_posed;
 
 use std::io::Write;

@@ -167,16 +167,16 @@ fn an_error_typed_in_the_source_appears_in_the_diagnostics() {
 }
 
 #[test]
-fn the_preview_shows_the_relaxed_masses_and_the_solver_state() {
+fn the_preview_draws_the_yarns_and_the_solver_state() {
     let mut app = open("examples/tuck_mesh.knit");
     let preview = app.relaxed.as_ref().unwrap();
     assert!(preview.stats.converged, "{:?}", preview.stats);
     insta::assert_snapshot!(screen(&mut app));
-    // Tab to the preview; m switches to the displacement heat map.
+    // Tab to the preview; h switches to the displacement heat map.
     for _ in 0..3 {
         press(&mut app, KeyCode::Tab);
     }
-    keys(&mut app, "m");
+    keys(&mut app, "h");
     insta::assert_snapshot!("heat_map", screen(&mut app));
 }
 
@@ -615,7 +615,7 @@ fn no_key_moves_the_focus_or_does_nothing_silently() {
         "a stitch, not a typed letter"
     );
     // A key of another pane says where it works.
-    keys(&mut app, "m");
+    keys(&mut app, "v");
     let message = app.message.clone().unwrap();
     assert!(message.text.contains("preview"), "{message:?}");
     // The hint bar follows the focus.
