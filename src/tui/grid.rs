@@ -356,9 +356,21 @@ impl App {
 /// Screen columns per needle: the front unit, the back unit, a gap.
 const CELL: u16 = 3;
 
-/// The legend on the grid's last line.
-const LEGEND: &str =
-    "f front b back (shaded) · K loop T tuck · float >< transfer o lands ┌│└ course";
+/// The legend on the grid's last line, or its last two when the pane is narrower.
+const LEGEND: [&str; 2] = [
+    "f front b back (shaded) · K loop T tuck ",
+    "· float >< transfer o lands ┌│└ course",
+];
+
+/// The legend's lines for a pane `width` columns wide.
+fn legend(width: u16) -> Vec<String> {
+    let whole = LEGEND.concat();
+    if whole.chars().count() <= usize::from(width) {
+        vec![whole]
+    } else {
+        LEGEND.iter().map(|l| l.trim().to_owned()).collect()
+    }
+}
 
 /// The lines above the rows: the needle numbers, and `f b` over each needle's two units.
 pub const HEADER: u16 = 2;
@@ -414,10 +426,12 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), inner);
         return;
     };
-    if inner.height < HEADER + 2 || inner.width <= margin(&diagram) + CELL {
+    let legend = legend(inner.width);
+    let legend_height = legend.len() as u16;
+    if inner.height < HEADER + legend_height + 1 || inner.width <= margin(&diagram) + CELL {
         return;
     }
-    let body = inner.height - HEADER - 1;
+    let body = inner.height - HEADER - legend_height;
     let visible = ((inner.width - margin(&diagram)) / CELL) as u32;
     scroll(app, &diagram, body as usize, visible);
     let buffer = frame.buffer_mut();
@@ -438,13 +452,15 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
             GridLine::Events(before) => draw_events(buffer, inner, y, &diagram, before, app),
         }
     }
-    buffer.set_stringn(
-        inner.x,
-        inner.bottom() - 1,
-        LEGEND,
-        inner.width as usize,
-        Style::new().fg(Color::DarkGray),
-    );
+    for (i, line) in legend.iter().enumerate() {
+        buffer.set_stringn(
+            inner.x,
+            inner.bottom() - legend_height + i as u16,
+            line,
+            inner.width as usize,
+            Style::new().fg(Color::DarkGray),
+        );
+    }
 }
 
 /// Keeps the cursor in view after it moved, and the view inside the grid.
@@ -656,7 +672,9 @@ fn draw_events(
 pub fn unit_at(app: &App, x: u16, y: u16) -> Option<GridCursor> {
     let diagram = app.diagram.as_ref()?;
     let inner = app.grid.area;
-    if y < inner.y + HEADER || y + 1 >= inner.bottom() || x < inner.x + margin(diagram) {
+    let legend_height = legend(inner.width).len() as u16;
+    if y < inner.y + HEADER || y + legend_height >= inner.bottom() || x < inner.x + margin(diagram)
+    {
         return None;
     }
     let display = app.grid.view.top + (y - inner.y - HEADER) as usize;

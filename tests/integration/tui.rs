@@ -456,6 +456,12 @@ pub(crate) fn tmux_available() -> bool {
 
 /// Starts `knitc edit FILE` in a detached tmux session `edit` of 120 × 40 on `socket`.
 pub(crate) fn start_editor(socket: &str, path: &Path) {
+    start_editor_sized(socket, path, (120, 40));
+}
+
+/// Starts `knitc edit FILE` in a detached tmux session `edit` of `size` (columns, lines).
+pub(crate) fn start_editor_sized(socket: &str, path: &Path, size: (u16, u16)) {
+    let (columns, lines) = (size.0.to_string(), size.1.to_string());
     let command = format!(
         "'{}' edit '{}'",
         env!("CARGO_BIN_EXE_knitc"),
@@ -469,9 +475,9 @@ pub(crate) fn start_editor(socket: &str, path: &Path) {
             "-s",
             "edit",
             "-x",
-            "120",
+            &columns,
             "-y",
-            "40",
+            &lines,
             &command,
         ],
     );
