@@ -13,12 +13,14 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Paragraph, Wrap};
 
-use super::app::{App, Message, MessageKind, Pane};
+use super::app::{App, MessageKind, Pane};
 use super::buffer::ChangeKind;
+use super::copies::{GridEdit, Scope};
 use super::grid_rows::RowEdit;
-use super::locate::{Place, Symbol, new_chart};
+use super::locate::{Place, new_chart, repeat_copies};
 use super::source::Follow;
 use crate::diagram::{Bed, Diagram, Event, EventKind, Op, column};
+use crate::syntax::rewrite::Edit;
 
 /// A unit of the grid: a 0-based diagram row, a 1-based needle, a bed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -186,7 +188,7 @@ impl App {
             }
             KeyCode::Char('b') => cursor.bed = cursor.bed.opposite(),
             KeyCode::Char(symbol @ ('K' | 'T' | '-')) => {
-                self.set_stitch(symbol, now);
+                self.set_stitch(symbol, None, now);
                 return;
             }
             KeyCode::Enter => {
@@ -194,15 +196,15 @@ impl App {
                 return;
             }
             KeyCode::Char('o') => {
-                self.edit_row(RowEdit::AddAbove, now);
+                self.edit_row(RowEdit::AddAbove, None, now);
                 return;
             }
             KeyCode::Char('Y') => {
-                self.edit_row(RowEdit::Duplicate, now);
+                self.edit_row(RowEdit::Duplicate, None, now);
                 return;
             }
             KeyCode::Char('D') => {
-                self.edit_row(RowEdit::Delete, now);
+                self.edit_row(RowEdit::Delete, None, now);
                 return;
             }
             _ => {
@@ -248,8 +250,10 @@ impl App {
         );
     }
 
-    /// Sets the unit under the grid cursor to `symbol` by rewriting its one character.
-    fn set_stitch(&mut self, symbol: char, now: Instant) {
+    /// Sets the unit under the grid cursor to `symbol` by rewriting its one character (or
+    /// adding a chart for its bed); `scope` says which copies change, `None` asks when the unit
+    /// is one of several.
+    pub(super) fn set_stitch(&mut self, symbol: char, scope: Option<Scope>, now: Instant) {
         if self.check.generation != self.generation {
             self.run_check();
         }
@@ -267,9 +271,16 @@ impl App {
             cursor.bed.letter(),
             cursor.needle
         );
-        match self.cursor_place() {
-            Some(Place::Symbol(place)) => {
-                let at = place.offset;
+        let Some(place) = self.cursor_place() else {
+            self.say(
+                MessageKind::Error,
+                format!("cannot find where {unit} is written"),
+            );
+            return;
+        };
+        let (edit, copies, what) = match &place {
+            Place::Symbol(symbol_place) => {
+                let at = symbol_place.offset;
                 let current = self.buffer.text().get(at..).and_then(|t| t.chars().next());
                 if !matches!(current, Some('K' | 'T' | '-')) {
                     self.say(
@@ -282,15 +293,13 @@ impl App {
                     self.say(MessageKind::Info, format!("{unit} is already {symbol}"));
                     return;
                 }
-                let mut text = [0u8; 4];
-                let text = symbol.encode_utf8(&mut text);
-                self.buffer
-                    .replace(at..at + 1, text, ChangeKind::Single, Some(cursor));
-                self.source.cursor = at;
-                let message = self.describe_change(&unit, &place);
-                self.message = Some(message);
+                let edit = Edit {
+                    range: at..at + 1,
+                    text: symbol.to_string(),
+                };
+                (edit, symbol_place.copies(), format!("{unit} set"))
             }
-            Some(Place::NoChart { insert_at, repeats }) => {
+            Place::NoChart { insert_at, repeats } => {
                 if symbol == '-' {
                     self.say(
                         MessageKind::Info,
@@ -301,83 +310,67 @@ impl App {
                     );
                     return;
                 }
-                let chart = new_chart(cursor.bed, diagram.wales, cursor.needle, symbol);
-                let line = self.buffer.position(insert_at).0 + 1;
-                self.buffer.replace(
-                    insert_at..insert_at,
-                    &chart,
-                    ChangeKind::Single,
-                    Some(cursor),
-                );
-                self.source.cursor = insert_at + chart.len();
-                let copies: i64 = repeats.iter().map(|r| r.count).product();
-                if copies > 1 {
-                    self.say(
-                        MessageKind::Warning,
-                        format!(
-                            "added a {} chart to the row on line {line}, inside a repeat: all {copies} copies change",
-                            cursor.bed.name()
-                        ),
-                    );
-                } else {
-                    self.say(
-                        MessageKind::Info,
-                        format!(
-                            "added a {} chart to the row on line {line}",
-                            cursor.bed.name()
-                        ),
-                    );
-                }
+                let edit = Edit {
+                    range: *insert_at..*insert_at,
+                    text: new_chart(cursor.bed, diagram.wales, cursor.needle, symbol),
+                };
+                let what = format!("added a {} chart to the row of {unit}", cursor.bed.name());
+                (edit, repeat_copies(repeats), what)
             }
-            None => {
-                self.say(
-                    MessageKind::Error,
-                    format!("cannot find where {unit} is written"),
-                );
+        };
+        let edit = match scope {
+            None if copies > 1 => {
+                self.ask_copies(GridEdit::Stitch(symbol), &unit, &place, copies);
                 return;
             }
-        }
+            Some(Scope::One) if copies > 1 => match self.only_this_copy(&place, edit, true) {
+                Ok(edit) => edit,
+                Err(message) => {
+                    self.say(MessageKind::Error, message);
+                    return;
+                }
+            },
+            _ => edit,
+        };
+        let line = self.buffer.position(edit.range.start).0 + 1;
+        let text = if copies <= 1 {
+            format!("{what} (line {line})")
+        } else if scope == Some(Scope::One) {
+            format!("{what} in this copy only, written on its own from line {line} (u undoes)")
+        } else {
+            format!("{what} in all {copies} copies (line {line}; u undoes)")
+        };
+        self.buffer.replace(
+            edit.range.clone(),
+            &edit.text,
+            ChangeKind::Single,
+            Some(cursor),
+        );
+        self.source.cursor = edit.range.start;
+        self.say(MessageKind::Info, text);
         self.source.view.follow = Follow::Unit;
         self.edited(true, now);
-    }
-
-    /// The status message after a stitch was set: the line, and a warning when the one
-    /// character stands for several units.
-    fn describe_change(&self, unit: &str, place: &Symbol) -> Message {
-        let text = self.buffer.text();
-        let line = self.buffer.position(place.offset).0 + 1;
-        let copies = place.copies();
-        if copies <= 1 {
-            return Message {
-                kind: MessageKind::Info,
-                text: format!("{unit} set (line {line})"),
-            };
-        }
-        let mut sources = Vec::new();
-        if place.motif_times > 1 {
-            let term = text.get(place.term.range()).unwrap_or("");
-            sources.push(format!("the motif {term}"));
-        }
-        for repeat in &place.repeats {
-            let repeat_line = self.buffer.position(repeat.span.start as usize).0 + 1;
-            sources.push(format!("repeat {} on line {repeat_line}", repeat.count));
-        }
-        Message {
-            kind: MessageKind::Warning,
-            text: format!(
-                "{unit} comes from line {line}, through {}: all {copies} copies change",
-                sources.join(" and ")
-            ),
-        }
     }
 }
 
 /// Screen columns per needle: the front unit, the back unit, a gap.
 const CELL: u16 = 3;
 
-/// The legend on the grid's last line.
-const LEGEND: &str =
-    "f front b back (shaded) · K loop T tuck · float >< transfer o lands ┌│└ course";
+/// The legend on the grid's last line, or its last two when the pane is narrower.
+const LEGEND: [&str; 2] = [
+    "f front b back (shaded) · K loop T tuck ",
+    "· float >< transfer o lands ┌│└ course",
+];
+
+/// The legend's lines for a pane `width` columns wide.
+fn legend(width: u16) -> Vec<String> {
+    let whole = LEGEND.concat();
+    if whole.chars().count() <= usize::from(width) {
+        vec![whole]
+    } else {
+        LEGEND.iter().map(|l| l.trim().to_owned()).collect()
+    }
+}
 
 /// The lines above the rows: the needle numbers, and `f b` over each needle's two units.
 pub const HEADER: u16 = 2;
@@ -433,10 +426,12 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
         frame.render_widget(Paragraph::new(text).wrap(Wrap { trim: true }), inner);
         return;
     };
-    if inner.height < HEADER + 2 || inner.width <= margin(&diagram) + CELL {
+    let legend = legend(inner.width);
+    let legend_height = legend.len() as u16;
+    if inner.height < HEADER + legend_height + 1 || inner.width <= margin(&diagram) + CELL {
         return;
     }
-    let body = inner.height - HEADER - 1;
+    let body = inner.height - HEADER - legend_height;
     let visible = ((inner.width - margin(&diagram)) / CELL) as u32;
     scroll(app, &diagram, body as usize, visible);
     let buffer = frame.buffer_mut();
@@ -457,13 +452,15 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
             GridLine::Events(before) => draw_events(buffer, inner, y, &diagram, before, app),
         }
     }
-    buffer.set_stringn(
-        inner.x,
-        inner.bottom() - 1,
-        LEGEND,
-        inner.width as usize,
-        Style::new().fg(Color::DarkGray),
-    );
+    for (i, line) in legend.iter().enumerate() {
+        buffer.set_stringn(
+            inner.x,
+            inner.bottom() - legend_height + i as u16,
+            line,
+            inner.width as usize,
+            Style::new().fg(Color::DarkGray),
+        );
+    }
 }
 
 /// Keeps the cursor in view after it moved, and the view inside the grid.
@@ -675,7 +672,9 @@ fn draw_events(
 pub fn unit_at(app: &App, x: u16, y: u16) -> Option<GridCursor> {
     let diagram = app.diagram.as_ref()?;
     let inner = app.grid.area;
-    if y < inner.y + HEADER || y + 1 >= inner.bottom() || x < inner.x + margin(diagram) {
+    let legend_height = legend(inner.width).len() as u16;
+    if y < inner.y + HEADER || y + legend_height >= inner.bottom() || x < inner.x + margin(diagram)
+    {
         return None;
     }
     let display = app.grid.view.top + (y - inner.y - HEADER) as usize;

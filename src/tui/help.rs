@@ -50,8 +50,9 @@ const RIGHT: &[Entry] = &[
     ("Enter", "jump to its place"),
     ("f", "apply the fix of one marked [f]"),
     ("", "Preview"),
-    ("m", "masses / displacement heat map"),
+    ("h", "yarns / displacement heat map"),
     ("v", "seen from the front / the back"),
+    ("z", "full screen / back to the panes"),
     ("", "Commands (after :)"),
     (":w :q :q! :wq", "save, quit, discard, both"),
     (":w FILE", "save as FILE, then edit it"),
@@ -63,6 +64,7 @@ const RIGHT: &[Entry] = &[
     ("", "Questions"),
     ("s d Esc", "quit: save, discard, cancel"),
     ("r d Esc", "recovery: restore, delete, keep"),
+    ("a o Esc", "repeated: all copies, this one, cancel"),
     ("", "FILE is read from the edited file's folder."),
     ("", "↑ ↓ PgUp PgDn scroll; other keys close."),
 ];

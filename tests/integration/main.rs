@@ -14,8 +14,10 @@ mod paths;
 mod properties;
 mod relax;
 mod tui;
+mod tui_copies;
 mod tui_files;
 mod tui_layout;
+mod tui_preview;
 mod well_posed;
 
 use std::io::Write;
