@@ -1,22 +1,19 @@
 //! The preview pane: its drawing mode, side and size (`h`, `v` and `z` switch them), and the
-//! preview of
-//! the relaxed state seen from the front or the back: the yarns (the geometry stage's curves,
-//! [`super::yarns`]) rasterised in Braille in their colours, the near layer over the far one,
-//! or a heat map of how far the masses moved, at their nominal places; with the solver's state
-//! below.
+//! preview of the relaxed state seen from the front or the back: the yarns (the geometry
+//! stage's curves, [`super::yarns`], rasterised in Braille on the worker) in their colours, the
+//! near layer over the far one, or a heat map of how far the masses moved, at their nominal
+//! places; with the solver's state below.
 
 use crossterm::event::{KeyCode, KeyEvent};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
-use ratatui::symbols::Marker;
 use ratatui::text::Line;
-use ratatui::widgets::canvas::{Canvas, Line as CanvasLine};
 use ratatui::widgets::{Block, Paragraph};
 
 use super::app::{App, Pane, Preview, RelaxState};
 use super::grid::{border, yarn_color};
-use super::yarns::{DEPTH_LEVELS, YarnPicture};
+use super::yarns::DEPTH_LEVELS;
 
 /// How the preview draws the relaxed state.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -105,45 +102,17 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &mut App) {
     frame.render_widget(Paragraph::new(summary(preview)), text);
 }
 
-/// World bounds for an area, keeping the aspect ratio (a cell is about twice as tall as wide).
-fn bounds(area: Rect, points: &[(f64, f64)], pad: f64) -> Option<([f64; 2], [f64; 2])> {
-    let (mut low, mut high) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for &(x, y) in points {
-        low = [low[0].min(x), low[1].min(y)];
-        high = [high[0].max(x), high[1].max(y)];
-    }
-    if !(low[0].is_finite() && low[1].is_finite() && high[0].is_finite() && high[1].is_finite()) {
-        return None;
-    }
-    let (mut width, mut height) = (high[0] - low[0] + 2.0 * pad, high[1] - low[1] + 2.0 * pad);
-    let cells = f64::from(area.width.max(1)) / (2.0 * f64::from(area.height.max(1)));
-    if width / height < cells {
-        width = height * cells;
-    } else {
-        height = width / cells;
-    }
-    let centre = [(low[0] + high[0]) / 2.0, (low[1] + high[1]) / 2.0];
-    Some((
-        [centre[0] - width / 2.0, centre[0] + width / 2.0],
-        [centre[1] - height / 2.0, centre[1] + height / 2.0],
-    ))
-}
-
-/// The yarns from the chosen side, each segment a Braille line in its yarn's colour; the
-/// segments come far to near, so a cell takes the colour of the nearest yarn in it.
+/// The yarns from the chosen side: the worker's Braille cells, each in the colour of the nearest
+/// yarn in it, the far side darker.
 fn draw_yarns(frame: &mut Frame, area: Rect, preview: &Preview, back: bool) {
     let Some(yarns) = &preview.yarns else {
         frame.render_widget(Paragraph::new("Drawing the yarns…"), area);
         return;
     };
-    let picture: &YarnPicture = if back { &yarns.back } else { &yarns.front };
-    let corners = [
-        (picture.low[0], picture.low[1]),
-        (picture.high[0], picture.high[1]),
-    ];
-    let pad = 0.25 * preview.model.params.wale_pitch;
-    let Some((x_bounds, y_bounds)) = bounds(area, &corners, pad) else {
-        return;
+    let raster = if back {
+        &yarns.back.raster
+    } else {
+        &yarns.front.raster
     };
     // Per yarn and depth level: the far side darker.
     let levels = usize::from(DEPTH_LEVELS);
@@ -154,23 +123,30 @@ fn draw_yarns(frame: &mut Frame, area: Rect, preview: &Preview, back: bool) {
                 .map(move |level| shaded(color, 0.45 + 0.55 * level as f64 / (levels - 1) as f64))
         })
         .collect();
-    let canvas = Canvas::default()
-        .marker(Marker::Braille)
-        .x_bounds(x_bounds)
-        .y_bounds(y_bounds)
-        .paint(|context| {
-            for segment in &picture.segments {
-                context.draw(&CanvasLine {
-                    x1: f64::from(segment.from[0]),
-                    y1: f64::from(segment.from[1]),
-                    x2: f64::from(segment.to[0]),
-                    y2: f64::from(segment.to[1]),
-                    color: colors[(segment.yarn as usize * levels + usize::from(segment.shade))
-                        .min(colors.len() - 1)],
-                });
+    let (columns, lines) = (usize::from(raster.cells.0), usize::from(raster.cells.1));
+    if columns == 0 || lines == 0 {
+        return;
+    }
+    // A raster of another size (the pane just changed) is stretched, cell by cell, until the
+    // yarns are sampled again for this one.
+    let (width, height) = (usize::from(area.width), usize::from(area.height));
+    let buffer = frame.buffer_mut();
+    for line in 0..area.height {
+        for column in 0..area.width {
+            let at = usize::from(line) * lines / height * columns
+                + usize::from(column) * columns / width;
+            let bits = raster.dots[at];
+            let Some(symbol) = char::from_u32(0x2800 + u32::from(bits)).filter(|_| bits != 0)
+            else {
+                continue;
+            };
+            let (yarn, shade) = raster.color[at];
+            let color = colors[(yarn as usize * levels + usize::from(shade)).min(colors.len() - 1)];
+            if let Some(cell) = buffer.cell_mut((area.x + column, area.y + line)) {
+                cell.set_char(symbol).set_fg(color);
             }
-        });
-    frame.render_widget(canvas, area);
+        }
+    }
 }
 
 /// A colour darkened by `factor` (1: as it is).

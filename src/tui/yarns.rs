@@ -2,8 +2,8 @@
 //! seen from one side (the other layer's hidden stitches left out), projected on the fabric
 //! plane and cut into segments sorted far to near, so the near yarn's colour wins a cell. The
 //! curves are sampled to the resolution of the screen they are drawn on (about half a Braille
-//! dot), which caps the work of a large pattern at the dots the pane has, not the stitches.
-//! Built on the worker thread; the preview only rasterises the segments.
+//! dot) and rasterised into its Braille cells, on the worker thread: the preview only copies
+//! the cells, so a large pattern costs the UI thread the pane's cells, not its stitches.
 
 use crate::diagram::Diagram;
 use crate::geometry::{self, GeometryOptions, Side};
@@ -24,13 +24,91 @@ pub struct Segment {
 /// which (a cable's cross, a back-bed loop behind a front one) shows in the colour.
 pub const DEPTH_LEVELS: u8 = 4;
 
-/// The yarns from one side, far segments first.
+/// The yarns from one side, rasterised.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct YarnPicture {
-    pub segments: Vec<Segment>,
     /// The box holding every segment.
     pub low: [f64; 2],
     pub high: [f64; 2],
+    pub raster: Raster,
+}
+
+/// The segments of one side, far first, and the box holding them.
+struct Projection {
+    segments: Vec<Segment>,
+    low: [f64; 2],
+    high: [f64; 2],
+}
+
+/// A picture rasterised into Braille cells, so drawing it costs the cells, not the segments
+/// (a 300 × 300 pattern has half a million).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Raster {
+    /// Columns and lines.
+    pub cells: (u16, u16),
+    /// Per cell, row by row: its dots as the bits of a Braille character (U+2800 + bits).
+    pub dots: Vec<u8>,
+    /// Per cell: the yarn and depth level of the nearest segment in it.
+    pub color: Vec<(u32, u8)>,
+}
+
+/// The bit of each dot of a Braille cell, by line (0–3) and column (0–1).
+const BRAILLE: [[u8; 2]; 4] = [[0x01, 0x08], [0x02, 0x10], [0x04, 0x20], [0x40, 0x80]];
+
+impl Raster {
+    /// The segments (far first) drawn into `cells` over the world box `x` × `y`.
+    fn draw(segments: &[Segment], cells: (u16, u16), x: [f64; 2], y: [f64; 2]) -> Raster {
+        let (columns, lines) = (usize::from(cells.0), usize::from(cells.1));
+        let mut raster = Raster {
+            cells,
+            dots: vec![0; columns * lines],
+            color: vec![(0, 0); columns * lines],
+        };
+        let (width, height) = (2 * columns, 4 * lines);
+        if width == 0 || height == 0 {
+            return raster;
+        }
+        let scale = [width as f64 / (x[1] - x[0]), height as f64 / (y[1] - y[0])];
+        let to_dots = |p: [f32; 2]| {
+            [
+                (f64::from(p[0]) - x[0]) * scale[0],
+                (y[1] - f64::from(p[1])) * scale[1],
+            ]
+        };
+        for segment in segments {
+            let (a, b) = (to_dots(segment.from), to_dots(segment.to));
+            let steps = (b[0] - a[0]).abs().max((b[1] - a[1]).abs()).ceil().max(1.0);
+            for k in 0..=steps as usize {
+                let t = k as f64 / steps;
+                let (dx, dy) = (a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t);
+                if !(0.0..width as f64).contains(&dx) || !(0.0..height as f64).contains(&dy) {
+                    continue;
+                }
+                let (dx, dy) = (dx as usize, dy as usize);
+                let cell = (dy / 4) * columns + dx / 2;
+                raster.dots[cell] |= BRAILLE[dy % 4][dx % 2];
+                raster.color[cell] = (segment.yarn, segment.shade);
+            }
+        }
+        raster
+    }
+}
+
+/// World bounds for a picture of `cells` holding the box `low`–`high` with `pad` around it,
+/// keeping its aspect ratio (a cell is about twice as tall as wide, its dots square).
+pub fn bounds(cells: (u16, u16), low: [f64; 2], high: [f64; 2], pad: f64) -> ([f64; 2], [f64; 2]) {
+    let (mut width, mut height) = (high[0] - low[0] + 2.0 * pad, high[1] - low[1] + 2.0 * pad);
+    let aspect = f64::from(cells.0.max(1)) / (2.0 * f64::from(cells.1.max(1)));
+    if width / height < aspect {
+        width = height * aspect;
+    } else {
+        height = width / aspect;
+    }
+    let centre = [(low[0] + high[0]) / 2.0, (low[1] + high[1]) / 2.0];
+    (
+        [centre[0] - width / 2.0, centre[0] + width / 2.0],
+        [centre[1] - height / 2.0, centre[1] + height / 2.0],
+    )
 }
 
 /// The pictures from the front and from the back.
@@ -54,7 +132,8 @@ pub fn yarns(diagram: &Diagram, model: &Model, positions: &[[f64; 3]], dots: (u3
     }
 }
 
-/// The picture from one side (`Side::Back`: mirrored left to right, the back layer near).
+/// The picture from one side (`Side::Back`: mirrored left to right, the back layer near),
+/// rasterised into the cells of `dots`.
 pub fn picture(
     diagram: &Diagram,
     model: &Model,
@@ -62,13 +141,42 @@ pub fn picture(
     side: Side,
     dots: (u32, u32),
 ) -> YarnPicture {
+    let Projection {
+        segments,
+        low,
+        high,
+    } = project(diagram, model, positions, side, dots);
+    let cells = (
+        u16::try_from(dots.0 / 2).unwrap_or(u16::MAX),
+        u16::try_from(dots.1 / 4).unwrap_or(u16::MAX),
+    );
+    let (x, y) = bounds(cells, low, high, 0.25 * model.params.wale_pitch);
+    YarnPicture {
+        raster: Raster::draw(&segments, cells, x, y),
+        low,
+        high,
+    }
+}
+
+/// The segments from one side, sampled for `dots`.
+fn project(
+    diagram: &Diagram,
+    model: &Model,
+    positions: &[[f64; 3]],
+    side: Side,
+    dots: (u32, u32),
+) -> Projection {
     let options = GeometryOptions {
         side,
         ..GeometryOptions::default()
     };
     let geometry = geometry::control_points(diagram, model, positions, &options);
     let Some((low, high)) = geometry.bounds() else {
-        return YarnPicture::default();
+        return Projection {
+            segments: Vec::new(),
+            low: [0.0; 2],
+            high: [0.0; 2],
+        };
     };
     // World length of one dot when the fabric fills the picture.
     let dot = ((high[0] - low[0]) / f64::from(dots.0.max(1)))
@@ -126,7 +234,7 @@ pub fn picture(
     } else {
         (-high[0], -low[0])
     };
-    YarnPicture {
+    Projection {
         segments: pieces.into_iter().map(|(_, _, s)| s).collect(),
         low: [x0, low[1]],
         high: [x1, high[1]],
@@ -146,8 +254,8 @@ mod tests {
     #[test]
     fn the_back_is_the_front_mirrored_and_the_work_follows_the_dots() {
         let (diagram, model) = state(include_str!("../../examples/tiny_tuck.knit"));
-        let coarse = picture(&diagram, &model, &model.positions, Side::Front, (40, 20));
-        let fine = picture(&diagram, &model, &model.positions, Side::Front, (400, 200));
+        let coarse = project(&diagram, &model, &model.positions, Side::Front, (40, 20));
+        let fine = project(&diagram, &model, &model.positions, Side::Front, (400, 200));
         assert!(!coarse.segments.is_empty());
         assert!(
             fine.segments.len() > 3 * coarse.segments.len(),
@@ -157,7 +265,7 @@ mod tests {
         );
         // A single-bed fabric shows every stitch from the back too: the same segments,
         // mirrored, in another order (the far side is now near).
-        let back = picture(&diagram, &model, &model.positions, Side::Back, (40, 20));
+        let back = project(&diagram, &model, &model.positions, Side::Back, (40, 20));
         assert_eq!(
             (back.low[0], back.high[0]),
             (-coarse.high[0], -coarse.low[0])
@@ -187,5 +295,36 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn the_raster_has_each_dot_a_segment_passes_and_the_nearest_colour() {
+        let segment = |from: [f32; 2], to: [f32; 2], yarn| Segment {
+            from,
+            to,
+            yarn,
+            shade: 0,
+        };
+        // A box of 4 × 2 dots per cell over 2 × 1 cells: a line along the top dots, then a
+        // nearer one across the second cell.
+        let segments = [
+            segment([0.0, 3.9], [4.0, 3.9], 0),
+            segment([2.5, 0.1], [3.5, 3.9], 1),
+        ];
+        let raster = Raster::draw(&segments, (2, 1), [0.0, 4.0], [0.0, 4.0]);
+        assert_eq!(
+            raster.dots[0],
+            0x01 | 0x08,
+            "the top dots of the first cell"
+        );
+        assert_eq!(raster.dots[1] & 0x09, 0x09, "and of the second");
+        assert!(raster.dots[1].count_ones() >= 4, "{:08b}", raster.dots[1]);
+        assert_eq!(raster.color, vec![(0, 0), (1, 0)]);
+        let (x, y) = bounds((2, 1), [0.0, 0.0], [4.0, 1.0], 0.0);
+        assert_eq!(
+            (x, y),
+            ([0.0, 4.0], [-1.5, 2.5]),
+            "square dots: 4 wide, 4 tall"
+        );
     }
 }

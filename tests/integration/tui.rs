@@ -23,9 +23,12 @@ pub(crate) fn open(path: &str) -> App {
     app
 }
 
-/// The screen at 120 × 40 as text.
+/// The screen at 120 × 40 as text, the yarns sampled for it (as the running editor samples
+/// them again after a frame of another size).
 pub(crate) fn screen(app: &mut App) -> String {
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).unwrap();
+    terminal.draw(|frame| draw(frame, app)).unwrap();
+    app.settle();
     terminal.draw(|frame| draw(frame, app)).unwrap();
     terminal.backend().to_string()
 }

@@ -12,8 +12,11 @@ use super::tui::{
     ctrl, keys, open, press, scratch, start_editor_sized, tmux, tmux_available, wait_for_screen,
 };
 
+/// The screen at 80 × 24 as text, the yarns sampled for it.
 pub(crate) fn small_screen(app: &mut knitc::tui::App) -> String {
     let mut terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    terminal.draw(|frame| draw(frame, app)).unwrap();
+    app.settle();
     terminal.draw(|frame| draw(frame, app)).unwrap();
     terminal.backend().to_string()
 }
