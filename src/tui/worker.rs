@@ -408,7 +408,16 @@ mod tests {
         let cli = relax::relax(&model, &RelaxOptions::default());
         assert_eq!(finished.positions, cli.positions);
         assert_eq!(finished.stats.unwrap().steps, cli.stats.steps);
-        assert!(finished.yarns.unwrap().front.raster.dots.iter().any(|&d| d != 0));
+        assert!(
+            finished
+                .yarns
+                .unwrap()
+                .front
+                .raster
+                .dots
+                .iter()
+                .any(|&d| d != 0)
+        );
     }
 
     #[test]
