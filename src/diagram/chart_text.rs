@@ -136,6 +136,8 @@ fn event_lines(out: &mut String, indent: &str, events: &[Event], after_last: boo
                 to,
                 loops,
                 racking: r,
+                from_slider,
+                to_slider,
             } => {
                 racking = r;
                 let stack = if loops == 1 {
@@ -143,6 +145,7 @@ fn event_lines(out: &mut String, indent: &str, events: &[Event], after_last: boo
                 } else {
                     format!("[{loops}]")
                 };
+                let (from, to) = (place_name(from, from_slider), place_name(to, to_slider));
                 transfers.push(format!("{from}>{to}{stack}"));
             }
             EventKind::Drop { needle, .. } => {

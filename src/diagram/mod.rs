@@ -149,6 +149,15 @@ pub fn column(needle: Needle) -> u32 {
     }
 }
 
+/// `f3`, or `fs3` for the slider of needle f3 (knitout's spelling).
+pub fn place_name(needle: Needle, slider: bool) -> String {
+    if slider {
+        format!("{}s{}", needle.bed.letter(), needle.index)
+    } else {
+        needle.to_string()
+    }
+}
+
 /// Something that happens between knitting rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Event {
@@ -169,6 +178,10 @@ pub enum EventKind {
         /// Loops and tucks moved.
         loops: u32,
         racking: i32,
+        /// `from` is the needle's slider: the loops it held go back to a needle.
+        from_slider: bool,
+        /// `to` is the needle's slider: the loops are held there, apart from the needle's own.
+        to_slider: bool,
     },
     /// The loops of `needle` left it (`loops` of them, possibly none).
     Drop {

@@ -172,10 +172,16 @@ impl PassWriter<'_> {
             match event.kind {
                 EventKind::Rack(r) => self.rack(map.knitout_racking(i64::from(r)) as f64),
                 EventKind::Transfer {
-                    from, to, racking, ..
+                    from,
+                    to,
+                    racking,
+                    from_slider,
+                    to_slider,
+                    ..
                 } => {
                     self.rack(map.knitout_racking(i64::from(racking)) as f64);
-                    let _ = writeln!(self.out, "xfer {} {}", knitout(from), knitout(to));
+                    let (from, to) = (holder(from, from_slider), holder(to, to_slider));
+                    let _ = writeln!(self.out, "xfer {from} {to}");
                 }
                 EventKind::Drop { needle, .. } => {
                     let _ = writeln!(self.out, "drop {}", knitout(needle));
@@ -294,6 +300,15 @@ fn sign(direction: Direction) -> char {
 fn knitout(needle: Needle) -> String {
     let number = NeedleMap::IDENTITY.needle(needle.bed, i64::from(needle.index));
     format!("{}{number}", needle.bed.letter())
+}
+
+/// A transfer's end in knitout: the needle, or its slider (`bs3`), which stands with it.
+fn holder(needle: Needle, slider: bool) -> String {
+    if !slider {
+        return knitout(needle);
+    }
+    let number = NeedleMap::IDENTITY.needle(needle.bed, i64::from(needle.index));
+    format!("{}s{number}", needle.bed.letter())
 }
 
 #[cfg(test)]

@@ -26,10 +26,13 @@ pub(super) enum Item {
         front: Vec<Op>,
         back: Vec<Op>,
     },
-    /// Needles (wales) of one bed, in transfer order, each to the needle across.
+    /// Needles (wales) of one bed, in transfer order, each to the needle across; either end
+    /// may be the needles' sliders.
     Xfer {
         from: Bed,
         wales: Vec<u32>,
+        from_slider: bool,
+        to_slider: bool,
     },
     Rack(i64),
     /// The needles of one bed whose loops are dropped.
@@ -135,11 +138,20 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
             }
             vec![line]
         }
-        Item::Xfer { from, wales } => {
-            let needles = needle_list(*from, wales);
-            vec![format!("xfer{needles} -> {}", from.opposite().name())]
+        Item::Xfer {
+            from,
+            wales,
+            from_slider,
+            to_slider,
+        } => {
+            let needles = needle_list(*from, *from_slider, wales);
+            let slider = if *to_slider { " slider" } else { "" };
+            vec![format!(
+                "xfer{needles} -> {}{slider}",
+                from.opposite().name()
+            )]
         }
-        Item::Drop { bed, wales } => vec![format!("drop{}", needle_list(*bed, wales))],
+        Item::Drop { bed, wales } => vec![format!("drop{}", needle_list(*bed, false, wales))],
         Item::Rack(r) => vec![format!("rack {r}")],
         Item::Course(items) => {
             let mut lines = vec!["course {".to_owned()];
@@ -156,10 +168,10 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
     }
 }
 
-/// Needles of one bed as ` f1..f3 f5`: runs of neighbours as ranges.
-fn needle_list(bed: Bed, wales: &[u32]) -> String {
+/// Needles of one bed as ` f1..f3 f5` (sliders ` fs1..fs3`): runs of neighbours as ranges.
+fn needle_list(bed: Bed, sliders: bool, wales: &[u32]) -> String {
     let mut list = String::new();
-    let letter = bed.letter();
+    let letter = format!("{}{}", bed.letter(), if sliders { "s" } else { "" });
     let mut i = 0;
     while i < wales.len() {
         let mut j = i;
@@ -348,6 +360,8 @@ mod tests {
             body.push(Item::Xfer {
                 from: Bed::Front,
                 wales: vec![2, 3, 4, 1],
+                from_slider: false,
+                to_slider: false,
             });
             body.push(Item::Rack(1));
             body.push(row(Direction::Left, "K-K-"));

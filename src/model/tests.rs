@@ -246,3 +246,39 @@ fn two_tucks_tied_to_one_mass_in_one_row_give_one_yarn_spring_per_pair() {
     pairs.dedup();
     assert_eq!(pairs.len(), before, "{yarn:?}");
 }
+
+#[test]
+fn a_loop_held_on_a_slider_is_placed_as_a_loop_moved_through_an_empty_needle() {
+    // f3's loop shifts onto f2 through the back slider while b3 holds its own loop; without
+    // the back loop, the same shift through the empty b3 builds the same front wales. No
+    // stitch happens while a loop is held, so the slider leaves nothing in the model but the
+    // move.
+    let slider = model(
+        "wales 4\nyarn a\nrow a front \"KKKK\" back \"--K-\"\nxfer f3 -> back slider\n\
+         rack -1\nxfer bs3 -> front\nrack 0\nrow a front \"KKKK\" back \"--K-\"\n",
+    );
+    let through_b3 = model(
+        "wales 4\nyarn a\nrow a front \"KKKK\"\nxfer f3 -> back\nrack -1\nxfer b3 -> front\n\
+         rack 0\nrow a front \"KKKK\"\n",
+    );
+    // Masses: row 1 f1 0, f2 1, f3 2, b3 3, f4 4; row 2 f1 5, f2 6, f3 7, b3 8, f4 9.
+    let intermesh = springs(&slider, SpringKind::Intermesh);
+    assert!(
+        has(&intermesh, 2, 6, 0.8, 1.0),
+        "f3's loop is knitted off on f2"
+    );
+    assert!(has(&intermesh, 1, 6, 0.8, 1.0), "with f2's own");
+    assert!(has(&intermesh, 3, 8, 0.8, 1.0), "b3's loop stayed on b3");
+    assert_eq!(intermesh.len(), 5);
+    // The front wales of both: masses 0..3 and 4..8 there are 0, 1, 2, 4 and 5, 6, 7, 9 here.
+    let front = [0, 1, 2, 4, 5, 6, 7, 9];
+    let plain = springs(&through_b3, SpringKind::Intermesh);
+    assert_eq!(plain.len(), 4);
+    for (a, b, rest, k) in plain {
+        let (a, b) = (front[a as usize], front[b as usize]);
+        assert!(has(&intermesh, a, b, rest, k), "{a}-{b}");
+    }
+    for (i, &m) in front.iter().enumerate() {
+        assert_eq!(slider.positions[m as usize], through_b3.positions[i]);
+    }
+}

@@ -43,6 +43,8 @@ pub enum StatementKind {
     Xfer {
         needles: Vec<NeedleRange>,
         target: BedLit,
+        /// Extension: `-> back slider` puts the loops on the sliders across, not the needles.
+        to_slider: Option<Span>,
     },
     Rack(IntLit),
     /// Extension: `drop f3..f5` takes every loop off the needles (see docs/language.md).
@@ -197,10 +199,12 @@ pub struct Block {
     pub closed: bool,
 }
 
-/// `f3` or `f2..f5`.
+/// `f3` or `f2..f5`; `bs3` or `bs2..bs5` for sliders.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NeedleRange {
     pub bed: Bed,
+    /// Extension: the sliders of the needles (`fs3`, `bs2..bs5`; see docs/language.md).
+    pub slider: bool,
     pub first: IntLit,
     /// Bed letter and number of the end of a range.
     pub last: Option<(Bed, IntLit)>,

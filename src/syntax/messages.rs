@@ -25,6 +25,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::direction => "`->` or `<-`",
         Rule::bed | Rule::bed_chart | Rule::kw_front | Rule::kw_back => "`front` or `back`",
         Rule::needle_range | Rule::needle => "a needle such as `f3` or `b2..b5`",
+        Rule::kw_slider => "`slider`",
         Rule::equals => "`=`",
         Rule::arrow => "`->`",
         Rule::star => "`*`",

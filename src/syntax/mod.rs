@@ -244,7 +244,10 @@ mod tests {
     fn statements_may_share_a_line_or_span_lines() {
         let file = parse_ok("wales 2 yarn a row a\n front\n \"KK\" rack 1 xfer f1..f2 b1 -> back");
         assert_eq!(file.statements.len(), 5);
-        let StatementKind::Xfer { needles, target } = &file.statements[4].kind else {
+        let StatementKind::Xfer {
+            needles, target, ..
+        } = &file.statements[4].kind
+        else {
             panic!()
         };
         assert_eq!(needles.len(), 2);

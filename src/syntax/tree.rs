@@ -133,16 +133,19 @@ impl Builder<'_, '_> {
             Rule::xfer_stmt => {
                 let mut needles = Vec::new();
                 let mut target = None;
+                let mut to_slider = None;
                 for part in inner {
                     match part.as_rule() {
                         Rule::needle_range => needles.push(self.needle_range(part)),
                         Rule::bed => target = Some(bed(part)),
+                        Rule::kw_slider => to_slider = Some(span_of(&part)),
                         _ => {}
                     }
                 }
                 StatementKind::Xfer {
                     needles,
                     target: target?,
+                    to_slider,
                 }
             }
             Rule::drop_stmt => StatementKind::Drop {
@@ -289,8 +292,10 @@ impl Builder<'_, '_> {
                 } else {
                     Bed::Back
                 };
+                let slider = p.as_str()[1..].starts_with('s');
+                let digits = if slider { 2 } else { 1 };
                 let s = span_of(&p);
-                let number = p.as_str()[1..].parse::<i64>().ok();
+                let number = p.as_str()[digits..].parse::<i64>().ok();
                 if number.is_none() {
                     self.diagnostics.push(
                         Diagnostic::error(
@@ -301,24 +306,40 @@ impl Builder<'_, '_> {
                         .with_label("does not fit in a 64-bit integer"),
                     );
                 }
-                let number_span = Span::new(s.start as usize + 1, s.end as usize);
-                (
-                    bed,
-                    IntLit {
-                        value: number,
-                        span: number_span,
-                    },
-                )
+                let number_span = Span::new(s.start as usize + digits, s.end as usize);
+                let number = IntLit {
+                    value: number,
+                    span: number_span,
+                };
+                (bed, slider, number)
             })
             .collect::<Vec<_>>()
             .into_iter();
-        let (bed, first) = needles
-            .next()
-            .unwrap_or((Bed::Front, IntLit { value: None, span }));
+        let (bed, slider, mut first) =
+            needles
+                .next()
+                .unwrap_or((Bed::Front, false, IntLit { value: None, span }));
+        let last = needles.next();
+        if let Some((_, last_slider, _)) = &last
+            && *last_slider != slider
+        {
+            // Reported here; later stages skip a range without a first needle.
+            first.value = None;
+            self.diagnostics.push(
+                Diagnostic::error(
+                    "knit::needle_range",
+                    "a needle range runs from a needle to a slider",
+                    span,
+                )
+                .with_label("both ends must be needles, or both sliders")
+                .with_help("write sliders as `bs2..bs5` and needles as `b2..b5`"),
+            );
+        }
         NeedleRange {
             bed,
+            slider,
             first,
-            last: needles.next(),
+            last: last.map(|(bed, _, number)| (bed, number)),
             span,
         }
     }

@@ -13,6 +13,7 @@ mod model;
 mod paths;
 mod properties;
 mod relax;
+mod sliders;
 mod tui;
 mod tui_files;
 mod tui_layout;

@@ -317,6 +317,7 @@ fn every_example_but_the_three_by_three_cable_has_one_unfolded_equilibrium() {
         "jersey.knit",
         "rib1x1.knit",
         "interlock.knit",
+        "slider_cable.knit",
     ] {
         let problems = one_unfolded_equilibrium(name, &example(name), false);
         assert!(problems.is_empty(), "{problems:#?}");

@@ -104,12 +104,34 @@ impl Checker<'_, '_> {
                     None => Cost::default(),
                 }
             }
-            StatementKind::Xfer { needles, target } => {
+            StatementKind::Xfer {
+                needles,
+                target,
+                to_slider,
+            } => {
                 let mut count = 0u128;
                 for range in needles {
                     if let Some((first, last)) = self.needle_range(range) {
                         count += u128::from(last - first + 1);
-                        if range.bed == target.bed {
+                        if let (true, Some(slider)) = (range.slider, to_slider) {
+                            self.diagnostics.push(
+                                Diagnostic::error(
+                                    "knit::slider_to_slider",
+                                    format!(
+                                        "cannot transfer {} to a slider: sliders give their loops \
+                                         to needles",
+                                        range_text(range)
+                                    ),
+                                    range.span,
+                                )
+                                .with_label("a slider")
+                                .with_related(*slider, "target slider")
+                                .with_help(format!(
+                                    "write `-> {}` to give the loops to the needles across",
+                                    target.bed.name()
+                                )),
+                            );
+                        } else if range.bed == target.bed {
                             self.diagnostics.push(
                                 Diagnostic::error(
                                     "knit::xfer_same_bed",
@@ -141,6 +163,7 @@ impl Checker<'_, '_> {
                 for range in needles {
                     if let Some((first, last)) = self.needle_range(range) {
                         count += u128::from(last - first + 1);
+                        self.needles_only(range, "drop");
                     }
                 }
                 Cost {
@@ -171,7 +194,10 @@ impl Checker<'_, '_> {
             StatementKind::Cable { first, second, .. } => {
                 let a = self.needle_range(first);
                 let b = self.needle_range(second);
-                if let (Some(a), Some(b)) = (a, b) {
+                // Both reported when both are sliders.
+                let sliders =
+                    self.needles_only(first, "cable") | self.needles_only(second, "cable");
+                if let (Some(a), Some(b), false) = (a, b, sliders) {
                     if first.bed != second.bed {
                         self.diagnostics.push(
                             Diagnostic::error(
@@ -343,6 +369,33 @@ impl Checker<'_, '_> {
         }
     }
 
+    /// A slider in a statement that stitches or drops is an error: sliders only take loops
+    /// by `xfer` and give them back. True when `range` is a slider range.
+    pub(super) fn needles_only(&mut self, range: &NeedleRange, statement: &str) -> bool {
+        if range.slider {
+            self.diagnostics.push(
+                Diagnostic::error(
+                    "knit::slider_use",
+                    format!(
+                        "`{statement}` on slider {}: a slider only holds loops between transfers",
+                        range_text(range)
+                    ),
+                    range.span,
+                )
+                .with_label("a slider, not a needle")
+                .with_help(format!(
+                    "`{statement}` the needle ({}), or move the slider's loops to a needle first \
+                     with `xfer`",
+                    range_text(&NeedleRange {
+                        slider: false,
+                        ..range.clone()
+                    })
+                )),
+            );
+        }
+        range.slider
+    }
+
     /// Checks a needle range against the bed; returns its first and last needle.
     pub(super) fn needle_range(&mut self, range: &NeedleRange) -> Option<(u32, u32)> {
         let first = range.first.value?;
@@ -357,11 +410,9 @@ impl Checker<'_, '_> {
                         )
                         .with_label("both ends must be on one bed")
                         .with_help(format!(
-                            "write {}{}..{}{}",
-                            range.bed.letter(),
-                            first,
-                            range.bed.letter(),
-                            lit.value.unwrap_or(first)
+                            "write {b}{first}..{b}{}",
+                            lit.value.unwrap_or(first),
+                            b = range_letters(range)
                         )),
                     );
                     return None;
@@ -380,7 +431,7 @@ impl Checker<'_, '_> {
                 .with_label("the first needle is right of the last")
                 .with_help(format!(
                     "write {b}{last}..{b}{first}",
-                    b = range.bed.letter()
+                    b = range_letters(range)
                 )),
             );
             return None;
@@ -398,7 +449,10 @@ impl Checker<'_, '_> {
                     Diagnostic::error(
                         "knit::needle_off_bed",
                         format!("needle {}{n} does not exist", range.bed.letter()),
-                        Span::new(span.start as usize - 1, span.end as usize),
+                        Span::new(
+                            span.start as usize - 1 - usize::from(range.slider),
+                            span.end as usize,
+                        ),
                     )
                     .with_label(format!("needles are 1..{wales}")),
                 );
@@ -427,17 +481,24 @@ pub(super) fn contains_row(statements: &[Statement]) -> bool {
     })
 }
 
+/// `f`, `b`, `fs` or `bs`: how the range's needles are spelled before their numbers.
+fn range_letters(range: &NeedleRange) -> String {
+    let s = if range.slider { "s" } else { "" };
+    format!("{}{s}", range.bed.letter())
+}
+
 pub(super) fn range_text(range: &NeedleRange) -> String {
     let number = |lit: &IntLit| lit.value.map_or("?".to_owned(), |v| v.to_string());
+    let s = if range.slider { "s" } else { "" };
     match &range.last {
         Some((bed, last)) => format!(
-            "{}{}..{}{}",
-            range.bed.letter(),
+            "{}{}..{}{s}{}",
+            range_letters(range),
             number(&range.first),
             bed.letter(),
             number(last)
         ),
-        None => format!("{}{}", range.bed.letter(), number(&range.first)),
+        None => format!("{}{}", range_letters(range), number(&range.first)),
     }
 }
 

@@ -1,6 +1,6 @@
 //! The machine run: needle stacks, racking, transfers, rows and pattern courses.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 use super::check::Cost;
 use super::header::Header;
@@ -16,6 +16,8 @@ pub(super) struct Machine {
     pub(super) racking: i64,
     pub(super) rack_span: Option<Span>,
     pub(super) stacks: [Vec<Vec<LoopId>>; 2],
+    /// Loops held on sliders, by the slider's needle, with the transfer that put them there.
+    pub(super) sliders: BTreeMap<Needle, (Vec<LoopId>, Span)>,
     pub(super) next_course: u32,
     /// The course of the `course` block being run, once it has a row.
     pub(super) block_course: Option<Option<u32>>,
@@ -44,6 +46,7 @@ impl Machine {
                 vec![Vec::new(); wales as usize],
                 vec![Vec::new(); wales as usize],
             ],
+            sliders: BTreeMap::new(),
             next_course: 0,
             block_course: None,
             next_direction: vec![Direction::Right; header.yarns.len()],
@@ -115,8 +118,14 @@ impl Machine {
                 self.rack_span = Some(statement.span);
                 self.event(statement.span, EventKind::Rack(r as i32));
             }
-            StatementKind::Xfer { needles, target } => {
-                for range in needles.iter().filter(|r| r.bed != target.bed) {
+            StatementKind::Xfer {
+                needles,
+                target,
+                to_slider,
+            } => {
+                let moves =
+                    |r: &&NeedleRange| r.bed != target.bed && !(r.slider && to_slider.is_some());
+                for range in needles.iter().filter(moves) {
                     let Some(first) = range.first.value else {
                         continue;
                     };
@@ -131,7 +140,11 @@ impl Machine {
                             bed: target.bed.opposite(),
                             index,
                         };
-                        self.transfer(from, statement.span);
+                        let ends = Ends {
+                            from_slider: range.slider,
+                            to_slider: to_slider.is_some(),
+                        };
+                        self.transfer(from, ends, statement.span);
                     }
                 }
             }
@@ -141,7 +154,7 @@ impl Machine {
                 second,
             } => self.cable(first, *over, second, statement.span),
             StatementKind::Drop { needles } => {
-                for range in needles {
+                for range in needles.iter().filter(|r| !r.slider) {
                     let (Some(first), Some(last)) = (
                         range.first.value,
                         range.last.as_ref().map_or(range.first.value, |l| l.1.value),
@@ -175,9 +188,9 @@ impl Machine {
         });
     }
 
-    /// Moves every loop of `from` to the needle across at the current racking (knitout
-    /// convention: at rack R, fn faces b(n-R)).
-    pub(super) fn transfer(&mut self, from: Needle, span: Span) {
+    /// Moves every loop of `from` (a needle, or its slider) to the needle or slider across at
+    /// the current racking (knitout convention: at rack R, fn faces b(n-R)).
+    pub(super) fn transfer(&mut self, from: Needle, ends: Ends, span: Span) {
         if from.index < 1 || from.index > self.wales {
             return; // reported by the static checks
         }
@@ -187,14 +200,16 @@ impl Machine {
             Bed::Back => n + self.racking,
         };
         let to_bed = from.bed.opposite();
+        let from_name = place_name(from, ends.from_slider);
         if target < 1 || target > i64::from(self.wales) {
+            let s = if ends.to_slider { "s" } else { "" };
             let mut d = Diagnostic::error(
                 "knit::xfer_off_bed",
                 format!(
-                    "transfer target {}{target} is off the bed: at rack {}, {from} faces {}{target}",
-                    to_bed.letter(),
+                    "transfer target {l}{s}{target} is off the bed: at rack {}, {from_name} faces \
+                     {l}{s}{target}",
                     self.racking,
-                    to_bed.letter()
+                    l = to_bed.letter(),
                 ),
                 span,
             )
@@ -210,24 +225,58 @@ impl Machine {
             bed: to_bed,
             index: target as u32,
         };
-        let moved = std::mem::take(&mut self.stacks[from.bed as usize][from.index as usize - 1]);
+        if ends.to_slider
+            && let Some((_, filled)) = self.sliders.get(&to)
+        {
+            let filled = *filled;
+            let to_name = place_name(to, true);
+            self.report(
+                Diagnostic::error(
+                    "knit::slider_occupied",
+                    format!("transfer onto slider {to_name}, which already holds loops"),
+                    span,
+                )
+                .with_label(format!("{to_name} is taken here"))
+                .with_related(filled, format!("{to_name} was filled here"))
+                .with_help(format!(
+                    "give {to_name}'s loops back to a needle first (`xfer {to_name} -> {}`), or \
+                     use another slider",
+                    from.bed.name()
+                )),
+            );
+            return;
+        }
+        let moved = if ends.from_slider {
+            self.sliders.remove(&from).map(|(loops, _)| loops)
+        } else {
+            Some(std::mem::take(
+                &mut self.stacks[from.bed as usize][from.index as usize - 1],
+            ))
+        }
+        .unwrap_or_default();
         if moved.is_empty() {
             self.report(
                 Diagnostic::warning(
                     "knit::xfer_empty",
-                    format!("transfer from {from}, which holds no loops"),
+                    format!("transfer from {from_name}, which holds no loops"),
                     span,
                 )
-                .with_label(format!("{from} is empty here"))
+                .with_label(format!("{from_name} is empty here"))
                 .with_help("knit a loop on it first, or leave it out of the transfer"),
             );
         }
         let loops = moved.len() as u32;
-        let stack = &mut self.stacks[to.bed as usize][to.index as usize - 1];
-        if stack.is_empty() {
-            *stack = moved;
+        if ends.to_slider {
+            if !moved.is_empty() {
+                self.sliders.insert(to, (moved, span));
+            }
         } else {
-            stack.extend(moved);
+            let stack = &mut self.stacks[to.bed as usize][to.index as usize - 1];
+            if stack.is_empty() {
+                *stack = moved;
+            } else {
+                stack.extend(moved);
+            }
         }
         self.event(
             span,
@@ -236,6 +285,8 @@ impl Machine {
                 to,
                 loops,
                 racking: self.racking as i32,
+                from_slider: ends.from_slider,
+                to_slider: ends.to_slider,
             },
         );
     }
@@ -284,6 +335,8 @@ impl Machine {
         let (a1, a2) = range(first);
         let (b1, b2) = range(second);
         if first.bed != second.bed
+            || first.slider
+            || second.slider
             || a2 < a1
             || b2 < b1
             || b1 != a2 + 1
@@ -312,7 +365,7 @@ impl Machine {
         }
         let other = bed.opposite();
         for index in a1..=b2 {
-            self.transfer(Needle { bed, index }, span);
+            self.transfer(Needle { bed, index }, Ends::NEEDLES, span);
         }
         // Racking that moves a loop from the other bed `shift` needles right onto `bed`.
         let rack_for = |shift: i64| if bed == Bed::Front { shift } else { -shift };
@@ -326,7 +379,7 @@ impl Machine {
             self.racking = rack;
             self.event(span, EventKind::Rack(rack as i32));
             for index in start..=end {
-                self.transfer(Needle { bed: other, index }, span);
+                self.transfer(Needle { bed: other, index }, Ends::NEEDLES, span);
             }
         }
         self.racking = 0;
@@ -334,6 +387,32 @@ impl Machine {
     }
 
     pub(super) fn row(&mut self, row: &ast::RowStmt, span: Span) {
+        if let Some((&slider, &(_, filled))) = self.sliders.iter().next() {
+            let name = place_name(slider, true);
+            let count = self.sliders.len();
+            let others = match count {
+                1 => String::new(),
+                n => format!(
+                    " (and {} other slider{})",
+                    n - 1,
+                    if n == 2 { "" } else { "s" }
+                ),
+            };
+            self.report(
+                Diagnostic::error(
+                    "knit::slider_held",
+                    format!("row knitted while slider {name}{others} holds loops"),
+                    span,
+                )
+                .with_label("the carriage knits while loops are on sliders")
+                .with_related(filled, format!("put on {name} here"))
+                .with_help(format!(
+                    "give the loops back to a needle before the row (`xfer {name} -> {}`): \
+                     sliders hold loops between transfers, never during a row",
+                    slider.bed.opposite().name()
+                )),
+            );
+        }
         if self.racking != 0 {
             let mut d = Diagnostic::error(
                 "knit::row_racked",
@@ -478,6 +557,34 @@ impl Machine {
     pub(super) fn finish(mut self, diagnostics: &mut Vec<Diagnostic>) -> Option<Diagram> {
         let closed = self.courses.interrupt();
         self.one_course(closed);
+        // One error per statement that filled sliders never emptied.
+        let mut left: Vec<(Span, Vec<String>, Bed)> = Vec::new();
+        for (slider, (_, filled)) in std::mem::take(&mut self.sliders) {
+            let name = place_name(slider, true);
+            match left.iter_mut().find(|(span, ..)| *span == filled) {
+                Some((_, names, _)) => names.push(name),
+                None => left.push((filled, vec![name], slider.bed)),
+            }
+        }
+        for (filled, names, bed) in left {
+            let (plural, first) = (if names.len() == 1 { "" } else { "s" }, &names[0]);
+            self.report(
+                Diagnostic::error(
+                    "knit::slider_left",
+                    format!(
+                        "loops left on slider{plural} {} when the knitting ends",
+                        names.join(", ")
+                    ),
+                    filled,
+                )
+                .with_label(format!("put on slider{plural} here and never given back"))
+                .with_help(format!(
+                    "give them back to the needles (`xfer {first} -> {}`): a diagram ends with \
+                     its loops on needles",
+                    bed.opposite().name()
+                )),
+            );
+        }
         // Loops still on the needles: record where they ended.
         for bed in [Bed::Front, Bed::Back] {
             for (i, stack) in self.stacks[bed as usize].iter().enumerate() {
@@ -517,6 +624,20 @@ impl Machine {
         diagnostics.append(&mut self.diagnostics);
         Some(self.diagram)
     }
+}
+
+/// Whether a transfer's source and target are sliders rather than needles.
+#[derive(Clone, Copy)]
+pub(super) struct Ends {
+    pub(super) from_slider: bool,
+    pub(super) to_slider: bool,
+}
+
+impl Ends {
+    const NEEDLES: Ends = Ends {
+        from_slider: false,
+        to_slider: false,
+    };
 }
 
 /// Writes a chart's ops into one bed's units. A chart of the wrong length (already reported)

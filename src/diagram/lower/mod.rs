@@ -158,6 +158,107 @@ mod tests {
         assert_eq!(codes(text), ["knit::needle_off_bed"]);
     }
 
+    /// The transfers of a diagram as `from>to` with sliders spelled `bs3`.
+    fn moves(d: &Diagram) -> Vec<String> {
+        d.events
+            .iter()
+            .filter_map(|e| match e.kind {
+                EventKind::Transfer {
+                    from,
+                    to,
+                    from_slider,
+                    to_slider,
+                    ..
+                } => Some(format!(
+                    "{}>{}",
+                    place_name(from, from_slider),
+                    place_name(to, to_slider)
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_slider_holds_loops_apart_from_its_needle_and_gives_them_back() {
+        // The icord shift of the public programs: f3's loop goes to the back slider while b3
+        // holds its own loop, and comes back one needle left.
+        let text = "wales 4\nyarn a\nrow a front \"KKKK\" back \"KKKK\"\n\
+                    xfer f3 -> back slider\nrack -1\nxfer bs3 -> front\nrack 0\n\
+                    row a front \"KKKK\" back \"KKKK\"\n";
+        let d = diagram(text);
+        assert_eq!(moves(&d), ["f3>bs3", "bs3>f2"]);
+        let loop_on = |row, needle| d.loops[d.loop_at(row, needle).unwrap() as usize];
+        let moved = loop_on(0, f(3));
+        assert_eq!(moved.held, f(2));
+        assert_eq!(moved.knitted_off_by(), d.loop_at(1, f(2)));
+        // b3's loop stayed on b3, untouched by the slider's.
+        assert_eq!(loop_on(0, b(3)).knitted_off_by(), d.loop_at(1, b(3)));
+        // f2 knits off its own loop and the one that came back onto it.
+        assert_eq!(loop_on(0, f(2)).knitted_off_by(), d.loop_at(1, f(2)));
+        assert_eq!(codes(text), Vec::<&str>::new());
+    }
+
+    #[test]
+    fn a_slider_cannot_be_filled_twice_nor_held_through_a_row_nor_left_at_the_end() {
+        let head = "wales 3\nyarn a\nrow a front \"KKK\"\n";
+        let occupied = format!("{head}xfer f2 -> back slider\nrack 1\nxfer f3 -> back slider\n");
+        assert_eq!(
+            codes(&occupied),
+            ["knit::slider_occupied", "knit::slider_left"]
+        );
+        let held =
+            format!("{head}xfer f2 -> back slider\nrow a front \"K-K\"\nxfer bs2 -> front\n");
+        let result = lowered(&held);
+        assert_eq!(codes(&held), ["knit::slider_held"]);
+        let d = &result.diagnostics[0];
+        assert_eq!(d.related.len(), 1, "points at the transfer that filled it");
+        assert!(
+            d.help.as_deref().unwrap().contains("xfer bs2 -> front"),
+            "{d:?}"
+        );
+        let left = format!("{head}xfer f1..f2 -> back slider\n");
+        let result = lowered(&left);
+        assert_eq!(codes(&left), ["knit::slider_left"]);
+        assert!(
+            result.diagnostics[0].message.contains("bs1, bs2"),
+            "{:?}",
+            result.diagnostics
+        );
+        // An empty slider gives nothing back, with the empty-transfer warning.
+        assert_eq!(
+            codes(&format!("{head}xfer bs2 -> front\n")),
+            ["knit::xfer_empty"]
+        );
+    }
+
+    #[test]
+    fn sliders_only_take_and_give_back_loops() {
+        let head = "wales 3\nyarn a\nrow a front \"KKK\"\nxfer f2 -> back slider\n";
+        for (statement, code) in [
+            ("xfer bs2 -> front slider", "knit::slider_to_slider"),
+            ("xfer bs2 -> back", "knit::xfer_same_bed"),
+            ("drop bs2", "knit::slider_use"),
+            ("cable bs1 over bs2", "knit::slider_use"),
+            ("xfer bs2..b3 -> front", "knit::needle_range"),
+            ("xfer bs4 -> front", "knit::needle_off_bed"),
+        ] {
+            let text = format!("{head}{statement}\nxfer bs2 -> front\n");
+            let (tree, syntax) = crate::syntax::parse(&text);
+            let mut found: Vec<&str> = syntax.iter().map(|d| d.code).collect();
+            found.extend(lower(&tree, "test").diagnostics.iter().map(|d| d.code));
+            assert!(found.contains(&code), "{statement}: {found:?}");
+            assert!(
+                found.iter().all(|c| *c == code || *c == "knit::slider_use"),
+                "{statement}: {found:?}"
+            );
+        }
+        // The slider's number is located with its letters.
+        let text = format!("{head}xfer bs9 -> front\nxfer bs2 -> front\n");
+        let d = &lowered(&text).diagnostics[0];
+        assert_eq!(&text[d.span.start as usize..d.span.end as usize], "bs9");
+    }
+
     #[test]
     fn a_tuck_is_tied_to_the_next_loop_on_its_needle() {
         let d = diagram(

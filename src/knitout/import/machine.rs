@@ -1,7 +1,7 @@
 //! The machine a knitout program runs on: carriers and the inserting hook, racking, loops
 //! per needle, and the carriage passes its stitches form.
 
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 use super::MAX_DIAGNOSTICS;
 use super::parse::{Token, join};
@@ -9,15 +9,18 @@ use crate::diagnostics::{Diagnostic, Span};
 use crate::diagram::{Bed, Direction};
 use crate::knitout::{facing, position, racking_text};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(super) struct KnitoutNeedle {
     pub(super) bed: Bed,
     pub(super) number: i64,
+    /// The needle's slider (`fs3`, `bs3`), which holds loops between transfers.
+    pub(super) slider: bool,
 }
 
 impl std::fmt::Display for KnitoutNeedle {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}{}", self.bed.letter(), self.number)
+        let s = if self.slider { "s" } else { "" };
+        write!(f, "{}{s}{}", self.bed.letter(), self.number)
     }
 }
 
@@ -92,6 +95,8 @@ pub(super) enum Step {
     Xfer {
         from: KnitoutNeedle,
         racking: i64,
+        /// The loops go to the slider across, not the needle.
+        to_slider: bool,
         span: Span,
     },
     /// A needle that held loops drops them.
@@ -144,8 +149,10 @@ pub(super) struct Reader {
     pub(super) declared: Option<Vec<String>>,
     /// Carriers on the yarn-inserting hook, and where they were hooked.
     pub(super) hook: Vec<(usize, Span)>,
-    /// Loops and tucks held per needle.
+    /// Loops and tucks held per needle and slider.
     pub(super) loops: HashMap<KnitoutNeedle, u32>,
+    /// The sliders that hold loops, and the transfer that put them there.
+    pub(super) held_on_sliders: BTreeMap<KnitoutNeedle, Span>,
     pub(super) steps: Vec<Step>,
     pub(super) current: Option<Pass>,
     pub(super) pending_course: Option<u32>,
@@ -294,6 +301,29 @@ impl Reader {
             }
         };
         let Some(carrier) = carrier else { return };
+        if needle.slider {
+            return self.slider_stitch(stitch, needle, span);
+        }
+        if let Some((&slider, &filled)) = self.held_on_sliders.iter().next() {
+            self.end_pass();
+            return self.refuse(
+                "slider_held",
+                Diagnostic::error(
+                    "knitout::slider",
+                    format!(
+                        "a stitch while slider {slider} holds loops cannot be represented: a \
+                         diagram knits with its sliders empty"
+                    ),
+                    span,
+                )
+                .with_label("the first stitch with loops on a slider (and any later ones)")
+                .with_related(filled, format!("put on {slider} here"))
+                .with_help(
+                    "transfer the sliders' loops back to needles before the next pass; the \
+                     public programs with sliders all do",
+                ),
+            );
+        }
         if self.carriers[carrier].state == CarrierState::Out {
             let name = self.carriers[carrier].name.clone();
             return self.report(
@@ -335,8 +365,44 @@ impl Reader {
         }
     }
 
+    /// A slider holds loops but cannot form one.
+    fn slider_stitch(&mut self, stitch: Stitch, needle: KnitoutNeedle, span: Span) {
+        self.end_pass();
+        let opcode = match stitch {
+            Stitch::Knit => "knit",
+            Stitch::Tuck => "tuck",
+            Stitch::Miss => "miss",
+        };
+        self.report(
+            Diagnostic::error(
+                "knitout::slider",
+                format!("`{opcode}` on slider {needle}: a slider holds loops but cannot stitch"),
+                span,
+            )
+            .with_label("a slider, not a needle")
+            .with_help(format!(
+                "stitch on the needle ({}) instead; sliders take and give back loops by `xfer`",
+                KnitoutNeedle {
+                    slider: false,
+                    ..needle
+                }
+            )),
+        );
+    }
+
     pub(super) fn xfer(&mut self, from: KnitoutNeedle, to: KnitoutNeedle, span: Span) {
         self.end_pass();
+        if from.slider && to.slider {
+            return self.report(
+                Diagnostic::error(
+                    "knitout::slider",
+                    format!("xfer {from} {to} goes from a slider to a slider"),
+                    span,
+                )
+                .with_label("a slider gives its loops to a needle")
+                .with_help("transfer through a needle of the other bed"),
+            );
+        }
         if from.bed == to.bed {
             return self.report(
                 Diagnostic::error(
@@ -378,20 +444,66 @@ impl Reader {
                 .with_help("at rack R, fN faces b(N-R)"),
             );
         }
+        if to.slider
+            && let Some(&filled) = self.held_on_sliders.get(&to)
+        {
+            return self.report(
+                Diagnostic::error(
+                    "knitout::slider",
+                    format!("xfer onto slider {to}, which already holds loops"),
+                    span,
+                )
+                .with_label("the slider is taken")
+                .with_related(filled, format!("put on {to} here")),
+            );
+        }
         let moved = self.loops.remove(&from).unwrap_or(0);
         if moved == 0 {
             return; // nothing moves: a no-op on the machine and in the diagram
+        }
+        self.held_on_sliders.remove(&from);
+        if to.slider {
+            self.held_on_sliders.insert(to, span);
         }
         *self.loops.entry(to).or_insert(0) += moved;
         self.steps.push(Step::Xfer {
             from,
             racking,
+            to_slider: to.slider,
             span,
         });
     }
 
+    /// Loops left on sliders at the end of the program: a diagram ends with its loops on
+    /// needles.
+    pub(super) fn sliders_left(&mut self) {
+        let left = std::mem::take(&mut self.held_on_sliders);
+        for (slider, filled) in left {
+            self.report(
+                Diagnostic::error(
+                    "knitout::slider",
+                    format!("loops are left on slider {slider} when the program ends"),
+                    filled,
+                )
+                .with_label(format!("put on {slider} here and never given back"))
+                .with_help("transfer them to a needle (and drop it) before the program ends"),
+            );
+        }
+    }
+
     pub(super) fn drop(&mut self, needle: KnitoutNeedle, span: Span) {
         self.end_pass();
+        if needle.slider {
+            return self.report(
+                Diagnostic::error(
+                    "knitout::slider",
+                    format!("drop of slider {needle} cannot be represented"),
+                    span,
+                )
+                .with_label("a slider, not a needle")
+                .with_help("transfer the slider's loops to a needle and drop that"),
+            );
+        }
         if self.loops.remove(&needle).unwrap_or(0) > 0 {
             self.steps.push(Step::Drop { needle, span });
         }

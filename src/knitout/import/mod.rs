@@ -30,6 +30,7 @@ pub fn import(text: &str) -> (Option<String>, Vec<Diagnostic>) {
         reader.line(index, line, start);
     }
     reader.end_pass();
+    reader.sliders_left();
     let mut diagnostics = std::mem::take(&mut reader.diagnostics);
     let source = if has_errors(&diagnostics) {
         None
@@ -217,10 +218,119 @@ mod tests {
     }
 
     #[test]
+    fn slider_transfers_become_slider_transfers_beside_the_needles_own_loops() {
+        // The icord shift: f2, f3 to the back sliders while b2, b3 hold their own loops, back
+        // one needle left at rack -1.
+        let text = program(
+            "in 1\nknit + f1 1\nknit + f2 1\nknit + f3 1\nknit - b3 1\nknit - b2 1\n\
+             xfer f2 bs2\nxfer f3 bs3\nrack -1\nxfer bs2 f1\nxfer bs3 f2\nrack 0\n\
+             knit + f1 1\nknit + f2 1\nknit - b3 1\nknit - b2 1\nout 1\n",
+        );
+        assert_eq!(
+            &body(&text)[2..],
+            [
+                "course {",
+                "  row c1 front \"K\" * 3",
+                "  row c1 back \"-KK\"",
+                "}",
+                "xfer f2..f3 -> back slider",
+                "rack -1",
+                "xfer bs2..bs3 -> front",
+                "rack 0",
+                "course {",
+                "  row c1 front \"KK-\"",
+                "  row c1 back \"-KK\"",
+                "}",
+            ]
+        );
+    }
+
+    /// The label of the first error.
+    fn refusal_label(text: &str) -> String {
+        let (_, diagnostics) = import(text);
+        diagnostics
+            .iter()
+            .find(|d| d.is_error())
+            .unwrap()
+            .label
+            .clone()
+    }
+
+    #[test]
+    fn a_half_gauge_tube_cast_on_at_rack_minus_two_is_refused_where_its_yarn_crosses() {
+        // CMU's J-30: front on even needles, back on odd ones, a zig-zag of tucks at rack -2,
+        // then the tube at rack 0. At rack -2 b9 stands left of f8, so the carriage meets f8
+        // then b9 leftwards; a row meets b9 (right of f8 in column order) first.
+        let mut text = program("inhook 3\nrack -2\n");
+        for n in (1..=4).rev() {
+            text += &format!("tuck - f{} 3\ntuck - b{} 3\n", 2 * n, 2 * n + 1);
+        }
+        text += "rack 0\n";
+        for n in 1..=4 {
+            text += &format!("knit + f{} 3\nknit + b{} 3\n", 2 * n, 2 * n + 1);
+        }
+        text += "releasehook 3\n";
+        assert_eq!(refused(&text), ("knitout::racked_knitting", 5));
+        assert_eq!(
+            refusal_label(&text),
+            "this pass meets f8 just before b9; a row meets them the other way round"
+        );
+        // The tube itself, at rack 0, imports: the odd back needles stand between the even
+        // front ones, in column order.
+        let tube = text.replace("rack -2\n", "").replace("tuck", "knit");
+        let lines = body(&tube);
+        assert_eq!(lines[0], "wales 8");
+    }
+
+    #[test]
+    fn full_rib_rows_at_rack_quarter_and_minus_three_quarters_are_refused_at_the_second() {
+        // knitout-tools' jump_econ: a closed tube cast-on at 0.25 (bN right of fN), then full
+        // rib rows at -0.75, where bN stands left of fN.
+        let mut text = program("in 1\nrack 0.25\n");
+        for n in 0..4 {
+            text += &format!("knit + f{n} 1\nknit + b{n} 1\n");
+        }
+        text += "rack -0.75\n";
+        for n in (0..4).rev() {
+            text += &format!("knit - f{n} 1\nknit - b{n} 1\n");
+        }
+        assert_eq!(refused(&text), ("knitout::racked_knitting", 14));
+        assert_eq!(
+            refusal_label(&text),
+            "this pass meets f3 just before b3; a row meets them the other way round"
+        );
+    }
+
+    #[test]
     fn what_a_diagram_cannot_say_is_refused_at_its_line() {
         let cases = [
             ("in 1\nknit + f1 1\nsplit + f1 b1 1\n", "knitout::split", 5),
             ("in 1\nknit + fs1 1\n", "knitout::slider", 4),
+            (
+                "in 1\nknit + f1 1\nxfer f1 bs1\nknit + f2 1\n",
+                "knitout::slider",
+                6,
+            ),
+            (
+                "in 1\nknit + f1 1\nxfer f1 bs1\nxfer bs1 fs1\n",
+                "knitout::slider",
+                6,
+            ),
+            (
+                "in 1\nknit + f1 1\nknit + f2 1\nxfer f1 bs1\nrack 1\nxfer f2 bs1\n",
+                "knitout::slider",
+                8,
+            ),
+            (
+                "in 1\nknit + f1 1\nxfer f1 bs1\nout 1\n",
+                "knitout::slider",
+                5,
+            ),
+            (
+                "in 1\nknit + f1 1\nxfer f1 bs1\ndrop bs1\n",
+                "knitout::slider",
+                6,
+            ),
             ("in 1\nin 2\nknit + f1 1 2\n", "knitout::plating", 5),
             (
                 "in 1\nrack 1\nknit + f1 1\nknit + b1 1\n",

@@ -447,22 +447,11 @@ impl Reader {
                 );
                 None
             }
-            (Some(bed), Ok(number)) if !slider => Some(KnitoutNeedle { bed, number }),
-            (Some(_), Ok(_)) => {
-                self.refuse(
-                    "slider",
-                    Diagnostic::error(
-                        "knitout::slider",
-                        format!(
-                            "slider `{text}` cannot be represented: a diagram has needles only"
-                        ),
-                        token.span,
-                    )
-                    .with_label("the first slider (and any later ones)")
-                    .with_help("knitc's bed is front and back needles; sliders hold loops aside"),
-                );
-                None
-            }
+            (Some(bed), Ok(number)) => Some(KnitoutNeedle {
+                bed,
+                number,
+                slider,
+            }),
             _ => {
                 self.report(
                     Diagnostic::error(

@@ -3,11 +3,11 @@
 
 use std::collections::HashSet;
 
-use super::machine::{Carrier, Pass, Reader, Step, Stitch};
+use super::machine::{Carrier, KnitoutNeedle, Pass, Reader, Step, Stitch};
 use super::parse::is_identifier;
 use crate::diagnostics::{Diagnostic, Span, has_errors};
 use crate::diagram::courses::machine_courses;
-use crate::diagram::{Bed, Gating, MAX_STITCHES, MAX_WALES, Op};
+use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op};
 use crate::knitout::colors::{hex_color, named_color};
 use crate::knitout::knit_text::{self, Item, KnitFile, YarnDecl};
 use crate::knitout::{NeedleMap, facing, racking_text};
@@ -107,8 +107,14 @@ pub(super) fn layout(
             "knitting on both beds at racking {} cannot be represented",
             racking_text(r)
         );
-        let mut d = Diagnostic::error("knitout::racked_knitting", message, pass.span())
-            .with_label("this pass stitches on both beds");
+        let label = match crossed_pair(pass, back_offset) {
+            Some((a, b)) => {
+                format!("this pass meets {a} just before {b}; a row meets them the other way round")
+            }
+            None => "this pass stitches on both beds".to_owned(),
+        };
+        let mut d =
+            Diagnostic::error("knitout::racked_knitting", message, pass.span()).with_label(label);
         if let Some(at) = pass.rack_span {
             d = d.with_related(at, "racking set here");
         }
@@ -160,6 +166,7 @@ pub(super) fn layout(
                 from,
                 racking,
                 span,
+                ..
             } => {
                 include(from.bed, from.number, *span);
                 let to = facing(from.bed, from.number, *racking);
@@ -218,6 +225,29 @@ pub(super) fn layout(
         gating,
         map: NeedleMap { base, back_offset },
         wales,
+    })
+}
+
+/// The first two stitches of a pass that the carriage meets in the other order than a row
+/// does (column order: f1 b1 f2 b2 … with the back needles in their slots): there the yarn
+/// crosses between the beds on the other side of a loop than the diagram can say.
+fn crossed_pair(pass: &Pass, back_offset: i64) -> Option<(KnitoutNeedle, KnitoutNeedle)> {
+    let map = NeedleMap {
+        base: 1,
+        back_offset,
+    };
+    let column = |n: KnitoutNeedle| {
+        let wale = map.wale(n.bed, n.number);
+        2 * wale - i64::from(n.bed == Bed::Front)
+    };
+    let stitches: Vec<KnitoutNeedle> = pass.stitches().map(|op| op.needle).collect();
+    stitches.windows(2).find_map(|pair| {
+        let (a, b) = (column(pair[0]), column(pair[1]));
+        let reversed = match pass.direction {
+            Direction::Right => b < a,
+            Direction::Left => b > a,
+        };
+        reversed.then_some((pair[0], pair[1]))
     })
 }
 
@@ -345,7 +375,10 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                 flat.push((row, pass.course));
             }
             Step::Xfer {
-                from, racking: r, ..
+                from,
+                racking: r,
+                to_slider,
+                ..
             } => {
                 let needed = map.diagram_racking(*r as f64);
                 if needed != racking {
@@ -353,14 +386,25 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     flat.push((Item::Rack(needed), None));
                 }
                 let wale = map.wale(from.bed, from.number) as u32;
+                let ends = (from.slider, *to_slider);
                 match flat.last_mut() {
-                    Some((Item::Xfer { from: bed, wales }, _)) if *bed == from.bed => {
+                    Some((
+                        Item::Xfer {
+                            from: bed,
+                            wales,
+                            from_slider,
+                            to_slider,
+                        },
+                        _,
+                    )) if *bed == from.bed && (*from_slider, *to_slider) == ends => {
                         wales.push(wale)
                     }
                     _ => flat.push((
                         Item::Xfer {
                             from: from.bed,
                             wales: vec![wale],
+                            from_slider: from.slider,
+                            to_slider: *to_slider,
                         },
                         None,
                     )),
