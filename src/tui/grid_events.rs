@@ -5,7 +5,7 @@
 use crossterm::event::{KeyCode, KeyEvent};
 
 use super::app::{App, MessageKind};
-use crate::diagram::{Diagram, EventKind};
+use crate::diagram::{Diagram, EventKind, place_name};
 
 impl App {
     /// Up and Down visit the transfer and rack lines too; true when the key was one of them
@@ -90,9 +90,16 @@ pub fn describe_events(diagram: &Diagram, before: usize) -> String {
                 if loops == 1 { "" } else { "s" }
             ),
             EventKind::Transfer {
-                from, to, loops, ..
+                from,
+                to,
+                loops,
+                from_slider,
+                to_slider,
+                ..
             } => format!(
-                "{from} → {to} ({loops} loop{})",
+                "{} → {} ({loops} loop{})",
+                place_name(from, from_slider),
+                place_name(to, to_slider),
                 if loops == 1 { "" } else { "s" }
             ),
         })

@@ -99,3 +99,33 @@ fn the_cmu_icord_bind_off_keeps_its_slider_transfers_through_import_and_export()
     let built = knitc::model::build(&diagram);
     assert!(built.model.is_some(), "{:#?}", built.diagnostics);
 }
+
+/// The editor names the slider of a slider transfer where the cursor visits it.
+#[test]
+fn the_editor_names_the_sliders_of_the_slider_cable() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/slider_cable.knit");
+    let diagram = compiled("slider_cable.knit", &std::fs::read_to_string(path).unwrap());
+    let before = diagram
+        .events
+        .iter()
+        .find(|e| {
+            matches!(
+                e.kind,
+                EventKind::Transfer {
+                    to_slider: true,
+                    ..
+                }
+            )
+        })
+        .unwrap()
+        .before_row as usize;
+    let text = knitc::tui::grid_events::describe_events(&diagram, before);
+    assert!(text.starts_with("before row 7: "), "{text}");
+    for part in [
+        "f4 → bs4 (1 loop)",
+        "bs6 → f4 (1 loop)",
+        "bs5 → f7 (1 loop)",
+    ] {
+        assert!(text.contains(part), "{text}");
+    }
+}
