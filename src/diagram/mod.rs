@@ -8,10 +8,12 @@
 
 mod chart_text;
 pub mod courses;
+pub mod directives;
 mod lower;
 pub mod params;
 
 pub use chart_text::{ChartOptions, chart_text};
+pub use directives::{Directive, DirectiveKind, MachineSetup};
 pub use lower::{LONG_FLOAT_NEEDLES, Lowered, MAX_STITCHES, MAX_TRANSFERS, MAX_WALES, lower};
 pub use params::Params;
 
@@ -193,6 +195,8 @@ pub struct Diagram {
     pub events: Vec<Event>,
     /// Number of pattern courses.
     pub courses: u32,
+    /// The machine header and the directives between the rows (the model ignores them).
+    pub machine: MachineSetup,
 }
 
 impl Diagram {

@@ -3,12 +3,17 @@
 use std::fmt::Write as _;
 
 use super::{NeedleMap, knitting_racking, racking_text};
-use crate::diagram::{Bed, Diagram, Direction, EventKind, Needle, Op, Params, column};
+use crate::diagram::directives::Carriers;
+use crate::diagram::{
+    Bed, Diagram, Direction, DirectiveKind, EventKind, Needle, Op, Params, column,
+};
 
-/// The machine named in the header: a 15-gauge Shima Seiki SWG091N2 with ten carriers is what
-/// knitout programs are most often written for, and what knitout-interpreter simulates.
+/// The machine named in the header unless the file names one: a 15-gauge Shima Seiki
+/// SWG091N2 with ten carriers is what knitout programs are most often written for, and what
+/// knitout-interpreter simulates.
 const MACHINE: &str = "SWG091N2";
 const GAUGE: u32 = 15;
+const POSITION: &str = "Keep";
 const MACHINE_CARRIERS: usize = 10;
 
 /// Prefix of the comments that carry what knitout has no place for (pattern name, parameters,
@@ -24,27 +29,51 @@ pub fn export(diagram: &Diagram) -> String {
         diagram,
         out,
         racking: 0.0,
-        carriers: vec![CarrierState::Out; diagram.yarns.len()],
+        carriers: Carriers::new(diagram.yarns.len()),
+        next_event: 0,
+        next_directive: 0,
+        stitches: diagram.machine.row_stitches(diagram.rows.len()),
+        stitch: None,
+        own_misses: own_misses(diagram),
     };
     for row in 0..diagram.rows.len() {
         writer.events(row);
         writer.row(row);
     }
     writer.events(diagram.rows.len());
-    let mut out = writer.out;
-    for (yarn, state) in writer.carriers.iter().enumerate() {
-        match state {
-            CarrierState::Out => {}
-            CarrierState::Hooked | CarrierState::Released => {
-                let _ = writeln!(out, "outhook {}", yarn + 1);
-            }
-            CarrierState::In => {
-                let _ = writeln!(out, "out {}", yarn + 1);
-            }
-        }
+    for (yarn, op) in writer.carriers.take_out() {
+        let _ = writeln!(writer.out, "{} {}", op.keyword(), yarn + 1);
     }
+    let mut out = writer.out;
     take_off(diagram, &mut out);
     out
+}
+
+/// Whether the export carries each row's yarn on to where its next row starts: not when a
+/// `miss` of that yarn stands between them (the file says where the carrier goes).
+fn own_misses(diagram: &Diagram) -> Vec<bool> {
+    let rows = &diagram.rows;
+    let misses: Vec<(u32, u32)> = diagram
+        .machine
+        .directives
+        .iter()
+        .filter_map(|d| match d.kind {
+            DirectiveKind::Miss { yarn, .. } => Some((yarn, d.before_row)),
+            _ => None,
+        })
+        .collect();
+    (0..rows.len())
+        .map(|r| {
+            let yarn = rows[r].yarn;
+            let next = rows[r + 1..]
+                .iter()
+                .position(|n| n.yarn == yarn)
+                .map_or(rows.len(), |i| r + 1 + i) as u32;
+            !misses
+                .iter()
+                .any(|&(y, before)| y == yarn && before > r as u32 && before <= next)
+        })
+        .collect()
 }
 
 /// The take-off: every needle that still holds loops drops them, front bed then back, left
@@ -64,10 +93,16 @@ fn take_off(diagram: &Diagram, out: &mut String) {
 }
 
 fn header(diagram: &Diagram, out: &mut String) {
+    let setup = &diagram.machine;
     let _ = writeln!(out, ";!knitout-2");
-    let _ = writeln!(out, ";;Machine: {MACHINE}");
-    let _ = writeln!(out, ";;Gauge: {GAUGE}");
-    let _ = writeln!(out, ";;Position: Keep");
+    let machine = setup.machine.as_deref().unwrap_or(MACHINE);
+    let _ = writeln!(out, ";;Machine: {machine}");
+    let _ = writeln!(out, ";;Gauge: {}", setup.gauge.unwrap_or(GAUGE));
+    if let Some(width) = setup.width {
+        let _ = writeln!(out, ";;Width: {width}");
+    }
+    let position = setup.position.as_deref().unwrap_or(POSITION);
+    let _ = writeln!(out, ";;Position: {position}");
     for (i, yarn) in diagram.yarns.iter().enumerate() {
         // knitout-interpreter reads this header as `COUNT-COUNT NAME`; knitc does not know the
         // yarn count, hence 0-0, and the name must be a plain identifier there.
@@ -78,7 +113,11 @@ fn header(diagram: &Diagram, out: &mut String) {
             .collect();
         let _ = writeln!(out, ";;Yarn-{}: 0-0 {plain}", i + 1);
     }
-    let carriers = (1..=diagram.yarns.len().max(MACHINE_CARRIERS))
+    let count = match setup.carriers {
+        Some(n) => n as usize,
+        None => diagram.yarns.len().max(MACHINE_CARRIERS),
+    };
+    let carriers = (1..=count)
         .map(|c| c.to_string())
         .collect::<Vec<_>>()
         .join(" ");
@@ -138,23 +177,20 @@ pub(super) fn quoted(text: &str) -> String {
     format!("\"{}\"", text.replace('\\', "\\\\").replace('"', "\\\""))
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum CarrierState {
-    Out,
-    /// Brought in with `inhook`, the hook still holding it.
-    Hooked,
-    /// Brought in with `inhook`, hook released.
-    Released,
-    /// Brought in with `in`.
-    In,
-}
-
 struct PassWriter<'a> {
     diagram: &'a Diagram,
     out: String,
     /// The machine's racking.
     racking: f64,
-    carriers: Vec<CarrierState>,
+    carriers: Carriers,
+    /// The first event and directive not yet written.
+    next_event: usize,
+    next_directive: usize,
+    /// Each row's stitch number, and the one last written.
+    stitches: Vec<Option<u32>>,
+    stitch: Option<u32>,
+    /// Per row, whether the export writes its own carry-on miss ([`own_misses`]).
+    own_misses: Vec<bool>,
 }
 
 impl PassWriter<'_> {
@@ -165,10 +201,16 @@ impl PassWriter<'_> {
         }
     }
 
-    /// The transfers and racks before a row, in diagram order.
+    /// The transfers, drops, racks and directives before a row, in diagram order.
     fn events(&mut self, row: usize) {
         let map = NeedleMap::IDENTITY;
-        for event in self.diagram.events_before(row) {
+        let diagram = self.diagram;
+        let events = &diagram.events;
+        while let Some(event) = events.get(self.next_event)
+            && event.before_row as usize <= row
+        {
+            self.directives(row, self.next_event);
+            self.next_event += 1;
             match event.kind {
                 EventKind::Rack(r) => self.rack(map.knitout_racking(i64::from(r)) as f64),
                 EventKind::Transfer {
@@ -182,6 +224,55 @@ impl PassWriter<'_> {
                 }
             }
         }
+        self.directives(row, usize::MAX);
+    }
+
+    /// The directives before `row` that stand before event `event`.
+    fn directives(&mut self, row: usize, event: usize) {
+        let diagram = self.diagram;
+        let directives = &diagram.machine.directives;
+        while let Some(directive) = directives.get(self.next_directive)
+            && directive.before_row as usize <= row
+            && directive.after_events as usize <= event
+        {
+            self.next_directive += 1;
+            match &directive.kind {
+                // Written before the first row knitted with it.
+                DirectiveKind::Stitch(_) => {}
+                DirectiveKind::Pause(None) => {
+                    let _ = writeln!(self.out, "pause");
+                }
+                DirectiveKind::Pause(Some(message)) => {
+                    let _ = writeln!(self.out, "pause {message}");
+                }
+                DirectiveKind::Knitout(line) => {
+                    let _ = writeln!(self.out, "{line}");
+                }
+                DirectiveKind::Carrier { op, yarn } => {
+                    // The lowering refused what the carriers cannot do.
+                    let _ = self.carriers.apply(*op, *yarn);
+                    let _ = writeln!(self.out, "{} {}", op.keyword(), yarn + 1);
+                }
+                DirectiveKind::Miss {
+                    yarn,
+                    direction,
+                    needles,
+                } => {
+                    self.bring_in(*yarn, *direction);
+                    for needle in needles {
+                        let (sign, carrier) = (sign(*direction), yarn + 1);
+                        let _ = writeln!(self.out, "miss {sign} {} {carrier}", knitout(*needle));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Brings the carrier in for a pass when it is out.
+    fn bring_in(&mut self, yarn: u32, direction: Direction) {
+        if let Some(op) = self.carriers.bring_in(yarn, direction) {
+            let _ = writeln!(self.out, "{} {}", op.keyword(), yarn + 1);
+        }
     }
 
     fn row(&mut self, r: usize) {
@@ -191,16 +282,14 @@ impl PassWriter<'_> {
         let sign = sign(row.direction);
         let _ = writeln!(self.out, "{META}course {}", row.course);
         self.rack(knitting_racking(diagram.gating));
-        let state = &mut self.carriers[row.yarn as usize];
-        if *state == CarrierState::Out {
-            // The yarn-inserting hook brings a carrier in from the right, so it needs a leftward
-            // first pass; a rightward one takes the carrier in without the hook.
-            let (opcode, next) = match row.direction {
-                Direction::Left => ("inhook", CarrierState::Hooked),
-                Direction::Right => ("in", CarrierState::In),
-            };
-            *state = next;
-            let _ = writeln!(self.out, "{opcode} {carrier}");
+        self.bring_in(row.yarn, row.direction);
+        if self.stitches[r].is_some() && self.stitches[r] != self.stitch {
+            self.stitch = self.stitches[r];
+            let _ = writeln!(
+                self.out,
+                "x-stitch-number {}",
+                self.stitches[r].unwrap_or(0)
+            );
         }
         let stitches = stitches_in_pass_order(diagram, r);
         for (needle, op) in &stitches {
@@ -210,16 +299,14 @@ impl PassWriter<'_> {
         for needle in self.misses(r, &stitches) {
             let _ = writeln!(self.out, "miss {sign} {} {carrier}", knitout(needle));
         }
-        let state = &mut self.carriers[row.yarn as usize];
-        if *state == CarrierState::Hooked {
-            *state = CarrierState::Released;
-            let _ = writeln!(self.out, "releasehook {carrier}");
+        if let Some(op) = self.carriers.after_row(row.yarn) {
+            let _ = writeln!(self.out, "{} {carrier}", op.keyword());
         }
     }
 
     /// Where the yarn must be carried past needles it does not stitch: across the whole bed
     /// in a row of floats only, and on to where the yarn's next row starts when that row comes
-    /// back from beyond this row's last stitch.
+    /// back from beyond this row's last stitch (unless the file's misses say where it goes).
     fn misses(&self, r: usize, stitches: &[(Needle, Op)]) -> Vec<Needle> {
         let diagram = self.diagram;
         let row = &diagram.rows[r];
@@ -235,6 +322,9 @@ impl PassWriter<'_> {
             ends.dedup();
             return ends;
         };
+        if !self.own_misses[r] {
+            return Vec::new();
+        }
         let next = diagram.rows[r + 1..]
             .iter()
             .position(|n| n.yarn == row.yarn);
@@ -406,5 +496,61 @@ mod tests {
         assert!(program.contains(";knitc yarn 1 my-yarn color \"#102030\" radius 0.2\n"));
         assert!(program.contains(";knitc set bed_gap = 0.7\n;knitc set max_steps = 10\n"));
         assert!(program.contains(";knitc course 0\n"));
+    }
+
+    #[test]
+    fn the_machine_header_and_directives_are_written_where_they_stand() {
+        let program = export_text(
+            "wales 2 machine \"Kniterate\" gauge 7 position Right width 250 carriers 6\n\
+             yarn a\nstitch 5\nrow a <- front \"KK\"\nstitch 3\nknitout \"x-speed-number 100\"\n\
+             xfer f1 -> back\npause \"check\"\nrow a front \"-K\"\nmiss a -> f2\n\
+             stitch 3\nrow a front \"KK\"\nouthook a\nrow a front \"KK\"\n",
+        );
+        assert!(program.starts_with(
+            ";!knitout-2\n;;Machine: Kniterate\n;;Gauge: 7\n;;Width: 250\n;;Position: Right\n"
+        ));
+        assert!(program.contains(";;Carriers: 1 2 3 4 5 6\n"));
+        assert_eq!(
+            body(&program),
+            [
+                "inhook 1",
+                "x-stitch-number 5",
+                "knit - f2 1",
+                "knit - f1 1",
+                "releasehook 1",
+                "x-speed-number 100",
+                "xfer f1 b1",
+                "pause check",
+                // The stitch number is written before the first row knitted with it, once.
+                "x-stitch-number 3",
+                "knit + f2 1",
+                "miss + f2 1",
+                "knit - f2 1",
+                "knit - f1 1",
+                "outhook 1",
+                // Out and in again: a rightward row brings it in without the hook.
+                "in 1",
+                "knit + f1 1",
+                "knit + f2 1",
+                "out 1",
+                "drop f1",
+                "drop f2",
+                "drop b1",
+            ]
+        );
+    }
+
+    #[test]
+    fn a_miss_of_the_file_replaces_the_exports_own() {
+        let own = export_text("wales 4 yarn a\nrow a front \"KK--\"\nrow a front \"--KK\"\n");
+        assert!(body(&own).contains(&"miss + f4 1"), "{own}");
+        let given = export_text(
+            "wales 4 yarn a\nrow a front \"KK--\"\nmiss a -> f3\nrow a front \"--KK\"\n",
+        );
+        let misses: Vec<&str> = body(&given)
+            .into_iter()
+            .filter(|l| l.starts_with("miss"))
+            .collect();
+        assert_eq!(misses, ["miss + f3 1"]);
     }
 }

@@ -6,6 +6,7 @@ use std::collections::HashMap;
 use std::fmt::Write as _;
 
 use super::export::quoted;
+use crate::diagram::directives::CarrierOp;
 use crate::diagram::{Bed, Direction, Gating, Op};
 
 /// A yarn declaration.
@@ -38,6 +39,21 @@ pub(super) enum Item {
         wales: Vec<u32>,
     },
     Course(Vec<Item>),
+    /// `stitch N`: the stitch number of the rows that follow.
+    Stitch(u32),
+    Pause(Option<String>),
+    Carrier {
+        op: CarrierOp,
+        yarn: usize,
+    },
+    /// The yarn's carrier moves past these needles (bed and wale), in this order.
+    Miss {
+        yarn: usize,
+        direction: Direction,
+        needles: Vec<(Bed, u32)>,
+    },
+    /// A knitout extension line.
+    Knitout(String),
 }
 
 pub(super) struct KnitFile {
@@ -48,6 +64,8 @@ pub(super) struct KnitFile {
     pub yarns: Vec<YarnDecl>,
     /// `set` statements as key and value text.
     pub params: Vec<(String, String)>,
+    /// Machine header statements (`machine "Kniterate"`, `gauge 7`, …), as written.
+    pub machine: Vec<String>,
     pub body: Vec<Item>,
 }
 
@@ -67,6 +85,9 @@ pub(super) fn write(file: &KnitFile) -> String {
         let _ = writeln!(out, "gating rib");
     }
     let _ = writeln!(out, "wales {}", file.wales);
+    for line in &file.machine {
+        let _ = writeln!(out, "{line}");
+    }
     for yarn in &file.yarns {
         let mut line = format!("yarn {}", yarn.name);
         if let Some([r, g, b]) = yarn.color {
@@ -141,6 +162,26 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
         }
         Item::Drop { bed, wales } => vec![format!("drop{}", needle_list(*bed, wales))],
         Item::Rack(r) => vec![format!("rack {r}")],
+        Item::Stitch(n) => vec![format!("stitch {n}")],
+        Item::Pause(None) => vec!["pause".to_owned()],
+        Item::Pause(Some(message)) => vec![format!("pause {}", quoted(message))],
+        Item::Carrier { op, yarn } => vec![format!("{} {}", op.keyword(), file.yarns[*yarn].name)],
+        Item::Miss {
+            yarn,
+            direction,
+            needles,
+        } => {
+            let mut line = format!("miss {}", file.yarns[*yarn].name);
+            line.push_str(match direction {
+                Direction::Right => " ->",
+                Direction::Left => " <-",
+            });
+            for (bed, wale) in needles {
+                let _ = write!(line, " {}{wale}", bed.letter());
+            }
+            vec![line]
+        }
+        Item::Knitout(text) => vec![format!("knitout {}", quoted(text))],
         Item::Course(items) => {
             let mut lines = vec!["course {".to_owned()];
             for inner in items {
@@ -308,6 +349,7 @@ mod tests {
                 note: String::new(),
             }],
             params: Vec::new(),
+            machine: Vec::new(),
             body,
         }
     }

@@ -56,6 +56,9 @@ pub enum StatementKind {
         over: bool,
         second: NeedleRange,
     },
+    /// Extension: what the machine is told besides the stitches (see docs/language.md
+    /// §Machine directives).
+    Machine(MachineStmt),
 }
 
 impl StatementKind {
@@ -74,6 +77,7 @@ impl StatementKind {
             StatementKind::Rack(_) => "rack",
             StatementKind::Drop { .. } => "drop",
             StatementKind::Cable { .. } => "cable",
+            StatementKind::Machine(directive) => directive.keyword(),
         }
     }
 
@@ -86,7 +90,7 @@ impl StatementKind {
                 | StatementKind::Wales(_)
                 | StatementKind::Yarn(_)
                 | StatementKind::Set { .. }
-        )
+        ) || matches!(self, StatementKind::Machine(directive) if directive.is_header())
     }
 }
 
@@ -205,4 +209,85 @@ pub struct NeedleRange {
     /// Bed letter and number of the end of a range.
     pub last: Option<(Bed, IntLit)>,
     pub span: Span,
+}
+
+/// A machine directive: header values for the knitout header, and body statements that the
+/// knitout export writes between the stitches; the model ignores them.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MachineStmt {
+    /// `machine "Kniterate"`: the `;;Machine:` header.
+    Machine(StringLit),
+    /// `gauge 7`: needles per inch, the `;;Gauge:` header.
+    Gauge(IntLit),
+    /// `position Keep`: where the machine places the needles, the `;;Position:` header.
+    Position(Ident),
+    /// `width 530`: the bed's width in needles, the `;;Width:` header.
+    Width(IntLit),
+    /// `carriers 6`: the machine's carriers are 1..N, the `;;Carriers:` header.
+    Carriers(IntLit),
+    /// `stitch 5`: the stitch number (loop size setting) of the rows that follow.
+    Stitch(IntLit),
+    /// `pause` or `pause "MESSAGE"`: the machine stops for the operator.
+    Pause(Option<StringLit>),
+    /// `inhook a`, `in a`, `releasehook a`, `out a`, `outhook a`.
+    Carrier { op: CarrierOp, yarn: Ident },
+    /// `miss a -> f3 f9`: the carrier moves past needles without stitching.
+    Miss {
+        yarn: Ident,
+        direction: (Direction, Span),
+        needles: Vec<NeedleRange>,
+    },
+    /// `knitout "x-speed-number 100"`: a knitout extension line written as it is.
+    Knitout(StringLit),
+}
+
+impl MachineStmt {
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            MachineStmt::Machine(_) => "machine",
+            MachineStmt::Gauge(_) => "gauge",
+            MachineStmt::Position(_) => "position",
+            MachineStmt::Width(_) => "width",
+            MachineStmt::Carriers(_) => "carriers",
+            MachineStmt::Stitch(_) => "stitch",
+            MachineStmt::Pause(_) => "pause",
+            MachineStmt::Carrier { op, .. } => op.keyword(),
+            MachineStmt::Miss { .. } => "miss",
+            MachineStmt::Knitout(_) => "knitout",
+        }
+    }
+
+    /// The values of the knitout header.
+    pub fn is_header(&self) -> bool {
+        matches!(
+            self,
+            MachineStmt::Machine(_)
+                | MachineStmt::Gauge(_)
+                | MachineStmt::Position(_)
+                | MachineStmt::Width(_)
+                | MachineStmt::Carriers(_)
+        )
+    }
+}
+
+/// knitout's carrier operations, by the same names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CarrierOp {
+    In,
+    Inhook,
+    Releasehook,
+    Out,
+    Outhook,
+}
+
+impl CarrierOp {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            CarrierOp::In => "in",
+            CarrierOp::Inhook => "inhook",
+            CarrierOp::Releasehook => "releasehook",
+            CarrierOp::Out => "out",
+            CarrierOp::Outhook => "outhook",
+        }
+    }
 }

@@ -12,8 +12,30 @@ pub(crate) use strsim::osa_distance as edit_distance;
 
 /// The statement keywords, for "did you mean" help.
 const STATEMENT_KEYWORDS: &[&str] = &[
-    "pattern", "gating", "wales", "yarn", "set", "row", "course", "repeat", "xfer", "drop", "rack",
+    "pattern",
+    "gating",
+    "wales",
+    "yarn",
+    "set",
+    "row",
+    "course",
+    "repeat",
+    "xfer",
+    "drop",
+    "rack",
     "cable",
+    "machine",
+    "gauge",
+    "position",
+    "width",
+    "carriers",
+    "stitch",
+    "pause",
+    "inhook",
+    "releasehook",
+    "outhook",
+    "miss",
+    "knitout",
 ];
 
 fn describe(rule: Rule) -> Option<&'static str> {
@@ -145,7 +167,7 @@ pub(super) fn pest_error(text: &str, offset: usize, error: pest::error::Error<Ru
         diagnostic = diagnostic.with_help(format!("did you mean `{suggestion}`?"));
     } else if statement {
         diagnostic = diagnostic.with_help(
-            "statements start with pattern, gating, wales, yarn, set, row, course, repeat, xfer, drop, rack or cable",
+            "statements start with pattern, gating, wales, yarn, set, row, course, repeat, xfer, drop, rack or cable, or a machine directive (docs/language.md)",
         );
     }
     diagnostic

@@ -162,6 +162,42 @@ impl Builder<'_, '_> {
                     second,
                 }
             }
+            Rule::machine_stmt => MachineStmt::Machine(self.string(inner.next()?)).into(),
+            Rule::gauge_stmt => MachineStmt::Gauge(self.integer(inner.next()?)).into(),
+            Rule::position_stmt => MachineStmt::Position(ident(inner.next()?)).into(),
+            Rule::width_stmt => MachineStmt::Width(self.integer(inner.next()?)).into(),
+            Rule::carriers_stmt => MachineStmt::Carriers(self.integer(inner.next()?)).into(),
+            Rule::stitch_stmt => MachineStmt::Stitch(self.integer(inner.next()?)).into(),
+            Rule::pause_stmt => MachineStmt::Pause(inner.next().map(|p| self.string(p))).into(),
+            Rule::carrier_stmt => {
+                let op = match inner.next()?.into_inner().next()?.as_rule() {
+                    Rule::kw_inhook => CarrierOp::Inhook,
+                    Rule::kw_releasehook => CarrierOp::Releasehook,
+                    Rule::kw_outhook => CarrierOp::Outhook,
+                    Rule::kw_in => CarrierOp::In,
+                    _ => CarrierOp::Out,
+                };
+                let yarn = ident(inner.next()?);
+                MachineStmt::Carrier { op, yarn }.into()
+            }
+            Rule::miss_stmt => {
+                let yarn = ident(inner.next()?);
+                let part = inner.next()?;
+                let dir = if part.as_str() == "->" {
+                    Direction::Right
+                } else {
+                    Direction::Left
+                };
+                let direction = (dir, span_of(&part));
+                let needles = inner.map(|part| self.needle_range(part)).collect();
+                MachineStmt::Miss {
+                    yarn,
+                    direction,
+                    needles,
+                }
+                .into()
+            }
+            Rule::knitout_stmt => MachineStmt::Knitout(self.string(inner.next()?)).into(),
             _ => return None,
         };
         Some(Statement { kind, span })
@@ -324,6 +360,12 @@ impl Builder<'_, '_> {
     }
 }
 
+impl From<MachineStmt> for StatementKind {
+    fn from(directive: MachineStmt) -> StatementKind {
+        StatementKind::Machine(directive)
+    }
+}
+
 fn ident(pair: Pair<'_, Rule>) -> Ident {
     Ident {
         name: pair.as_str().to_owned(),
@@ -359,5 +401,14 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_drop
             | Rule::kw_rack
             | Rule::kw_cable
+            | Rule::kw_machine
+            | Rule::kw_gauge
+            | Rule::kw_position
+            | Rule::kw_width
+            | Rule::kw_carriers
+            | Rule::kw_stitch
+            | Rule::kw_pause
+            | Rule::kw_miss
+            | Rule::kw_knitout
     )
 }

@@ -129,7 +129,7 @@ fn bad_ko_is_refused_at_the_second_inhook() {
 
 /// Which events two diagrams must share.
 #[derive(Clone, Copy, PartialEq)]
-enum Events {
+pub(crate) enum Events {
     Every,
     /// Transfers that move loops: a rack no transfer uses and a transfer from an empty
     /// needle change nothing, and import does not write them back.
@@ -137,7 +137,7 @@ enum Events {
 }
 
 /// Everything the diagram says except where in the source it was said.
-fn assert_same_diagram(name: &str, a: &Diagram, b: &Diagram, compared: Events) {
+pub(crate) fn assert_same_diagram(name: &str, a: &Diagram, b: &Diagram, compared: Events) {
     assert_eq!(a.name, b.name, "{name}: pattern name");
     assert_eq!(a.gating, b.gating, "{name}: gating");
     assert_eq!(a.wales, b.wales, "{name}: wales");
@@ -327,6 +327,25 @@ fn the_cmu_intarsia_drops_loops_and_reuses_their_needles() {
     assert_eq!(drops(&again.unwrap()), drops(&source));
 }
 
+/// A program as knitout-interpreter 0.1.8 can read it: it refuses every `x-` extension line,
+/// `;;Width:` and any machine but the Shima Seiki ones it simulates, which knitc's export
+/// keeps from its source; so these lines are left out and the machine named SWG091N2.
+pub(crate) fn for_knitout_interpreter(program: &str) -> String {
+    let mut out = String::new();
+    for line in program.lines() {
+        if line.starts_with("x-") || line.starts_with(";;Width:") {
+            continue;
+        }
+        out.push_str(if line.starts_with(";;Machine:") {
+            ";;Machine: SWG091N2"
+        } else {
+            line
+        });
+        out.push('\n');
+    }
+    out
+}
+
 /// Runs every exported example through knitout-interpreter (PyPI), when KNITOUT_PYTHON names
 /// a Python that has it; .ci/run sets that up in `target/kovenv`. Without it: a note, or a
 /// failure under `CI=true`.
@@ -355,7 +374,8 @@ fn exported_examples_run_in_knitout_interpreter() {
         .diagram
         .unwrap();
     let out = dir.join("intarsia.k");
-    std::fs::write(&out, knitc::knitout::export(&diagram)).unwrap();
+    let exported = knitc::knitout::export(&diagram);
+    std::fs::write(&out, for_knitout_interpreter(&exported)).unwrap();
     programs.push(out);
     const SCRIPT: &str = "\
 import sys, warnings
@@ -528,5 +548,128 @@ fn a_program_with_thousands_of_errors_prints_a_few_kilobytes_and_their_count() {
     assert!(
         stderr.ends_with("… and 195 more errors, not shown\n"),
         "{stderr}"
+    );
+}
+
+/// The passes of a knitout program as (direction, carrier, stitch number in force) with the
+/// count of their stitches: what a machine is told to knit and at which loop size.
+fn passes_with_stitch_numbers(program: &str) -> Vec<(String, String, Option<String>, usize)> {
+    let mut passes: Vec<(String, String, Option<String>, usize)> = Vec::new();
+    let mut stitch = None;
+    let mut open = false;
+    for line in program.lines() {
+        let words: Vec<&str> = line.split(';').next().unwrap().split_whitespace().collect();
+        match words.as_slice() {
+            ["x-stitch-number", n] => stitch = Some(n.to_string()),
+            ["knit" | "tuck", d, _, c] => match passes.last_mut() {
+                Some(last) if open && last.0 == *d && last.1 == *c => last.3 += 1,
+                _ => {
+                    passes.push((d.to_string(), c.to_string(), stitch.clone(), 1));
+                    open = true;
+                }
+            },
+            ["miss", ..] => {}
+            _ => open = false,
+        }
+    }
+    passes
+}
+
+/// A cast-on at stitch number 5 and a body at 3 (as a machine program sets them): imported,
+/// the `.knit` says where they change, and the export sets them before the same passes.
+#[test]
+fn stitch_numbers_survive_import_and_export_before_the_same_passes() {
+    let mut program = String::from(";!knitout-2\n;;Carriers: 1 2 3\nx-stitch-number 5\ninhook 3\n");
+    for n in (1..=6).rev() {
+        program.push_str(&format!("tuck - f{n} 3\n"));
+    }
+    program.push_str("releasehook 3\nx-stitch-number 3\n");
+    for row in 0..4 {
+        let needles: Vec<u32> = if row % 2 == 0 {
+            (1..=6).collect()
+        } else {
+            (1..=6).rev().collect()
+        };
+        let d = if row % 2 == 0 { '+' } else { '-' };
+        for n in needles {
+            program.push_str(&format!("knit {d} f{n} 3\n"));
+        }
+    }
+    program.push_str("outhook 3\n");
+    let (source, diagnostics) = knitc::knitout::import(&program);
+    assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+    let source = source.unwrap();
+    let statements: Vec<&str> = source
+        .lines()
+        .skip_while(|l| !l.is_empty())
+        .filter(|l| !l.is_empty())
+        .collect();
+    assert_eq!(
+        statements,
+        [
+            // `inhook` before and `releasehook` after the first row: what the export writes.
+            "stitch 5",
+            "row c3 <- front \"T\" * 6",
+            "stitch 3",
+            "repeat 4 {",
+            "  row c3 front \"K\" * 6",
+            "}",
+        ]
+    );
+    let diagram = knitc::compile("s.knit", source.as_bytes()).diagram.unwrap();
+    let exported = knitc::knitout::export(&diagram);
+    let five = Some("5".to_owned());
+    let three = Some("3".to_owned());
+    let expected: Vec<_> = [("-", five, 6)]
+        .into_iter()
+        .chain((0..4).map(|r| (if r % 2 == 0 { "+" } else { "-" }, three.clone(), 6)))
+        .map(|(d, s, n)| (d.to_owned(), "1".to_owned(), s, n))
+        .collect();
+    assert_eq!(
+        passes_with_stitch_numbers(&exported),
+        expected,
+        "{exported}"
+    );
+    // The source's passes, on carrier 3.
+    let source_passes: Vec<_> = passes_with_stitch_numbers(&program)
+        .into_iter()
+        .map(|(d, _, s, n)| (d, "1".to_owned(), s, n))
+        .collect();
+    assert_eq!(source_passes, expected);
+}
+
+/// A gauge-7 Kniterate program (the Kniterate backend's small square) keeps its machine,
+/// gauge, carriers, stitch number and extensions through import and export.
+#[test]
+fn a_kniterate_program_keeps_its_machine_gauge_and_extensions() {
+    let program = include_str!("../corpus/knitout-backend-kniterate/small-square.k");
+    let (source, diagnostics) = knitc::knitout::import(program);
+    assert!(!has_errors(&diagnostics), "{diagnostics:#?}");
+    let source = source.unwrap();
+    for line in ["machine \"Kniterate\"", "gauge 7", "carriers 6", "stitch 5"] {
+        assert!(source.lines().any(|l| l == line), "{line}:\n{source}");
+    }
+    let diagram = knitc::compile("square.knit", source.as_bytes())
+        .diagram
+        .unwrap();
+    let exported = knitc::knitout::export(&diagram);
+    assert!(
+        exported.starts_with(";!knitout-2\n;;Machine: Kniterate\n;;Gauge: 7\n;;Position: Keep\n"),
+        "{exported}"
+    );
+    assert!(
+        exported.contains("\n;;Carriers: 1 2 3 4 5 6\n"),
+        "{exported}"
+    );
+    let extensions = |text: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| l.starts_with("x-"))
+            .map(|l| l.split(';').next().unwrap().trim().to_owned())
+            .collect()
+    };
+    assert_eq!(extensions(program), extensions(&exported));
+    assert_eq!(
+        passes_with_stitch_numbers(program).len(),
+        passes_with_stitch_numbers(&exported).len()
     );
 }

@@ -203,6 +203,7 @@ impl Checker<'_, '_> {
                     transfers: 2 * 16,
                 }
             }
+            StatementKind::Machine(directive) => self.check_directive(directive),
             _ => Cost::default(),
         }
     }

@@ -3,6 +3,7 @@
 use std::collections::{HashMap, HashSet};
 
 use super::check::Cost;
+use super::directives::CarrierRun;
 use super::header::Header;
 use super::{LONG_FLOAT_NEEDLES, MAX_DIAGNOSTICS};
 use crate::diagnostics::{Diagnostic, Span};
@@ -25,6 +26,8 @@ pub(super) struct Machine {
     /// Where each row statement stands, for the fix of [`ONE_COURSE`].
     pub(super) row_places: HashMap<Span, (u32, u32)>,
     pub(super) diagram: Diagram,
+    /// The carriers' state, for the carrier directives.
+    pub(super) carrier_run: CarrierRun,
     pub(super) diagnostics: Vec<Diagnostic>,
     pub(super) reported: HashSet<(&'static str, Span)>,
 }
@@ -63,7 +66,9 @@ impl Machine {
                 loops: Vec::new(),
                 events: Vec::new(),
                 courses: 0,
+                machine: MachineSetup::default(),
             },
+            carrier_run: CarrierRun::new(header.yarns.len()),
             diagnostics: Vec::new(),
             reported: HashSet::new(),
         }
@@ -140,6 +145,7 @@ impl Machine {
                 over,
                 second,
             } => self.cable(first, *over, second, statement.span),
+            StatementKind::Machine(directive) => self.directive(directive, statement.span),
             StatementKind::Drop { needles } => {
                 for range in needles {
                     let (Some(first), Some(last)) = (
@@ -366,6 +372,7 @@ impl Machine {
             Direction::Right => Direction::Left,
             Direction::Left => Direction::Right,
         };
+        self.bring_in(yarn as u32, direction, span);
         let course = match &mut self.block_course {
             Some(Some(c)) => *c,
             Some(slot @ None) => {
@@ -444,6 +451,7 @@ impl Machine {
                 });
             }
         }
+        self.after_row(yarn as u32);
         if let Some((from, to)) = long_float {
             let chart = row.charts.first().map_or(span, |c| c.1.span);
             self.report(

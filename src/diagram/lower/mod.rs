@@ -1,6 +1,7 @@
 //! Lowering: header checks, static checks of every statement, then the machine run.
 
 mod check;
+mod directives;
 mod header;
 mod machine;
 
@@ -45,6 +46,7 @@ pub struct Lowered {
 pub fn lower(file: &ast::File, default_name: &str) -> Lowered {
     let mut diagnostics = Vec::new();
     let header = Header::collect(file, &mut diagnostics);
+    let setup = directives::machine_header(&file.statements, &header, &mut diagnostics);
     let mut checker = Checker {
         header: &header,
         diagnostics: &mut diagnostics,
@@ -59,6 +61,7 @@ pub fn lower(file: &ast::File, default_name: &str) -> Lowered {
         Some(wales) if within_limits => {
             let places = courses::row_places(&file.statements);
             let mut machine = Machine::new(&header, wales, default_name, places);
+            machine.diagram.machine = setup;
             machine.reserve(cost);
             machine.run(&file.statements);
             machine.finish(&mut diagnostics)

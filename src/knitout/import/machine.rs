@@ -6,6 +6,7 @@ use std::collections::{HashMap, HashSet};
 use super::MAX_DIAGNOSTICS;
 use super::parse::{Token, join};
 use crate::diagnostics::{Diagnostic, Span};
+use crate::diagram::directives::CarrierOp;
 use crate::diagram::{Bed, Direction};
 use crate::knitout::{facing, position, racking_text};
 
@@ -44,6 +45,8 @@ pub(super) struct Pass {
     pub(super) rack_span: Option<Span>,
     /// From a `;knitc course N` comment before the pass.
     pub(super) course: Option<u32>,
+    /// The `x-stitch-number` in force when the pass started.
+    pub(super) stitch: Option<u32>,
     pub(super) ops: Vec<PassOp>,
 }
 
@@ -54,6 +57,12 @@ impl Pass {
 
     pub(super) fn stitches(&self) -> impl Iterator<Item = &PassOp> {
         self.ops.iter().filter(|op| op.stitch != Stitch::Miss)
+    }
+
+    /// Whether it is a row: it stitches, or knitc's export wrote it as a row of floats (a
+    /// `;knitc course` comment before it). Other passes of misses only move a carrier.
+    pub(super) fn is_row(&self) -> bool {
+        self.course.is_some() || self.stitches().next().is_some()
     }
 
     /// Whether it stitches on both beds, so that the racking decides how the beds interleave.
@@ -99,6 +108,14 @@ pub(super) enum Step {
         needle: KnitoutNeedle,
         span: Span,
     },
+    /// A carrier operation the machine accepted.
+    Carrier {
+        op: CarrierOp,
+        carrier: usize,
+    },
+    Pause(Option<String>),
+    /// An `x-` extension line, kept as it is.
+    Extension(String),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -126,6 +143,13 @@ pub(super) struct MetaYarn {
     pub(super) radius: Option<f64>,
 }
 
+/// The machine headers kept (`;;Machine:`, `;;Gauge:`, `;;Position:`, `;;Width:`), as the
+/// `.knit` header statements that say them.
+#[derive(Clone, Debug, Default)]
+pub(super) struct MachineHeader {
+    pub(super) lines: Vec<String>,
+}
+
 /// What `;knitc` comments say about the header.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Meta {
@@ -150,6 +174,11 @@ pub(super) struct Reader {
     pub(super) current: Option<Pass>,
     pub(super) pending_course: Option<u32>,
     pub(super) meta: Meta,
+    pub(super) machine: MachineHeader,
+    /// The `x-stitch-number` in force.
+    pub(super) stitch_number: Option<u32>,
+    /// Pauses and extensions met in the middle of a pass: kept after it if it ends there.
+    pub(super) pending: Vec<(Step, String, Span)>,
     /// Kinds of operation already reported as ignored or refused.
     pub(super) noted: HashSet<String>,
     pub(super) started: bool,
@@ -224,10 +253,19 @@ impl Reader {
                 if opcode == "inhook" && self.hook.iter().all(|(_, at)| *at == span) {
                     self.hook.push((carrier, span));
                 }
+                let op = match opcode {
+                    "in" => CarrierOp::In,
+                    _ => CarrierOp::Inhook,
+                };
+                self.steps.push(Step::Carrier { op, carrier });
             }
             "releasehook" => match self.hook.iter().position(|&(c, _)| c == carrier) {
                 Some(i) => {
                     self.hook.remove(i);
+                    self.steps.push(Step::Carrier {
+                        op: CarrierOp::Releasehook,
+                        carrier,
+                    });
                 }
                 None => self.report(
                     Diagnostic::error(
@@ -253,6 +291,11 @@ impl Reader {
                 }
                 self.carriers[carrier].state = CarrierState::Out;
                 self.hook.retain(|&(c, _)| c != carrier);
+                let op = match opcode {
+                    "out" => CarrierOp::Out,
+                    _ => CarrierOp::Outhook,
+                };
+                self.steps.push(Step::Carrier { op, carrier });
             }
         }
     }
@@ -315,7 +358,16 @@ impl Reader {
         let continues = self.current.as_ref().is_some_and(|pass| {
             pass.carrier == carrier && pass.direction == direction && pass.continues_to(needle)
         });
-        if !continues {
+        if continues {
+            // A pause or extension between two stitches of one pass has no place in a row.
+            for (_, name, at) in std::mem::take(&mut self.pending) {
+                self.ignored(
+                    &name,
+                    format!("`{name}` in the middle of a carriage pass is not kept"),
+                    at,
+                );
+            }
+        } else {
             self.end_pass();
             self.current = Some(Pass {
                 carrier,
@@ -323,10 +375,15 @@ impl Reader {
                 racking: self.racking,
                 rack_span: self.rack_span,
                 course: self.pending_course.take(),
+                stitch: None,
                 ops: Vec::new(),
             });
         }
         if let Some(pass) = &mut self.current {
+            // A pass is knitted at the stitch number in force at its first stitch.
+            if stitch != Stitch::Miss && pass.stitches().next().is_none() {
+                pass.stitch = self.stitch_number;
+            }
             pass.ops.push(PassOp {
                 needle,
                 stitch,
@@ -402,6 +459,18 @@ impl Reader {
             && !pass.ops.is_empty()
         {
             self.steps.push(Step::Pass(pass));
+        }
+        let pending = std::mem::take(&mut self.pending);
+        self.steps
+            .extend(pending.into_iter().map(|(step, _, _)| step));
+    }
+
+    /// A pause or an extension: after the pass being read, unless that pass goes on.
+    pub(super) fn directive(&mut self, step: Step, name: &str, span: Span) {
+        if self.current.is_some() {
+            self.pending.push((step, name.to_owned(), span));
+        } else {
+            self.steps.push(step);
         }
     }
 }

@@ -74,7 +74,7 @@ mod tests {
         (error.code, file.line_column(error.span.start).0)
     }
 
-    const HEAD: &str = ";!knitout-2\n;;Carriers: 1 2 3\n";
+    const HEAD: &str = ";!knitout-2\n;;Carriers: 1 2 3 4 5 6 7 8 9 10\n";
 
     fn program(body: &str) -> String {
         format!("{HEAD}{body}")
@@ -189,13 +189,15 @@ mod tests {
                     ;;Carriers: 1 2 3\nin 3\nin 2\nin 1\nknit + f1 1\nknit + f1 2\n\
                     knit + f1 3\n";
         let lines = body(text);
-        assert_eq!(lines[1], "yarn c1  # carrier 1");
+        // The machine's three carriers are kept.
+        assert_eq!(lines[1], "carriers 3");
+        assert_eq!(lines[2], "yarn c1  # carrier 1");
         assert_eq!(
-            lines[2],
+            lines[3],
             "yarn Rust color \"#b7410e\"  # carrier 2: 50-50 Rust"
         );
         assert_eq!(
-            lines[3],
+            lines[4],
             "yarn c3 color \"#102030\"  # carrier 3: #102030 Rust"
         );
     }
@@ -241,7 +243,7 @@ mod tests {
             ),
             ("in 1\nknot + f1 1\n", "knitout::unknown", 4),
             ("knit + f1 1\n", "knitout::carrier", 3),
-            ("in 4\n", "knitout::carrier", 3),
+            ("in 11\n", "knitout::carrier", 3),
             ("inhook 1\ninhook 2\n", "knitout::hook", 4),
             ("in 1\nreleasehook 1\n", "knitout::hook", 4),
             ("in 1\nknit + g1 1\n", "knitout::syntax", 4),
@@ -263,18 +265,111 @@ mod tests {
     }
 
     #[test]
-    fn machine_settings_are_ignored_with_one_warning_each() {
+    fn pauses_and_extensions_are_kept_and_what_is_not_is_warned_by_name() {
         let text = program(
-            "x-speed-number 100\nx-speed-number 200\nstitch 10 20\nin 1\nknit + f1 1\n\
-             pause\npause\nkick + f3 1\nkick - f0 1\nout 1\n",
+            "x-speed-number 100\nstitch 10 20\nin 1\nknit + f1 1\nx-roller-advance 50\n\
+             pause change yarn\npause\nknit - f1 1\nkick + f3 1\nkick - f0 1\nknit + f1 1\n\
+             x-vis-color #ff0000 1\nknit + f2 1\nout 1\n",
         );
         let (source, diagnostics) = import(&text);
-        assert!(source.is_some());
-        let ignored: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
-        assert_eq!(ignored, ["knitout::ignored"; 4]);
-        assert!(
-            diagnostics[3].message.starts_with("`kick`"),
-            "{diagnostics:?}"
+        let messages: Vec<&str> = diagnostics.iter().map(|d| d.message.as_str()).collect();
+        assert!(messages[0].starts_with("`stitch`"), "{messages:?}");
+        assert!(messages[1].starts_with("`kick`"), "{messages:?}");
+        // Between two stitches of one pass an extension has no place: named, not kept.
+        assert_eq!(
+            messages[2],
+            "`x-vis-color` in the middle of a carriage pass is not kept"
+        );
+        assert_eq!(messages.len(), 3);
+        assert!(diagnostics.iter().all(|d| d.code == "knitout::ignored"));
+        let source = source.unwrap();
+        let lines: Vec<&str> = source.lines().skip_while(|l| !l.is_empty()).collect();
+        assert_eq!(
+            lines[1..],
+            [
+                "knitout \"x-speed-number 100\"",
+                "row c1 front \"K-\"",
+                "knitout \"x-roller-advance 50\"",
+                "pause \"change yarn\"",
+                "pause",
+                "row c1 front \"K-\"",
+                "row c1 front \"K\" * 2",
+            ]
+        );
+    }
+
+    #[test]
+    fn machine_headers_are_kept_unless_they_are_the_exports_own() {
+        let text = ";!knitout-2\n;;Machine: Kniterate\n;;Gauge: 7\n;;Width: 250\n\
+                    ;;Position: Keep\n;;Gauge: 5\n;;Colour: blue\n;;Carriers: 1 2 3 4 5 6\n\
+                    in 1\nknit + f1 1\n";
+        let (source, diagnostics) = import(text);
+        let lines: Vec<String> = source.unwrap().lines().map(str::to_owned).collect();
+        let header: Vec<&str> = lines[2..7].iter().map(String::as_str).collect();
+        assert_eq!(
+            header,
+            [
+                "wales 1",
+                "machine \"Kniterate\"",
+                "gauge 7",
+                "width 250",
+                "carriers 6"
+            ]
+        );
+        let messages: Vec<&str> = diagnostics.iter().map(|d| d.message.as_str()).collect();
+        assert_eq!(
+            messages,
+            [
+                "a second `;;Gauge:` header is not kept",
+                "the header `;;Colour: blue` is not kept"
+            ]
+        );
+    }
+
+    #[test]
+    fn stitch_numbers_are_written_where_they_change() {
+        let text = program(
+            "x-stitch-number 5\ninhook 1\nknit - f2 1\nknit - f1 1\nreleasehook 1\n\
+             x-stitch-number 3\nknit + f1 1\nx-stitch-number 3\nknit + f2 1\n\
+             x-stitch-number 4\nknit - f2 1\nx-stitch-number 3\nknit - f1 1\n",
+        );
+        // A change in the middle of a pass applies from the next one: there is none here.
+        assert_eq!(
+            &body(&text)[2..],
+            [
+                "stitch 5",
+                "row c1 <- front \"K\" * 2",
+                "stitch 3",
+                "row c1 front \"K\" * 2",
+                "stitch 4",
+                "row c1 front \"K\" * 2",
+            ]
+        );
+    }
+
+    #[test]
+    fn carriers_and_misses_stand_where_the_source_has_them() {
+        // The hook is released after the second pass, carrier 2 goes out in the middle, and
+        // carrier 1 is parked right of the fabric before a transfer.
+        let text = program(
+            "inhook 1\nknit - f2 1\nknit - f1 1\nknit + f1 1\nknit + f2 1\nmiss + f4 1\n\
+             releasehook 1\nin 2\nknit + f1 2\nout 2\nmiss + f5 1\nxfer f1 b1\n\
+             knit - f2 1\nouthook 1\n",
+        );
+        assert_eq!(
+            &body(&text)[3..],
+            [
+                "inhook c1",
+                "row c1 <- front \"KK---\"",
+                "row c1 front \"KK---\"",
+                "miss c1 -> f4",
+                "releasehook c1",
+                "row c2 front \"K----\"",
+                "out c2",
+                "miss c1 -> f5",
+                "xfer f1 -> back",
+                "row c1 front \"-K---\"",
+            ]
         );
     }
 

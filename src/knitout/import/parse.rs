@@ -2,12 +2,13 @@
 //! to the machine with its span.
 
 use super::MAX_NEEDLE_NUMBER;
-use super::machine::{Carrier, CarrierState, KnitoutNeedle, MetaYarn, Reader, Stitch};
+use super::machine::{Carrier, CarrierState, KnitoutNeedle, MetaYarn, Reader, Step, Stitch};
 use crate::diagnostics::{Diagnostic, Span};
+use crate::diagram::directives::{MAX_STITCH_NUMBER, is_extension};
 use crate::diagram::params::SetOutcome;
 use crate::diagram::{Bed, Direction, MAX_WALES, Params};
 use crate::knitout::colors::hex_color;
-use crate::knitout::export::META;
+use crate::knitout::export::{META, quoted};
 
 /// One whitespace-separated word of an instruction, with its span.
 #[derive(Clone, Copy)]
@@ -98,12 +99,66 @@ impl Reader {
             for name in &names {
                 self.carrier_slot(name, span);
             }
+            let numbered = names
+                .iter()
+                .enumerate()
+                .all(|(i, n)| *n == (i + 1).to_string());
+            if !numbered {
+                self.ignored(
+                    ";;Carriers:",
+                    format!(
+                        "the header `;;Carriers: {value}` is not kept: knitc's carriers are \
+                         1..N"
+                    ),
+                    span,
+                );
+            } else if names.len() != 10 && !names.is_empty() {
+                self.machine.lines.push(format!("carriers {}", names.len()));
+            }
             self.declared = Some(names);
         } else if let Some(carrier) = key.strip_prefix("Yarn-") {
             let slot = self.carrier_slot(carrier.trim(), Span::new(start, start + key.len()));
             self.carriers[slot].description = Some(value.to_owned());
+        } else {
+            self.machine_header(key, value, span);
         }
-        // Machine, Gauge, Width, Position and others say nothing about the fabric.
+    }
+
+    /// `;;Machine:`, `;;Gauge:`, `;;Position:` and `;;Width:` become the `.knit` header
+    /// statements that the export writes back (nothing when a value is the export's default);
+    /// other headers, and values a `.knit` header cannot hold, are not kept, with a warning.
+    fn machine_header(&mut self, key: &str, value: &str, span: Span) {
+        let number = value.parse::<i64>().ok();
+        let keyword = key.to_ascii_lowercase();
+        let given = |lines: &[String]| lines.iter().any(|l| l.split(' ').next() == Some(&keyword));
+        let line = match key {
+            _ if given(&self.machine.lines) => {
+                let what = format!(";;{key}:");
+                let message = format!("a second `{what}` header is not kept");
+                return self.ignored(&what, message, span);
+            }
+            "Machine" if !value.is_empty() && !value.contains(';') => {
+                (value != "SWG091N2").then(|| format!("machine {}", quoted(value)))
+            }
+            "Gauge" if number.is_some_and(|g| (1..=100).contains(&g)) => {
+                (value != "15").then(|| format!("gauge {value}"))
+            }
+            "Position" if ["Left", "Center", "Right", "Keep"].contains(&value) => {
+                (value != "Keep").then(|| format!("position {value}"))
+            }
+            "Width" if number.is_some_and(|w| (1..=i64::from(MAX_WALES)).contains(&w)) => {
+                Some(format!("width {value}"))
+            }
+            _ => {
+                let what = format!(";;{key}:");
+                return self.ignored(
+                    &what,
+                    format!("the header `{what} {value}` is not kept"),
+                    span,
+                );
+            }
+        };
+        self.machine.lines.extend(line);
     }
 
     /// The index of a carrier by name, creating its record.
@@ -360,11 +415,22 @@ impl Reader {
             }
             "stitch" => self.ignored(
                 "stitch",
-                "`stitch` (loop size) is ignored: the model's loop size comes from \
+                "`stitch` (loop length and tension) is not kept: knitc keeps a machine's \
+                 stitch number (`x-stitch-number`); the model's loop size comes from \
                  `wale_pitch` and `course_height`"
                     .to_owned(),
                 span,
             ),
+            "x-stitch-number"
+                if args.len() == 1
+                    && args[0]
+                        .text
+                        .parse::<i64>()
+                        .is_ok_and(|n| (0..=MAX_STITCH_NUMBER).contains(&n)) =>
+            {
+                // A setting of the passes that follow; a `.knit` `stitch` before the row.
+                self.stitch_number = args[0].text.parse().ok();
+            }
             "kick" => self.ignored(
                 "kick",
                 "`kick` (carriers moved aside, a knitout extension) is ignored: it stitches \
@@ -372,16 +438,19 @@ impl Reader {
                     .to_owned(),
                 span,
             ),
-            "pause" => self.ignored(
-                "pause",
-                "`pause` is ignored: a diagram has no machine stops".to_owned(),
-                span,
-            ),
-            x if x.starts_with("x-") => self.ignored(
-                x,
-                format!("extension `{x}` is ignored: it sets the machine, not the fabric"),
-                span,
-            ),
+            "pause" => {
+                let message = code_text(&words[1..]);
+                let message = (!message.is_empty()).then_some(message);
+                self.directive(Step::Pause(message), "pause", span);
+            }
+            x if x.starts_with("x-") => {
+                let line = code_text(words);
+                if is_extension(&line) {
+                    self.directive(Step::Extension(line), x, span);
+                } else {
+                    self.ignored(x, format!("extension `{x}` is not kept"), span);
+                }
+            }
             other => self.report(
                 Diagnostic::error(
                     "knitout::unknown",
@@ -476,6 +545,11 @@ impl Reader {
             }
         }
     }
+}
+
+/// An instruction's words joined by single spaces.
+fn code_text(words: &[Token]) -> String {
+    words.iter().map(|t| t.text).collect::<Vec<_>>().join(" ")
 }
 
 /// A `.knit` string literal's contents.

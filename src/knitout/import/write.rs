@@ -3,11 +3,12 @@
 
 use std::collections::HashSet;
 
-use super::machine::{Carrier, Pass, Reader, Step, Stitch};
+use super::machine::{Carrier, Pass, PassOp, Reader, Step, Stitch};
 use super::parse::is_identifier;
 use crate::diagnostics::{Diagnostic, Span, has_errors};
 use crate::diagram::courses::machine_courses;
-use crate::diagram::{Bed, Gating, MAX_STITCHES, MAX_WALES, Op};
+use crate::diagram::directives::{CarrierOp, Carriers};
+use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op};
 use crate::knitout::colors::{hex_color, named_color};
 use crate::knitout::knit_text::{self, Item, KnitFile, YarnDecl};
 use crate::knitout::{NeedleMap, facing, racking_text};
@@ -21,16 +22,16 @@ pub(super) struct Layout {
 
 /// Decides gating and numbering and writes the `.knit` file, or reports why it cannot.
 pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Option<String> {
-    let passes: Vec<&Pass> = reader
+    let every_pass: Vec<&Pass> = reader
         .steps
         .iter()
         .filter_map(|step| match step {
             Step::Pass(pass) => Some(pass),
-            Step::Xfer { .. } | Step::Drop { .. } => None,
+            _ => None,
         })
         .collect();
-    let knits = passes.iter().any(|p| p.stitches().next().is_some());
-    if !knits {
+    let passes: Vec<&Pass> = every_pass.iter().copied().filter(|p| p.is_row()).collect();
+    if !passes.iter().any(|p| p.stitches().next().is_some()) {
         diagnostics.push(
             Diagnostic::error(
                 "knitout::empty",
@@ -43,7 +44,7 @@ pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Optio
         return None;
     }
     let layout = layout(reader, &passes, diagnostics)?;
-    let yarns = yarns(reader, &passes);
+    let yarns = yarns(reader, &every_pass);
     let body = body(reader, &layout, &yarns);
     let mut comments = vec!["Imported from knitout by knitc.".to_owned()];
     let map = layout.map;
@@ -62,6 +63,7 @@ pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Optio
         wales: layout.wales,
         yarns: yarn_decls(&reader.carriers, &yarns),
         params: reader.meta.params.clone(),
+        machine: reader.machine.lines.clone(),
         body,
     };
     Some(knit_text::write(&file))
@@ -152,7 +154,7 @@ pub(super) fn layout(
     for step in &reader.steps {
         match step {
             Step::Pass(pass) => {
-                for op in pass.stitches() {
+                for op in &pass.ops {
                     include(op.needle.bed, op.needle.number, op.span);
                 }
             }
@@ -166,6 +168,7 @@ pub(super) fn layout(
                 include(from.bed.opposite(), to, *span);
             }
             Step::Drop { needle, span } => include(needle.bed, needle.number, *span),
+            Step::Carrier { .. } | Step::Pause(_) | Step::Extension(_) => {}
         }
     }
     let (low, high, widest) = extent?;
@@ -300,26 +303,56 @@ pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl>
     decls
 }
 
-/// The body: rows, transfers, drops and the racks they need, with `;knitc course` groups as
-/// courses. The drops after the last stitch and transfer are the take-off, which the export
-/// writes for every needle still holding loops: a diagram ends with its loops on the needles.
+/// The body: rows, transfers, drops and the racks they need, misses, carrier operations,
+/// stitch numbers, pauses and extensions, with `;knitc course` groups as courses. The drops
+/// after the last stitch and transfer are the take-off, which the export writes for every
+/// needle still holding loops: a diagram ends with its loops on the needles.
 pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Item> {
     let map = layout.map;
     let w = layout.wales as usize;
     let mut flat: Vec<(Item, Option<u32>)> = Vec::new();
     let mut racking = 0i64;
-    let kept = reader
-        .steps
-        .iter()
-        .rposition(|step| !matches!(step, Step::Drop { .. }))
-        .map_or(0, |last| last + 1);
-    let steps = &reader.steps[..kept];
-    for step in steps {
+    let mut stitch: Option<u32> = None;
+    let last_work = reader.steps.iter().rposition(|step| match step {
+        Step::Pass(pass) => pass.is_row(),
+        Step::Xfer { .. } => true,
+        _ => false,
+    });
+    let yarn_of = |carrier: usize| yarns.iter().position(|&c| c == carrier);
+    let needle = |op: &PassOp| {
+        (
+            op.needle.bed,
+            map.wale(op.needle.bed, op.needle.number) as u32,
+        )
+    };
+    let miss = |pass: &Pass, ops: &[PassOp]| Item::Miss {
+        yarn: yarn_of(pass.carrier).unwrap_or(0),
+        direction: pass.direction,
+        needles: ops.iter().map(needle).collect(),
+    };
+    for (index, step) in reader.steps.iter().enumerate() {
+        let take_off = last_work.is_none_or(|last| index > last);
         match step {
             Step::Pass(pass) => {
+                if !pass.is_row() {
+                    flat.push((miss(pass, &pass.ops), None));
+                    continue;
+                }
+                // A row of floats (knitc's own) has no misses of its own to keep.
+                let ends = pass.ops.len().saturating_sub(1);
+                let first = pass.ops.iter().position(|op| op.stitch != Stitch::Miss);
+                let last = pass.ops.iter().rposition(|op| op.stitch != Stitch::Miss);
+                let (first, last) = (first.unwrap_or(0), last.unwrap_or(ends));
                 if racking != 0 {
                     racking = 0;
                     flat.push((Item::Rack(0), None));
+                }
+                if pass.stitch.is_some() && pass.stitch != stitch {
+                    stitch = pass.stitch;
+                    flat.push((Item::Stitch(stitch.unwrap_or(0)), None));
+                }
+                if first > 0 {
+                    flat.push((miss(pass, &pass.ops[..first]), None));
                 }
                 let mut front = vec![Op::Float; w];
                 let mut back = vec![Op::Float; w];
@@ -335,14 +368,16 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                         Op::Tuck
                     };
                 }
-                let yarn = yarns.iter().position(|&c| c == pass.carrier).unwrap_or(0);
                 let row = Item::Row {
-                    yarn,
+                    yarn: yarn_of(pass.carrier).unwrap_or(0),
                     direction: pass.direction,
                     front,
                     back,
                 };
                 flat.push((row, pass.course));
+                if last + 1 < pass.ops.len() {
+                    flat.push((miss(pass, &pass.ops[last + 1..]), None));
+                }
             }
             Step::Xfer {
                 from, racking: r, ..
@@ -366,6 +401,7 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     )),
                 }
             }
+            Step::Drop { .. } if take_off => {}
             Step::Drop { needle, .. } => {
                 let wale = map.wale(needle.bed, needle.number) as u32;
                 match flat.last_mut() {
@@ -379,27 +415,217 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     )),
                 }
             }
+            Step::Carrier { op, carrier } => {
+                // A carrier that never knits or misses is not a yarn: its operations say
+                // nothing of the fabric.
+                if let Some(yarn) = yarn_of(*carrier) {
+                    flat.push((Item::Carrier { op: *op, yarn }, None));
+                }
+            }
+            Step::Pause(message) => flat.push((Item::Pause(message.clone()), None)),
+            Step::Extension(line) => flat.push((Item::Knitout(line.clone()), None)),
         }
     }
     // Transfers at the very end leave the machine racked as the program left it.
-    if matches!(steps.last(), Some(Step::Xfer { .. })) && reader.racking.fract() == 0.0 {
+    let ends_with_xfer = last_work.is_some_and(|i| matches!(reader.steps[i], Step::Xfer { .. }));
+    if ends_with_xfer && reader.racking.fract() == 0.0 {
         let last = map.diagram_racking(reader.racking);
         if last != racking && last.unsigned_abs() < layout.wales as u64 {
-            flat.push((Item::Rack(last), None));
+            let at = flat
+                .iter()
+                .rposition(|(item, _)| matches!(item, Item::Xfer { .. }))
+                .map_or(flat.len(), |i| i + 1);
+            flat.insert(at, (Item::Rack(last), None));
         }
     }
+    elide_own_misses(&mut flat);
+    elide_carriers(&mut flat, yarns.len());
     group_courses(flat, w)
+}
+
+/// Leaves out the miss the export writes on its own after a row (docs/knitout.md, "Export"):
+/// one miss, on the first needle of the yarn's next row, when that row comes back from beyond
+/// this row's last stitch and no other miss of the yarn stands between them.
+fn elide_own_misses(flat: &mut Vec<(Item, Option<u32>)>) {
+    let mut elided = vec![false; flat.len()];
+    for i in 1..flat.len() {
+        let (
+            Item::Row {
+                yarn,
+                direction,
+                front,
+                back,
+            },
+            Item::Miss {
+                yarn: y,
+                direction: d,
+                needles,
+            },
+        ) = (&flat[i - 1].0, &flat[i].0)
+        else {
+            continue;
+        };
+        if y != yarn || d != direction || needles.len() != 1 {
+            continue;
+        }
+        let next = flat[i + 1..].iter().find_map(|(item, _)| match item {
+            Item::Row { yarn: y, .. } if y == yarn => Some(Some(item)),
+            Item::Miss { yarn: y, .. } if y == yarn => Some(None),
+            _ => None,
+        });
+        let Some(Some(Item::Row {
+            direction: next_direction,
+            front: f,
+            back: b,
+            ..
+        })) = next
+        else {
+            continue;
+        };
+        let last = pass_order(front, back, *direction).last().copied();
+        let start = pass_order(f, b, *next_direction).first().copied();
+        let (Some(last), Some(start)) = (last, start) else {
+            continue;
+        };
+        let beyond = match direction {
+            Direction::Right => column(start) > column(last),
+            Direction::Left => column(start) < column(last),
+        };
+        if next_direction != direction && beyond && needles[0] == start {
+            elided[i] = true;
+        }
+    }
+    let mut keep = elided.into_iter().map(|e| !e);
+    flat.retain(|_| keep.next().unwrap_or(true));
+}
+
+/// A row's stitches (bed, wale) in the order the carriage meets them, as the export writes
+/// them: column order (f1, b1, f2, …) rightward, reversed leftward.
+fn pass_order(front: &[Op], back: &[Op], direction: Direction) -> Vec<(Bed, u32)> {
+    let mut order = Vec::new();
+    for wale in 0..front.len() {
+        for (bed, ops) in [(Bed::Front, front), (Bed::Back, back)] {
+            if ops[wale] != Op::Float {
+                order.push((bed, wale as u32 + 1));
+            }
+        }
+    }
+    if direction == Direction::Left {
+        order.reverse();
+    }
+    order
+}
+
+/// The order of a needle along the bed's columns (f1, b1, f2, b2, …).
+fn column((bed, wale): (Bed, u32)) -> u32 {
+    match bed {
+        Bed::Front => 2 * wale - 1,
+        Bed::Back => 2 * wale,
+    }
+}
+
+/// Leaves out the carrier operations that the export writes on its own (docs/knitout.md,
+/// "Carriers"): `inhook` just before a yarn's leftward row with `releasehook` just after it,
+/// `in` just before a rightward row, and at the end the `outhook` or `out` of the carriers
+/// still in (the export takes them all out). What is left stands where the source had it.
+fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
+    let carrier = |item: &Item| match item {
+        Item::Carrier { op, yarn } => Some((*op, *yarn)),
+        _ => None,
+    };
+    let mut elided = vec![false; flat.len()];
+    let mut i = 0;
+    while i < flat.len() {
+        let Some((op, yarn)) = carrier(&flat[i].0) else {
+            i += 1;
+            continue;
+        };
+        // The row after it, past stitch numbers (the export writes those after bringing in).
+        let mut r = i + 1;
+        while matches!(flat.get(r), Some((Item::Stitch(_), _))) {
+            r += 1;
+        }
+        let row = match flat.get(r) {
+            Some((
+                Item::Row {
+                    yarn: y, direction, ..
+                },
+                _,
+            )) if *y == yarn => Some(*direction),
+            _ => None,
+        };
+        let released = flat.get(r + 1).and_then(|(item, _)| carrier(item))
+            == Some((CarrierOp::Releasehook, yarn));
+        match (op, row) {
+            (CarrierOp::In, Some(Direction::Right)) => elided[i] = true,
+            (CarrierOp::Inhook, Some(Direction::Left)) if released => {
+                elided[i] = true;
+                elided[r + 1] = true;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    // The carriers' state before the closing run of `out`s and `outhook`s.
+    let closing = flat
+        .iter()
+        .rposition(|(item, _)| {
+            !matches!(
+                carrier(item),
+                Some((CarrierOp::Out | CarrierOp::Outhook, _))
+            )
+        })
+        .map_or(0, |i| i + 1);
+    let mut carriers = Carriers::new(yarns);
+    for (item, _) in &flat[..closing] {
+        match item {
+            Item::Row {
+                yarn, direction, ..
+            } => {
+                carriers.bring_in(*yarn as u32, *direction);
+                carriers.after_row(*yarn as u32);
+            }
+            Item::Miss {
+                yarn, direction, ..
+            } => {
+                carriers.bring_in(*yarn as u32, *direction);
+            }
+            Item::Carrier { op, yarn } => {
+                let _ = carriers.apply(*op, *yarn as u32);
+            }
+            _ => {}
+        }
+    }
+    let outs: Vec<(u32, CarrierOp)> = flat[closing..]
+        .iter()
+        .filter_map(|(item, _)| carrier(item).map(|(op, yarn)| (yarn as u32, op)))
+        .collect();
+    // The export takes out every carrier still in, so one the source left in goes out too.
+    let closing_ops = carriers.take_out();
+    if outs.iter().all(|out| closing_ops.contains(out)) {
+        elided[closing..].fill(true);
+    }
+    let mut keep = elided.into_iter().map(|e| !e);
+    flat.retain(|_| keep.next().unwrap_or(true));
 }
 
 /// Rows tagged with one course, and what stands between them, become a `course { }` block; so
 /// do untagged rows that a machine knits into one course (the diagram's rule, which `knitc
 /// check` warns of in a hand-written file).
 pub(super) fn group_courses(flat: Vec<(Item, Option<u32>)>, wales: usize) -> Vec<Item> {
-    let untagged = flat.iter().map(|(item, tag)| match (item, tag) {
+    // Directives (carrier operations, misses, stitch numbers, pauses, extensions) do not end
+    // a course, as in the lowering: the rule sees the other items only.
+    let seen: Vec<usize> = (0..flat.len())
+        .filter(|&i| !is_directive(&flat[i].0))
+        .collect();
+    let untagged = seen.iter().map(|&i| match &flat[i] {
         (Item::Row { front, back, .. }, None) => Some((front.as_slice(), back.as_slice())),
         _ => None,
     });
-    let mut machine = machine_courses(untagged, wales).into_iter().peekable();
+    let groups = machine_courses(untagged, wales)
+        .into_iter()
+        .map(|g| seen[g.start]..seen[g.end - 1] + 1);
+    let mut machine = groups.peekable();
     let mut groups: Vec<(usize, usize)> = Vec::new();
     let mut i = 0;
     while i < flat.len() {
@@ -434,4 +660,15 @@ pub(super) fn group_courses(flat: Vec<(Item, Option<u32>)>, wales: usize) -> Vec
         }
     }
     out
+}
+
+fn is_directive(item: &Item) -> bool {
+    matches!(
+        item,
+        Item::Stitch(_)
+            | Item::Pause(_)
+            | Item::Carrier { .. }
+            | Item::Miss { .. }
+            | Item::Knitout(_)
+    )
 }

@@ -1,0 +1,520 @@
+//! The machine directives (docs/language.md §Machine directives): the header's values, the
+//! static checks of the body's directives, and their run beside the rows, where the carriers'
+//! state decides which carrier operations the machine can do.
+
+use super::MAX_WALES;
+use super::check::{Checker, Cost};
+use super::header::{Header, closest};
+use super::machine::Machine;
+use crate::diagnostics::{Diagnostic, Span};
+use crate::diagram::directives::{CarrierRefusal, Carriers, MAX_STITCH_NUMBER, is_extension};
+use crate::diagram::*;
+use crate::syntax::ast::{CarrierOp, Ident, IntLit, MachineStmt, Statement, StatementKind};
+
+/// Largest gauge (needles per inch): machines are built from 3 to 18.
+const MAX_GAUGE: i64 = 100;
+/// Most carriers a machine may have.
+const MAX_CARRIERS: i64 = 100;
+/// knitout's `;;Position:` values.
+const POSITIONS: [&str; 4] = ["Left", "Center", "Right", "Keep"];
+
+/// The header's machine values. Header statements nested in blocks are errors reported with
+/// the others (`knit::header_in_block`), so only the file's own list is read here.
+pub(super) fn machine_header(
+    statements: &[Statement],
+    header: &Header,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> MachineSetup {
+    let mut setup = MachineSetup::default();
+    let mut seen: Vec<(&'static str, Span)> = Vec::new();
+    for statement in statements {
+        let StatementKind::Machine(directive) = &statement.kind else {
+            continue;
+        };
+        if !directive.is_header() {
+            continue;
+        }
+        let keyword = directive.keyword();
+        if let Some(&(_, first)) = seen.iter().find(|(k, _)| *k == keyword) {
+            diagnostics.push(
+                Diagnostic::error(
+                    "knit::duplicate",
+                    format!("`{keyword}` is given twice"),
+                    statement.span,
+                )
+                .with_label("given again here")
+                .with_related(first, "first given here")
+                .with_help("keep one of them"),
+            );
+            continue;
+        }
+        seen.push((keyword, statement.span));
+        match directive {
+            MachineStmt::Machine(name) => {
+                let value = name.value.trim();
+                if value.is_empty() || value.contains(';') {
+                    diagnostics.push(
+                        Diagnostic::error(
+                            "knit::machine",
+                            format!("`{}` is not a machine name", name.value),
+                            name.span,
+                        )
+                        .with_label("the `;;Machine:` header of the knitout export")
+                        .with_help("name the machine, for example `machine \"Kniterate\"`"),
+                    );
+                } else {
+                    setup.machine = Some(value.to_owned());
+                }
+            }
+            MachineStmt::Gauge(value) => {
+                setup.gauge = in_range(value, 1, MAX_GAUGE, diagnostics, |found| {
+                    Diagnostic::error(
+                        "knit::gauge",
+                        format!("gauge {found} is not a machine gauge"),
+                        value.span,
+                    )
+                    .with_label("needles per inch")
+                    .with_help(format!(
+                        "a gauge is a whole number of needles per inch from 1 to {MAX_GAUGE}, \
+                         such as 15 (Shima Seiki SWG091N2) or 7 (Kniterate)"
+                    ))
+                });
+            }
+            MachineStmt::Position(name) => match POSITIONS.contains(&name.name.as_str()) {
+                true => setup.position = Some(name.name.clone()),
+                false => diagnostics.push(position_error(name)),
+            },
+            MachineStmt::Width(value) => {
+                setup.width = in_range(value, 1, i64::from(MAX_WALES), diagnostics, |found| {
+                    Diagnostic::error(
+                        "knit::width",
+                        format!("width {found} is not a bed width"),
+                        value.span,
+                    )
+                    .with_label("needles on the machine's bed")
+                    .with_help(format!(
+                        "a width is a number of needles from 1 to {MAX_WALES}"
+                    ))
+                });
+            }
+            MachineStmt::Carriers(value) => {
+                let yarns = header.yarns.len() as i64;
+                let low = yarns.max(1);
+                setup.carriers = in_range(value, low, MAX_CARRIERS, diagnostics, |found| {
+                    let d = Diagnostic::error(
+                        "knit::carriers",
+                        format!("{found} carriers for {yarns} yarns"),
+                        value.span,
+                    )
+                    .with_label("the machine's carriers are 1..N");
+                    match found < low {
+                        true => d.with_help(format!(
+                            "yarn i is carrier i (in declaration order): {yarns} yarns need at \
+                             least {low} carriers"
+                        )),
+                        false => d.with_help(format!("machines have 1 to {MAX_CARRIERS} carriers")),
+                    }
+                });
+            }
+            _ => {}
+        }
+    }
+    setup
+}
+
+/// `value` when it lies in `low..=high`, else the diagnostic `error` makes of it.
+fn in_range(
+    value: &IntLit,
+    low: i64,
+    high: i64,
+    diagnostics: &mut Vec<Diagnostic>,
+    error: impl FnOnce(i64) -> Diagnostic,
+) -> Option<u32> {
+    let found = value.value?;
+    if (low..=high).contains(&found) {
+        return Some(found as u32);
+    }
+    diagnostics.push(error(found));
+    None
+}
+
+fn position_error(name: &Ident) -> Diagnostic {
+    let d = Diagnostic::error(
+        "knit::position",
+        format!("unknown position `{}`", name.name),
+        name.span,
+    )
+    .with_label("not a knitout position");
+    match closest(&name.name, POSITIONS) {
+        Some(p) => d.with_help(format!("did you mean `{p}`?")),
+        None => d.with_help("positions are Left, Center, Right and Keep (knitout's `;;Position:`)"),
+    }
+}
+
+impl Checker<'_, '_> {
+    /// The checks a directive needs once, however often a repeat runs it. Body directives
+    /// count with the transfers for the size limit (a miss once per needle).
+    pub(super) fn check_directive(&mut self, directive: &MachineStmt) -> Cost {
+        let mut cost = Cost {
+            rows: 0,
+            transfers: u128::from(!directive.is_header()),
+        };
+        match directive {
+            MachineStmt::Stitch(value) => {
+                if let Some(found) = value.value
+                    && !(0..=MAX_STITCH_NUMBER).contains(&found)
+                {
+                    self.diagnostics.push(
+                        Diagnostic::error(
+                            "knit::stitch",
+                            format!("stitch number {found} is out of range"),
+                            value.span,
+                        )
+                        .with_label("not a stitch number")
+                        .with_help(format!(
+                            "a stitch number is the machine's loop-size setting \
+                             (`x-stitch-number`), a whole number from 0 to {MAX_STITCH_NUMBER}"
+                        )),
+                    );
+                }
+            }
+            MachineStmt::Carrier { yarn, .. } => self.check_yarn(yarn),
+            MachineStmt::Miss { yarn, needles, .. } => {
+                self.check_yarn(yarn);
+                for range in needles {
+                    if let Some((first, last)) = self.needle_range(range) {
+                        cost.transfers += u128::from(last - first + 1);
+                    }
+                }
+            }
+            MachineStmt::Knitout(line) => {
+                if !is_extension(&line.value) {
+                    self.diagnostics.push(
+                        Diagnostic::error(
+                            "knit::knitout",
+                            format!("`{}` is not a knitout extension line", line.value),
+                            line.span,
+                        )
+                        .with_label("expected `x-NAME` and its arguments")
+                        .with_help(
+                            "`knitout` carries an `x-` extension such as \
+                             \"x-speed-number 100\"; stitches, transfers and carriers are \
+                             written from the diagram",
+                        ),
+                    );
+                }
+            }
+            _ => {}
+        }
+        cost
+    }
+
+    fn check_yarn(&mut self, yarn: &Ident) {
+        if self.header.yarn_index(&yarn.name).is_some()
+            || self.header.yarns.is_empty()
+            || self.header.yarn_lost
+        {
+            return;
+        }
+        let names = self.header.yarns.iter().map(|y| y.name.as_str());
+        let help = match closest(&yarn.name, names) {
+            Some(name) => format!("did you mean `{name}`?"),
+            None => format!("declare it with `yarn {}` in the header", yarn.name),
+        };
+        self.diagnostics.push(
+            Diagnostic::error(
+                "knit::unknown_yarn",
+                format!("unknown yarn `{}`", yarn.name),
+                yarn.span,
+            )
+            .with_label("not declared")
+            .with_help(help),
+        );
+    }
+}
+
+/// The carriers' state during the run, and where each yarn's carrier and the hook were taken.
+pub(super) struct CarrierRun {
+    carriers: Carriers,
+    brought_in: Vec<Option<Span>>,
+    hooked: Option<Span>,
+}
+
+impl CarrierRun {
+    pub(super) fn new(yarns: usize) -> CarrierRun {
+        CarrierRun {
+            carriers: Carriers::new(yarns),
+            brought_in: vec![None; yarns],
+            hooked: None,
+        }
+    }
+}
+
+impl Machine {
+    /// A body directive, placed after the rows and events so far.
+    pub(super) fn directive(&mut self, directive: &MachineStmt, span: Span) {
+        let yarn_of = |machine: &Machine, name: &Ident| {
+            machine
+                .diagram
+                .yarns
+                .iter()
+                .position(|y| y.name == name.name)
+                .map(|i| i as u32)
+        };
+        let kind = match directive {
+            MachineStmt::Stitch(value) => match value.value {
+                Some(n) if (0..=MAX_STITCH_NUMBER).contains(&n) => DirectiveKind::Stitch(n as u32),
+                _ => return, // reported by the static checks
+            },
+            MachineStmt::Pause(message) => {
+                DirectiveKind::Pause(message.as_ref().map(|m| m.value.clone()))
+            }
+            MachineStmt::Knitout(line) => DirectiveKind::Knitout(line.value.clone()),
+            MachineStmt::Carrier { op, yarn } => {
+                let Some(index) = yarn_of(self, yarn) else {
+                    return;
+                };
+                if !self.carrier_op(*op, index, yarn, span) {
+                    return;
+                }
+                DirectiveKind::Carrier {
+                    op: *op,
+                    yarn: index,
+                }
+            }
+            MachineStmt::Miss {
+                yarn,
+                direction,
+                needles,
+            } => {
+                let Some(index) = yarn_of(self, yarn) else {
+                    return;
+                };
+                let Some(needles) = self.miss_needles(needles, direction.0) else {
+                    return;
+                };
+                self.bring_in(index, direction.0, span);
+                DirectiveKind::Miss {
+                    yarn: index,
+                    direction: direction.0,
+                    needles,
+                }
+            }
+            _ => return, // header values
+        };
+        self.diagram.machine.directives.push(Directive {
+            before_row: self.diagram.rows.len() as u32,
+            after_events: self.diagram.events.len() as u32,
+            span,
+            kind,
+        });
+    }
+
+    /// A miss's needles in the carriage's order: each range walked in its direction.
+    fn miss_needles(
+        &self,
+        ranges: &[crate::syntax::ast::NeedleRange],
+        direction: Direction,
+    ) -> Option<Vec<Needle>> {
+        let mut needles = Vec::new();
+        for range in ranges {
+            let first = range.first.value?;
+            let last = range.last.as_ref().map_or(Some(first), |l| l.1.value)?;
+            if first < 1 || last > i64::from(self.wales) || first > last {
+                return None; // reported by the static checks
+            }
+            let mut run: Vec<Needle> = (first as u32..=last as u32)
+                .map(|index| Needle {
+                    bed: range.bed,
+                    index,
+                })
+                .collect();
+            if direction == Direction::Left {
+                run.reverse();
+            }
+            needles.extend(run);
+        }
+        Some(needles)
+    }
+
+    /// A pass of `yarn` whose carrier is out brings it in, as the export will write it.
+    pub(super) fn bring_in(&mut self, yarn: u32, direction: Direction, span: Span) {
+        let run = &mut self.carrier_run;
+        if let Some(op) = run.carriers.bring_in(yarn, direction) {
+            run.brought_in[yarn as usize] = Some(span);
+            if op == CarrierOp::Inhook {
+                run.hooked = Some(span);
+            }
+        }
+    }
+
+    /// After a row: the hook knitc took for it is released.
+    pub(super) fn after_row(&mut self, yarn: u32) {
+        self.carrier_run.carriers.after_row(yarn);
+    }
+
+    /// An explicit carrier operation; false (with an error) when the machine cannot do it.
+    fn carrier_op(&mut self, op: CarrierOp, yarn: u32, name: &Ident, span: Span) -> bool {
+        let run = &mut self.carrier_run;
+        let refusal = match run.carriers.apply(op, yarn) {
+            Ok(()) => {
+                match op {
+                    CarrierOp::In | CarrierOp::Inhook => run.brought_in[yarn as usize] = Some(span),
+                    _ => {}
+                }
+                if op == CarrierOp::Inhook {
+                    run.hooked = Some(span);
+                }
+                return true;
+            }
+            Err(refusal) => refusal,
+        };
+        let keyword = op.keyword();
+        let yarn_name = &name.name;
+        let d = match refusal {
+            CarrierRefusal::AlreadyIn => {
+                let d = Diagnostic::error(
+                    "knit::carrier",
+                    format!("`{keyword} {yarn_name}`, but the carrier of yarn {yarn_name} is in"),
+                    span,
+                )
+                .with_label("brought in again")
+                .with_help(format!("take it out first with `out {yarn_name}`"));
+                match run.brought_in[yarn as usize] {
+                    Some(at) => d.with_related(at, "brought in here"),
+                    None => d,
+                }
+            }
+            CarrierRefusal::HookBusy(holder) => {
+                let holder = self.diagram.yarns[holder as usize].name.clone();
+                let d = Diagnostic::error(
+                    "knit::carrier",
+                    format!(
+                        "`inhook {yarn_name}` while the yarn-inserting hook holds yarn {holder}"
+                    ),
+                    span,
+                )
+                .with_label("the hook is in use")
+                .with_help(format!("release it first: `releasehook {holder}`"));
+                match run.hooked {
+                    Some(at) => d.with_related(at, "hooked here"),
+                    None => d,
+                }
+            }
+            CarrierRefusal::NotOnHook => Diagnostic::error(
+                "knit::carrier",
+                format!("`releasehook {yarn_name}`, but the hook does not hold yarn {yarn_name}"),
+                span,
+            )
+            .with_label("nothing to release")
+            .with_help(format!(
+                "bring the carrier in with `inhook {yarn_name}` first"
+            )),
+            CarrierRefusal::NotIn => Diagnostic::error(
+                "knit::carrier",
+                format!("`{keyword} {yarn_name}`, but the carrier of yarn {yarn_name} is not in"),
+                span,
+            )
+            .with_label("taken out while out")
+            .with_help("leave this out, or bring the carrier in before it"),
+        };
+        self.report(d);
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::diagnostics::has_errors;
+    use crate::diagram::directives::CarrierOp;
+    use crate::diagram::*;
+
+    fn lowered(text: &str) -> super::super::Lowered {
+        let (tree, diagnostics) = crate::syntax::parse(text);
+        assert!(diagnostics.is_empty(), "{diagnostics:#?}");
+        super::super::lower(&tree, "test")
+    }
+
+    #[test]
+    fn directives_stand_between_the_rows_and_events_where_they_are_written() {
+        let result = lowered(
+            "wales 3 machine \"Kniterate\" gauge 7 position Right width 250 carriers 6\n\
+             yarn a\nstitch 5\nrow a front \"KKK\"\nxfer f1 -> back\npause\n\
+             knitout \"x-speed-number 100\"\nxfer f2 -> back\nrepeat 2 { miss a <- f2..f3 }\n\
+             row a front \"KKK\"\nouthook a\n",
+        );
+        assert!(result.diagnostics.is_empty(), "{:#?}", result.diagnostics);
+        let setup = result.diagram.unwrap().machine;
+        assert_eq!(setup.machine.as_deref(), Some("Kniterate"));
+        assert_eq!(
+            (setup.gauge, setup.width, setup.carriers),
+            (Some(7), Some(250), Some(6))
+        );
+        assert_eq!(setup.position.as_deref(), Some("Right"));
+        let placed: Vec<(u32, u32, &DirectiveKind)> = setup
+            .directives
+            .iter()
+            .map(|d| (d.before_row, d.after_events, &d.kind))
+            .collect();
+        let f = |index| Needle {
+            bed: Bed::Front,
+            index,
+        };
+        let miss = DirectiveKind::Miss {
+            yarn: 0,
+            direction: Direction::Left,
+            needles: vec![f(3), f(2)],
+        };
+        assert_eq!(
+            placed,
+            [
+                (0, 0, &DirectiveKind::Stitch(5)),
+                (1, 1, &DirectiveKind::Pause(None)),
+                (
+                    1,
+                    1,
+                    &DirectiveKind::Knitout("x-speed-number 100".to_owned())
+                ),
+                (1, 2, &miss),
+                (1, 2, &miss),
+                (
+                    2,
+                    2,
+                    &DirectiveKind::Carrier {
+                        op: CarrierOp::Outhook,
+                        yarn: 0
+                    }
+                ),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_row_brings_its_carrier_in_as_the_export_does() {
+        // The first row goes leftward: knitc hooks the carrier and releases it after the row,
+        // so the file cannot release it again; a rightward first row takes no hook.
+        let codes = |text: &str| -> Vec<&'static str> {
+            lowered(text).diagnostics.iter().map(|d| d.code).collect()
+        };
+        let head = "wales 2 yarn a yarn b\n";
+        assert_eq!(
+            codes(&format!("{head}row a <- front \"KK\"\nreleasehook a\n")),
+            ["knit::carrier"]
+        );
+        assert_eq!(
+            codes(&format!(
+                "{head}row a front \"KK\"\nout a\nrow a <- front \"KK\"\n"
+            )),
+            Vec::<&str>::new()
+        );
+        assert_eq!(
+            codes(&format!(
+                "{head}inhook b\nrow a <- front \"KK\"\ninhook a\n"
+            )),
+            ["knit::carrier"]
+        );
+        let result = lowered(&format!("{head}out a\n"));
+        assert!(has_errors(&result.diagnostics));
+        assert!(result.diagnostics[0].message.contains("is not in"));
+    }
+}
