@@ -9,6 +9,7 @@ mod examples;
 mod generate;
 mod geometry;
 mod knitout;
+mod knitout_corpus;
 mod model;
 mod paths;
 mod properties;

@@ -1,0 +1,341 @@
+;!knitout-2
+;;Carriers: 1 2 3 4 5 6 7 8 9 10
+x-stitch-number 101
+inhook 1
+knit - f21 1
+knit - f19 1
+knit - f17 1
+knit - f15 1
+knit - f13 1
+knit - f11 1
+knit - f9 1
+knit - f7 1
+knit - f5 1
+knit - f3 1
+knit - f1 1
+knit + f2 1
+knit + f4 1
+knit + f6 1
+knit + f8 1
+knit + f10 1
+knit + f12 1
+knit + f14 1
+knit + f16 1
+knit + f18 1
+knit + f20 1
+x-stitch-number 102
+knit - f21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - f16 1
+knit - f15 1
+knit - f14 1
+knit - f13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - f8 1
+knit - f7 1
+knit - f6 1
+knit - f5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+releasehook 1
+knit + f1 1
+knit + f2 1
+knit + f3 1
+knit + f4 1
+knit + f5 1
+knit + f6 1
+knit + f7 1
+knit + f8 1
+knit + f9 1
+knit + f10 1
+knit + f11 1
+knit + f12 1
+knit + f13 1
+knit + f14 1
+knit + f15 1
+knit + f16 1
+knit + f17 1
+knit + f18 1
+knit + f19 1
+knit + f20 1
+knit + f21 1
+knit - f21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - f16 1
+knit - f15 1
+knit - f14 1
+knit - f13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - f8 1
+knit - f7 1
+knit - f6 1
+knit - f5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+x-stitch-number 102
+xfer f5 b5
+xfer f6 b6
+xfer f7 b7
+xfer f8 b8
+xfer f13 b13
+xfer f14 b14
+xfer f15 b15
+xfer f16 b16
+xfer f21 b21
+knit + f1 1
+knit + f2 1
+knit + f3 1
+knit + f4 1
+knit + b5 1
+knit + b6 1
+knit + b7 1
+knit + b8 1
+knit + f9 1
+knit + f10 1
+knit + f11 1
+knit + f12 1
+knit + b13 1
+knit + b14 1
+knit + b15 1
+knit + b16 1
+knit + f17 1
+knit + f18 1
+knit + f19 1
+knit + f20 1
+knit + b21 1
+knit - b21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - b16 1
+knit - b15 1
+knit - b14 1
+knit - b13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - b8 1
+knit - b7 1
+knit - b6 1
+knit - b5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+knit + f1 1
+knit + f2 1
+knit + f3 1
+knit + f4 1
+knit + b5 1
+knit + b6 1
+knit + b7 1
+knit + b8 1
+knit + f9 1
+knit + f10 1
+knit + f11 1
+knit + f12 1
+knit + b13 1
+knit + b14 1
+knit + b15 1
+knit + b16 1
+knit + f17 1
+knit + f18 1
+knit + f19 1
+knit + f20 1
+knit + b21 1
+knit - b21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - b16 1
+knit - b15 1
+knit - b14 1
+knit - b13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - b8 1
+knit - b7 1
+knit - b6 1
+knit - b5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+knit + f1 1
+knit + f2 1
+knit + f3 1
+knit + f4 1
+knit + b5 1
+knit + b6 1
+knit + b7 1
+knit + b8 1
+knit + f9 1
+knit + f10 1
+knit + f11 1
+knit + f12 1
+knit + b13 1
+knit + b14 1
+knit + b15 1
+knit + b16 1
+knit + f17 1
+knit + f18 1
+knit + f19 1
+knit + f20 1
+knit + b21 1
+knit - b21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - b16 1
+knit - b15 1
+knit - b14 1
+knit - b13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - b8 1
+knit - b7 1
+knit - b6 1
+knit - b5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+knit + f1 1
+knit + f2 1
+knit + f3 1
+knit + f4 1
+knit + b5 1
+knit + b6 1
+knit + b7 1
+knit + b8 1
+knit + f9 1
+knit + f10 1
+knit + f11 1
+knit + f12 1
+knit + b13 1
+knit + b14 1
+knit + b15 1
+knit + b16 1
+knit + f17 1
+knit + f18 1
+knit + f19 1
+knit + f20 1
+knit + b21 1
+knit - b21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - b16 1
+knit - b15 1
+knit - b14 1
+knit - b13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - b8 1
+knit - b7 1
+knit - b6 1
+knit - b5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+knit + f1 1
+knit + f2 1
+knit + f3 1
+knit + f4 1
+knit + b5 1
+knit + b6 1
+knit + b7 1
+knit + b8 1
+knit + f9 1
+knit + f10 1
+knit + f11 1
+knit + f12 1
+knit + b13 1
+knit + b14 1
+knit + b15 1
+knit + b16 1
+knit + f17 1
+knit + f18 1
+knit + f19 1
+knit + f20 1
+knit + b21 1
+knit - b21 1
+knit - f20 1
+knit - f19 1
+knit - f18 1
+knit - f17 1
+knit - b16 1
+knit - b15 1
+knit - b14 1
+knit - b13 1
+knit - f12 1
+knit - f11 1
+knit - f10 1
+knit - f9 1
+knit - b8 1
+knit - b7 1
+knit - b6 1
+knit - b5 1
+knit - f4 1
+knit - f3 1
+knit - f2 1
+knit - f1 1
+xfer b5 f5
+xfer b6 f6
+xfer b7 f7
+xfer b8 f8
+xfer b13 f13
+xfer b14 f14
+xfer b15 f15
+xfer b16 f16
+xfer b21 f21
+outhook 1
+drop f1
+drop f2
+drop f3
+drop f4
+drop f5
+drop f6
+drop f7
+drop f8
+drop f9
+drop f10
+drop f11
+drop f12
+drop f13
+drop f14
+drop f15
+drop f16
+drop f17
+drop f18
+drop f19
+drop f20
+drop f21
