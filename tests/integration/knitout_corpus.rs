@@ -171,10 +171,8 @@ fn trace(program: &str) -> MachineTrace {
                 let held = loops.entry(needle.to_string()).or_default();
                 *held = if words[0] == "knit" { 1 } else { *held + 1 };
             }
-            ["knit", _, needle] | ["drop", needle] => {
-                if loops.remove(*needle).unwrap_or(0) > 0 {
-                    trace.drops += 1;
-                }
+            ["knit", _, needle] | ["drop", needle] if loops.remove(*needle).unwrap_or(0) > 0 => {
+                trace.drops += 1;
             }
             ["xfer", from, to] => {
                 let moved = loops.remove(*from).unwrap_or(0);

@@ -187,22 +187,20 @@ impl Checker<'_, '_> {
                     }
                 }
             }
-            MachineStmt::Knitout(line) => {
-                if !is_extension(&line.value) {
-                    self.diagnostics.push(
-                        Diagnostic::error(
-                            "knit::knitout",
-                            format!("`{}` is not a knitout extension line", line.value),
-                            line.span,
-                        )
-                        .with_label("expected `x-NAME` and its arguments")
-                        .with_help(
-                            "`knitout` carries an `x-` extension such as \
-                             \"x-speed-number 100\"; stitches, transfers and carriers are \
-                             written from the diagram",
-                        ),
-                    );
-                }
+            MachineStmt::Knitout(line) if !is_extension(&line.value) => {
+                self.diagnostics.push(
+                    Diagnostic::error(
+                        "knit::knitout",
+                        format!("`{}` is not a knitout extension line", line.value),
+                        line.span,
+                    )
+                    .with_label("expected `x-NAME` and its arguments")
+                    .with_help(
+                        "`knitout` carries an `x-` extension such as \
+                         \"x-speed-number 100\"; stitches, transfers and carriers are \
+                         written from the diagram",
+                    ),
+                );
             }
             _ => {}
         }
