@@ -277,20 +277,31 @@ for path in sys.argv[1:]:
     except BaseException as error:
         print('FAILED', type(error).__name__, str(error).replace('\\n', ' ')[:200])
 ";
-    let output = Command::new(&python)
-        .arg("-c")
-        .arg(SCRIPT)
-        .args(runs.iter().map(|(_, path, _)| path))
-        .output()
-        .expect("KNITOUT_PYTHON runs");
-    let stdout = String::from_utf8_lossy(&output.stdout);
+    // Two interpreters, each on a contiguous half of the files (the simulation is
+    // single-threaded and most of the test's time); their verdicts are read back in order.
+    let half = runs.len().div_ceil(2);
+    let children: Vec<_> = runs
+        .chunks(half.max(1))
+        .map(|part| {
+            Command::new(&python)
+                .arg("-c")
+                .arg(SCRIPT)
+                .args(part.iter().map(|(_, path, _)| path))
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .expect("KNITOUT_PYTHON runs")
+        })
+        .collect();
+    let mut stdout = String::new();
+    let mut stderr = String::new();
+    for child in children {
+        let output = child.wait_with_output().expect("KNITOUT_PYTHON runs");
+        stdout.push_str(&String::from_utf8_lossy(&output.stdout));
+        stderr.push_str(&String::from_utf8_lossy(&output.stderr));
+    }
     let verdicts: Vec<&str> = stdout.lines().collect();
-    assert_eq!(
-        verdicts.len(),
-        runs.len(),
-        "{stdout}\n{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    assert_eq!(verdicts.len(), runs.len(), "{stdout}\n{stderr}");
     let mut failures = Vec::new();
     let mut ran = 0;
     for ((name, _, expected), verdict) in runs.iter().zip(&verdicts) {
