@@ -5,7 +5,7 @@
 //! forces are the same bits on any number of threads.
 
 use super::hinges::HingeKernel;
-use super::kernel::{ForceReport, Kernel, update_forces};
+use super::kernel::{ForceReport, Kernel};
 use crate::model::Model;
 
 pub struct ForceField<'m> {
@@ -51,26 +51,42 @@ impl<'m> ForceField<'m> {
 
     /// Net force on every mass, written into `forces`.
     pub fn forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> FieldReport {
-        let springs = self.springs.forces(positions, forces);
+        self.forces_then(positions, forces, &mut [], |_, _, _: &mut ()| {})
+    }
+
+    /// `forces`, and `then(i, F_i, &mut out[i])` for every mass in the same pass (Verlet's
+    /// update; see `Kernel::forces_then`).
+    pub fn forces_then<T: Send>(
+        &self,
+        positions: &[[f64; 3]],
+        forces: &mut [[f64; 3]],
+        out: &mut [T],
+        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+    ) -> FieldReport {
         if self.springs_only() {
             return FieldReport {
-                springs,
+                springs: self.springs.forces_then(positions, forces, out, then),
                 collapsed_hinges: 0,
             };
         }
-        // The hinges' terms, then one pass over the masses: each adds its hinges' terms,
-        // drops z on a planar model and counts in the largest force.
+        // The hinges' terms first; then one pass over the masses: each sums its springs, adds
+        // its hinges' terms, drops z on a planar model and counts in the largest force.
         let (terms, collapsed_hinges) = self.hinges.terms(positions);
         let planar = self.planar;
-        let mut report = update_forces(forces, |i, force| {
-            self.hinges.gather(i, &terms, force);
-            if planar {
-                force[2] = 0.0;
-            }
-        });
-        report.zero_length = springs.zero_length;
+        let springs = self.springs.forces_adjusted_then(
+            positions,
+            forces,
+            |i, force| {
+                self.hinges.gather(i, &terms, force);
+                if planar {
+                    force[2] = 0.0;
+                }
+            },
+            out,
+            then,
+        );
         FieldReport {
-            springs: report,
+            springs,
             collapsed_hinges,
         }
     }

@@ -17,9 +17,9 @@ use crate::model::Model;
 const PARALLEL_HINGES: usize = 4_000;
 const CHUNK: usize = 4096;
 
-/// A mass's place in one of its hinges: the hinge's index times 4 plus 0 for a, 1 for b, 2
-/// for c (one u32 per incidence, read in order by the mass's gather).
-const ROLE_BITS: u32 = 2;
+/// A hinge's force terms, one per mass (a, b, c): the gather adds its own term without a
+/// branch on the mass's role.
+pub(crate) type HingeTerms = [[f64; 2]; 3];
 
 /// One hinge's in-plane gradient and its terms at some positions.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -41,11 +41,14 @@ pub(crate) struct HingeKernel {
     /// Edges shorter than this leave the hinge without force (MODEL.md §4: 1e-12·p).
     tiny: f64,
     /// Every mass's hinges in hinge order: `incident[incident_start[i]..incident_start[i + 1]]`
-    /// (hinge << ROLE_BITS | role).
+    /// (hinge · 3 + role, role 0 for a, 1 for b, 2 for c: the index of its term).
     incident_start: Vec<u32>,
     incident: Vec<u32>,
-    /// Per hinge, scratch for the forces' first pass: k·sin φ times the gradient.
-    scratch: std::sync::Mutex<Vec<[[f64; 2]; 2]>>,
+    /// Per hinge, scratch for the forces' first pass: each mass's term.
+    scratch: std::sync::Mutex<Vec<HingeTerms>>,
+    /// Whether the processor has AVX2, for the terms four hinges at a time.
+    #[cfg(target_arch = "x86_64")]
+    avx2: bool,
 }
 
 impl HingeKernel {
@@ -61,6 +64,8 @@ impl HingeKernel {
             incident_start,
             incident,
             scratch: std::sync::Mutex::new(Vec::new()),
+            #[cfg(target_arch = "x86_64")]
+            avx2: std::is_x86_feature_detected!("avx2"),
         }
     }
 
@@ -127,33 +132,24 @@ impl HingeKernel {
         skipped
     }
 
-    /// Every hinge's force terms k·sin φ·∂θ/∂x_a and k·sin φ·∂θ/∂x_c (computed in parallel
-    /// chunks, each on its own), and the count of hinges skipped for a collapsed edge.
+    /// Every hinge's force terms (computed in parallel chunks, each on its own) and the count
+    /// of hinges skipped for a collapsed edge. With g_a = k·sin φ·∂θ/∂x_a and g_c likewise,
+    /// the terms are −g_a, g_a + g_c and −g_c: adding −g_a is subtracting g_a, bit for bit, so
+    /// a mass that adds its terms gets the numbers of the hinge-by-hinge scatter.
     pub fn terms(
         &self,
         positions: &[[f64; 3]],
-    ) -> (std::sync::MutexGuard<'_, Vec<[[f64; 2]; 2]>>, usize) {
+    ) -> (std::sync::MutexGuard<'_, Vec<HingeTerms>>, usize) {
         let mut scratch = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
-        scratch.resize(self.len(), [[0.0; 2]; 2]);
-        let fill = |(chunk, out): (usize, &mut [[[f64; 2]; 2]])| {
-            let mut skipped = 0;
-            for (k, o) in out.iter_mut().enumerate() {
-                let h = chunk * CHUNK + k;
-                *o = match self.state(h, positions) {
-                    Some(s) => {
-                        let t = self.k[h] * s.sin;
-                        [
-                            [t * s.grad_a[0], t * s.grad_a[1]],
-                            [t * s.grad_c[0], t * s.grad_c[1]],
-                        ]
-                    }
-                    None => {
-                        skipped += 1;
-                        [[0.0; 2]; 2]
-                    }
-                };
+        scratch.resize(self.len(), [[0.0; 2]; 3]);
+        let fill = |(chunk, out): (usize, &mut [HingeTerms])| {
+            #[cfg(target_arch = "x86_64")]
+            if self.avx2 {
+                // SAFETY: the only obligation of a `#[target_feature]` call: the processor has
+                // AVX2 (`HingeKernel::new` checked it at run time).
+                return unsafe { self.terms_avx2(chunk * CHUNK, positions, out) };
             }
-            skipped
+            self.terms_of(chunk * CHUNK, positions, out)
         };
         let skipped: usize = if self.len() < PARALLEL_HINGES {
             scratch.chunks_mut(CHUNK).enumerate().map(fill).sum()
@@ -163,19 +159,122 @@ impl HingeKernel {
         (scratch, skipped)
     }
 
+    /// The terms of hinges `first..first + out.len()`, one at a time; returns the hinges
+    /// skipped for a collapsed edge.
+    fn terms_of(&self, first: usize, positions: &[[f64; 3]], out: &mut [HingeTerms]) -> usize {
+        let mut skipped = 0;
+        for (h, o) in (first..).zip(out) {
+            *o = match self.state(h, positions) {
+                Some(s) => {
+                    let t = self.k[h] * s.sin;
+                    let ga = [t * s.grad_a[0], t * s.grad_a[1]];
+                    let gc = [t * s.grad_c[0], t * s.grad_c[1]];
+                    [
+                        [-ga[0], -ga[1]],
+                        [ga[0] + gc[0], ga[1] + gc[1]],
+                        [-gc[0], -gc[1]],
+                    ]
+                }
+                None => {
+                    skipped += 1;
+                    [[0.0; 2]; 3]
+                }
+            };
+        }
+        skipped
+    }
+
+    /// `terms_of` four hinges at a time in AVX2 registers: the same operations in the same
+    /// order (no fused multiply-add), so the same numbers; the divisions, the costly part,
+    /// run four to an instruction.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn terms_avx2(&self, first: usize, positions: &[[f64; 3]], out: &mut [HingeTerms]) -> usize {
+        use std::arch::x86_64::*;
+        const LANES: usize = 4;
+        let tiny2 = _mm256_set1_pd(self.tiny * self.tiny);
+        let full = out.len() - out.len() % LANES;
+        let mut skipped = 0;
+        for (group, out) in out[..full].chunks_exact_mut(LANES).enumerate() {
+            let h = first + group * LANES;
+            // Closures here would be compiled without AVX2 (and ran slower than scalar code):
+            // the registers are filled straight from arrays.
+            let m = &self.masses[h..h + LANES];
+            let (p0, p1, p2, p3) = (m[0], m[1], m[2], m[3]);
+            let a = [p0[0], p1[0], p2[0], p3[0]].map(|i| positions[i as usize]);
+            let b = [p0[1], p1[1], p2[1], p3[1]].map(|i| positions[i as usize]);
+            let c = [p0[2], p1[2], p2[2], p3[2]].map(|i| positions[i as usize]);
+            let ax = _mm256_set_pd(a[3][0], a[2][0], a[1][0], a[0][0]);
+            let ay = _mm256_set_pd(a[3][1], a[2][1], a[1][1], a[0][1]);
+            let bx = _mm256_set_pd(b[3][0], b[2][0], b[1][0], b[0][0]);
+            let by = _mm256_set_pd(b[3][1], b[2][1], b[1][1], b[0][1]);
+            let cx = _mm256_set_pd(c[3][0], c[2][0], c[1][0], c[0][0]);
+            let cy = _mm256_set_pd(c[3][1], c[2][1], c[1][1], c[0][1]);
+            let (e1x, e1y) = (_mm256_sub_pd(bx, ax), _mm256_sub_pd(by, ay));
+            let (e2x, e2y) = (_mm256_sub_pd(cx, bx), _mm256_sub_pd(cy, by));
+            let l1 = _mm256_add_pd(_mm256_mul_pd(e1x, e1x), _mm256_mul_pd(e1y, e1y));
+            let l2 = _mm256_add_pd(_mm256_mul_pd(e2x, e2x), _mm256_mul_pd(e2y, e2y));
+            let valid = _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_GE_OQ>(l1, tiny2),
+                _mm256_cmp_pd::<_CMP_GE_OQ>(l2, tiny2),
+            );
+            let norm = _mm256_sqrt_pd(_mm256_mul_pd(l1, l2));
+            let cos_t = _mm256_div_pd(
+                _mm256_add_pd(_mm256_mul_pd(e1x, e2x), _mm256_mul_pd(e1y, e2y)),
+                norm,
+            );
+            let sin_t = _mm256_div_pd(
+                _mm256_sub_pd(_mm256_mul_pd(e1x, e2y), _mm256_mul_pd(e1y, e2x)),
+                norm,
+            );
+            let rest = &self.rest[h..h + LANES];
+            let c0 = _mm256_set_pd(rest[3][0], rest[2][0], rest[1][0], rest[0][0]);
+            let s0 = _mm256_set_pd(rest[3][1], rest[2][1], rest[1][1], rest[0][1]);
+            let k = &self.k[h..h + LANES];
+            let k = _mm256_set_pd(k[3], k[2], k[1], k[0]);
+            let sin = _mm256_sub_pd(_mm256_mul_pd(sin_t, c0), _mm256_mul_pd(cos_t, s0));
+            let t = _mm256_mul_pd(k, sin);
+            // Flipping the sign bit is the scalar code's negation, signed zeros included.
+            let sign = _mm256_set1_pd(-0.0);
+            let ga = [
+                _mm256_mul_pd(t, _mm256_div_pd(_mm256_xor_pd(e1y, sign), l1)),
+                _mm256_mul_pd(t, _mm256_div_pd(e1x, l1)),
+            ];
+            let gc = [
+                _mm256_mul_pd(t, _mm256_div_pd(_mm256_xor_pd(e2y, sign), l2)),
+                _mm256_mul_pd(t, _mm256_div_pd(e2x, l2)),
+            ];
+            let terms: [[f64; LANES]; 6] = [
+                bytemuck::cast(_mm256_and_pd(valid, _mm256_xor_pd(ga[0], sign))),
+                bytemuck::cast(_mm256_and_pd(valid, _mm256_xor_pd(ga[1], sign))),
+                bytemuck::cast(_mm256_and_pd(valid, _mm256_add_pd(ga[0], gc[0]))),
+                bytemuck::cast(_mm256_and_pd(valid, _mm256_add_pd(ga[1], gc[1]))),
+                bytemuck::cast(_mm256_and_pd(valid, _mm256_xor_pd(gc[0], sign))),
+                bytemuck::cast(_mm256_and_pd(valid, _mm256_xor_pd(gc[1], sign))),
+            ];
+            for (l, o) in out.iter_mut().enumerate() {
+                *o = [
+                    [terms[0][l], terms[1][l]],
+                    [terms[2][l], terms[3][l]],
+                    [terms[4][l], terms[5][l]],
+                ];
+            }
+            skipped += LANES - (_mm256_movemask_pd(valid) as u32).count_ones() as usize;
+        }
+        skipped + self.terms_of(first + full, positions, &mut out[full..])
+    }
+
     /// Adds mass `i`'s hinges' `terms` to its force, in hinge order: the same additions in
     /// the same order as adding each hinge's terms to its three masses hinge after hinge, so
     /// the per-mass pass parallelises without a scatter and without changing a bit.
     #[inline]
-    pub fn gather(&self, i: usize, terms: &[[[f64; 2]; 2]], force: &mut [f64; 3]) {
+    pub fn gather(&self, i: usize, terms: &[HingeTerms], force: &mut [f64; 3]) {
         let range = self.incident_start[i] as usize..self.incident_start[i + 1] as usize;
-        for &code in &self.incident[range] {
-            let [ga, gc] = terms[(code >> ROLE_BITS) as usize];
-            match code & ((1 << ROLE_BITS) - 1) {
-                0 => (0..2).for_each(|d| force[d] -= ga[d]),
-                1 => (0..2).for_each(|d| force[d] += ga[d] + gc[d]),
-                _ => (0..2).for_each(|d| force[d] -= gc[d]),
-            }
+        let terms = terms.as_flattened();
+        for &index in &self.incident[range] {
+            let term = terms[index as usize];
+            force[0] += term[0];
+            force[1] += term[1];
         }
     }
 
@@ -255,7 +354,7 @@ fn incidences(masses: &[[u32; 3]], mass_count: usize) -> (Vec<u32>, Vec<u32>) {
     let mut incident = vec![0u32; start[mass_count] as usize];
     for (h, hinge) in masses.iter().enumerate() {
         for (role, &m) in hinge.iter().enumerate() {
-            incident[next[m as usize] as usize] = (h as u32) << ROLE_BITS | role as u32;
+            incident[next[m as usize] as usize] = (3 * h + role) as u32;
             next[m as usize] += 1;
         }
     }
@@ -298,6 +397,8 @@ mod tests {
                         incident_start,
                         incident,
                         scratch: Default::default(),
+                        #[cfg(target_arch = "x86_64")]
+                        avx2: kernel.avx2,
                     };
                     single.add_forces(&local(&plus), &mut fp);
                     single.add_forces(&local(&minus), &mut fm);
@@ -333,6 +434,40 @@ mod tests {
         let mut forces = vec![[0.0; 3]; model.positions.len()];
         kernel.add_forces(&model.positions, &mut forces);
         assert!(forces.iter().flatten().all(|f| f.abs() < 1e-12));
+    }
+
+    /// The AVX2 terms against the portable ones, bit for bit, with a collapsed hinge and a
+    /// hinge count that leaves a scalar remainder (a processor without AVX2 has only the
+    /// portable terms, and the test says so).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn every_processor_gets_the_same_hinge_terms() {
+        let (model, mut positions) = test_support::bent_case();
+        let mut kernel = HingeKernel::new(&model);
+        if !kernel.avx2 {
+            eprintln!("no AVX2 here: only the portable terms ran");
+            return;
+        }
+        let [a, b, _] = kernel.masses[5];
+        positions[b as usize] = positions[a as usize];
+        if kernel.len().is_multiple_of(4) {
+            kernel.masses.pop();
+        }
+        let bits = |kernel: &HingeKernel| {
+            let (terms, skipped) = kernel.terms(&positions);
+            let mut bits: Vec<u64> = terms
+                .as_flattened()
+                .as_flattened()
+                .iter()
+                .map(|v| v.to_bits())
+                .collect();
+            bits.push(skipped as u64);
+            bits
+        };
+        let vector = bits(&kernel);
+        assert!(vector.last().is_some_and(|&skipped| skipped >= 1));
+        kernel.avx2 = false;
+        assert_eq!(vector, bits(&kernel));
     }
 
     /// The per-mass gather adds the same terms in the same order as adding every hinge's

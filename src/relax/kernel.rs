@@ -175,12 +175,26 @@ impl<'m> Kernel<'m> {
         out: &mut [T],
         then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
     ) -> ForceReport {
+        self.forces_adjusted_then(positions, forces, |_, _| {}, out, then)
+    }
+
+    /// `forces_then` with `adjust(i, &mut F_i)` applied to each mass's spring force before it
+    /// is counted and handed to `then`: the other forces of a mass (its hinges, the planar
+    /// projection) join in the same pass over the masses.
+    pub(crate) fn forces_adjusted_then<T: Send>(
+        &self,
+        positions: &[[f64; 3]],
+        forces: &mut [[f64; 3]],
+        adjust: impl Fn(usize, &mut [f64; 3]) + Sync,
+        out: &mut [T],
+        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+    ) -> ForceReport {
         let n = self.masses();
         assert!(out.is_empty() || out.len() == n, "one output per mass");
         let merge = ForceReport::merge;
         let measured = self.measure(positions);
         let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
-            let report = self.sum_tensions_in(&measured, start, positions, forces);
+            let report = self.sum_tensions_in(&measured, start, positions, forces, &adjust);
             for (k, o) in out.iter_mut().enumerate() {
                 then(start + k, &forces[k], o);
             }
@@ -285,38 +299,6 @@ impl<'m> Kernel<'m> {
     pub fn end_other(&self, e: usize) -> u32 {
         self.ends[e].other
     }
-}
-
-/// `update(i, &mut forces[i])` for every mass, then the largest of the updated forces, on
-/// rayon's threads from `MAP_PARALLEL_THRESHOLD` masses: each mass on its own, and the chunks'
-/// reports merged in mass order, so the split cannot change a number.
-pub(crate) fn update_forces(
-    forces: &mut [[f64; 3]],
-    update: impl Fn(usize, &mut [f64; 3]) + Sync,
-) -> ForceReport {
-    let chunk = |(c, out): (usize, &mut [[f64; 3]])| {
-        let mut report = ForceReport::default();
-        for (k, force) in out.iter_mut().enumerate() {
-            update(c * MAP_CHUNK + k, force);
-            report.note(c * MAP_CHUNK + k, *force);
-        }
-        report
-    };
-    let mut report = if forces.len() < MAP_PARALLEL_THRESHOLD {
-        forces
-            .chunks_mut(MAP_CHUNK)
-            .enumerate()
-            .map(chunk)
-            .fold(ForceReport::default(), ForceReport::merge)
-    } else {
-        forces
-            .par_chunks_mut(MAP_CHUNK)
-            .enumerate()
-            .map(chunk)
-            .reduce(ForceReport::default, ForceReport::merge)
-    };
-    report.max_force = report.max_force.sqrt();
-    report
 }
 
 impl ForceReport {

@@ -419,22 +419,13 @@ impl<'a> Run<'a> {
     ) {
         let positions = &self.positions;
         self.force_evaluations += 1;
-        if self.field.springs_only() {
-            self.report = self
-                .kernel
-                .forces_then(positions, &mut self.forces, out, |i, f, o| {
-                    then(i, &positions[i], f, o)
-                });
-            return;
-        }
-        // Version 2: every force is made before any mass is updated.
-        let report = self.field.forces(positions, &mut self.forces);
+        let report = self
+            .field
+            .forces_then(positions, &mut self.forces, out, |i, f, o| {
+                then(i, &positions[i], f, o)
+            });
         self.report = report.springs;
         self.collapsed_hinges = report.collapsed_hinges;
-        if !out.is_empty() {
-            let forces = &self.forces;
-            kernel::for_each_mass(out, |i, o| then(i, &positions[i], &forces[i], o));
-        }
     }
 
     /// The energy of the springs and hinges at `positions`.

@@ -160,19 +160,21 @@ impl Kernel<'_> {
         skipped + self.measure_springs(first + full, positions, &mut scale[full..])
     }
 
-    /// The second pass for masses `start..start + out.len()` (its report counts no skipped
-    /// ends: the first pass does).
+    /// The second pass for masses `start..start + out.len()`, each mass's sum passed through
+    /// `adjust` before it is counted (its report counts no skipped ends: the first pass does).
     pub(super) fn sum_tensions_in(
         &self,
         measured: &Measured,
         start: usize,
         positions: &[[f64; 3]],
         out: &mut [[f64; 3]],
+        adjust: &impl Fn(usize, &mut [f64; 3]),
     ) -> ForceReport {
         let mut report = ForceReport::default();
         for (offset, f) in out.iter_mut().enumerate() {
             let i = start + offset;
             *f = self.sum_on(measured, i, positions);
+            adjust(i, f);
             report.note(i, *f);
         }
         report
