@@ -5,9 +5,11 @@
 //! definite, so every step goes downhill; it falls back towards the floor after every full
 //! step. Version 2 has one equilibrium, so the shortest route to it is the right one, and
 //! near it the steps converge quadratically, which bounds the displacement error. After a
-//! full exact step the factor is tried once more at the new state (a chord step): near the
-//! equilibrium the Hessian barely changes between steps, so that step is as good as a new
-//! factorization's, and the factorization is what a step costs.
+//! full step the factor is kept: the next step solves the new state's system by conjugate
+//! gradients preconditioned with it, because near the equilibrium the Hessian barely changes
+//! between steps, a few triangular solves cost less than a factorization, and the
+//! factorization is what a step costs. When that does not converge in a few iterations (or
+//! meets negative curvature) the Hessian is factored anew.
 
 use super::direct::is_flat;
 use super::hessian::ExactHessian;
@@ -65,6 +67,65 @@ fn factor(
     }
 }
 
+/// The Newton step at the run's state, H·δ = F with H assembled there at the `floor` shift,
+/// by conjugate gradients preconditioned with the factor held from an earlier state; None
+/// when it meets a direction without positive curvature or has not reduced the residual to
+/// `preconditioned_tolerance` of |F| in `preconditioned_iterations` (the matrix is then
+/// factored anew). The sums run in a fixed order, so the step is the same on any thread count.
+fn preconditioned_step(
+    run: &mut Run,
+    hessian: &mut ExactHessian,
+    floor: f64,
+    params: &NewtonParams,
+) -> Option<Vec<[f64; 3]>> {
+    let d = hessian.dims();
+    hessian.assemble(run.model, run.hinges, &run.positions, floor);
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let mut residual: Vec<f64> = run.forces.iter().flat_map(|f| f[..d].to_vec()).collect();
+    let goal = params.preconditioned_tolerance * dot(&residual, &residual).sqrt();
+    let mut step = vec![0.0; residual.len()];
+    let mut direction = residual.clone();
+    hessian.solve_flat(&mut direction);
+    let mut along = dot(&residual, &direction);
+    let mut product = vec![0.0; residual.len()];
+    for _ in 0..params.preconditioned_iterations {
+        hessian.multiply(&direction, &mut product);
+        let curvature = dot(&direction, &product);
+        if !(curvature > 0.0 && along.is_finite()) {
+            return None;
+        }
+        let alpha = along / curvature;
+        for ((s, r), (p, q)) in step
+            .iter_mut()
+            .zip(residual.iter_mut())
+            .zip(direction.iter().zip(&product))
+        {
+            *s += alpha * p;
+            *r -= alpha * q;
+        }
+        if dot(&residual, &residual).sqrt() <= goal {
+            return Some(
+                step.chunks_exact(d)
+                    .map(|c| {
+                        let mut v = [0.0; 3];
+                        v[..d].copy_from_slice(c);
+                        v
+                    })
+                    .collect(),
+            );
+        }
+        let mut preconditioned = residual.clone();
+        hessian.solve_flat(&mut preconditioned);
+        let next = dot(&residual, &preconditioned);
+        let beta = next / along;
+        along = next;
+        for (p, z) in direction.iter_mut().zip(&preconditioned) {
+            *p = z + beta * *p;
+        }
+    }
+    None
+}
+
 /// Runs Newton from the run's state until ρ is below the tolerance and the last step
 /// moved no mass more than the displacement tolerance (an exact step wherever the Hessian is
 /// positive definite there).
@@ -80,19 +141,20 @@ pub(crate) fn run(
     let floor = params.shift_floor * unit;
     let mut shift = floor;
     let mut energy = run.energy(&run.positions);
-    // The length of the last full step on the exact factor still held, if it may be reused.
-    let mut reusable: Option<f64> = None;
+    // True after a full step: the factor held may precondition the next step's solve.
+    let mut held = false;
     loop {
         if !run.tell_progress(Solver::Newton, progress) || run.failure.is_some() {
             return Outcome::Stopped;
         }
-        let chord = reusable.take().and_then(|previous| {
-            let step = hessian.solve(&run.forces);
-            let length = largest(&step, run.wale_pitch);
-            (length <= params.chord_contraction * previous).then_some((step, length))
-        });
-        let (mut step, length, used) = match chord {
-            Some((step, length)) => (step, length, floor),
+        let preconditioned = std::mem::take(&mut held)
+            .then(|| preconditioned_step(run, &mut hessian, floor, params))
+            .flatten();
+        let (mut step, length, used) = match preconditioned {
+            Some(step) => {
+                let length = largest(&step, run.wale_pitch);
+                (step, length, floor)
+            }
             None => {
                 let Some(used) = factor(run, &mut hessian, shift, params) else {
                     return Outcome::Stalled;
@@ -161,9 +223,7 @@ pub(crate) fn run(
         run.steps += 1;
         energy = trial_energy;
         let full = t == 1.0 && strain <= limit;
-        if full && exact {
-            reusable = Some(length);
-        }
+        held = full;
         shift = if full {
             (used / params.shift_growth).max(floor)
         } else {

@@ -208,6 +208,37 @@ impl ExactHessian {
         )
     }
 
+    /// Coordinates per mass (2 on a planar model, else 3).
+    pub fn dims(&self) -> usize {
+        self.dims
+    }
+
+    /// y = A·x for the assembled matrix (stored as its lower triangle), in the flat order of
+    /// the coordinates: column by column, so the sums have a fixed order.
+    pub fn multiply(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        let pointers = self.pattern.col_ptr();
+        let rows = self.pattern.row_idx();
+        for (j, &xj) in x.iter().enumerate() {
+            let range = pointers[j] as usize..pointers[j + 1] as usize;
+            let mut mirror = 0.0;
+            for (&r, &v) in rows[range.clone()].iter().zip(&self.values[range]) {
+                let r = r as usize;
+                y[r] += v * xj;
+                if r != j {
+                    mirror += v * x[r];
+                }
+            }
+            y[j] += mirror;
+        }
+    }
+
+    /// Solves the last factored system in place for a flat `column` (the held factor as a
+    /// preconditioner, after the matrix was assembled anew).
+    pub fn solve_flat(&mut self, column: &mut [f64]) {
+        solve_llt(&self.symbolic, &self.factor, column, &mut self.buffer);
+    }
+
     /// Solves the last factored system for `rhs` (forces), returning the step; z stays 0 on a
     /// planar model.
     pub fn solve(&mut self, rhs: &[[f64; 3]]) -> Vec<[f64; 3]> {

@@ -141,10 +141,14 @@ pub struct NewtonParams {
     /// The line search halves the step down to this fraction of it before it raises the
     /// shift instead.
     pub smallest_fraction: f64,
-    /// After a full exact step the factor is reused at the new state when its step is at most
-    /// this fraction of the last one (the chord step converges about as fast as Newton's
-    /// there); otherwise the Hessian is factored anew.
-    pub chord_contraction: f64,
+    /// After a full step the next one is solved by conjugate gradients preconditioned with
+    /// the factor held, for at most this many iterations (each a product with the new Hessian
+    /// and a pair of triangular solves, together a fraction of a factorization); if it has
+    /// not converged by then the Hessian is factored anew.
+    pub preconditioned_iterations: usize,
+    /// Those iterations stop when the residual of H·δ = F is this fraction of |F|: the step is
+    /// then the Newton step to about that fraction, so it still bounds the displacement error.
+    pub preconditioned_tolerance: f64,
 }
 
 impl Default for NewtonParams {
@@ -157,7 +161,8 @@ impl Default for NewtonParams {
             longest_step: 0.5,
             armijo: 1e-4,
             smallest_fraction: 1e-4,
-            chord_contraction: 0.1,
+            preconditioned_iterations: 4,
+            preconditioned_tolerance: 1e-3,
         }
     }
 }
