@@ -12,6 +12,10 @@ pub use crate::syntax::ast::CarrierOp;
 /// 0 to 9, Shima Seiki's 101, 102, …).
 pub const MAX_STITCH_NUMBER: i64 = 999;
 
+/// The carriers a machine has when the file does not say (`carriers`): ten, as on the Shima
+/// Seiki SWG091N2 the export names by default, or one per yarn when there are more yarns.
+pub const DEFAULT_CARRIERS: u32 = 10;
+
 /// `x-NAME` and its arguments on one line, without a comment: what a `knitout` directive may
 /// carry.
 pub fn is_extension(line: &str) -> bool {
@@ -34,6 +38,9 @@ pub struct MachineSetup {
     pub position: Option<String>,
     pub width: Option<u32>,
     pub carriers: Option<u32>,
+    /// Each yarn's knitout carrier (its `carrier N`, else its place among the yarns from 1);
+    /// empty for a setup built without a file, which means the places.
+    pub yarn_carriers: Vec<u32>,
     pub directives: Vec<Directive>,
 }
 
@@ -68,6 +75,14 @@ pub enum DirectiveKind {
 }
 
 impl MachineSetup {
+    /// The knitout carrier of yarn `yarn` (0-based).
+    pub fn carrier(&self, yarn: u32) -> u32 {
+        self.yarn_carriers
+            .get(yarn as usize)
+            .copied()
+            .unwrap_or(yarn + 1)
+    }
+
     /// The stitch number each row is knitted with: the last `stitch` before it, if any.
     pub fn row_stitches(&self, rows: usize) -> Vec<Option<u32>> {
         let mut stitches = vec![None; rows];

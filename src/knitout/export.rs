@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use super::{NeedleMap, knitting_racking, racking_text};
-use crate::diagram::directives::Carriers;
+use crate::diagram::directives::{Carriers, DEFAULT_CARRIERS};
 use crate::diagram::{
     Bed, Diagram, Direction, DirectiveKind, EventKind, Needle, Op, Params, column,
 };
@@ -14,14 +14,13 @@ use crate::diagram::{
 const MACHINE: &str = "SWG091N2";
 const GAUGE: u32 = 15;
 const POSITION: &str = "Keep";
-const MACHINE_CARRIERS: usize = 10;
 
 /// Prefix of the comments that carry what knitout has no place for (pattern name, parameters,
 /// exact yarn names and colours, courses); [`super::import`] reads them back.
 pub(super) const META: &str = ";knitc ";
 
-/// The knitout program for a diagram. Wale N is needle N on both beds; yarn i (0-based) is
-/// carrier i + 1.
+/// The knitout program for a diagram. Wale N is needle N on both beds; a yarn is its
+/// `carrier` ([`crate::diagram::MachineSetup::carrier`]).
 pub fn export(diagram: &Diagram) -> String {
     let mut out = String::new();
     header(diagram, &mut out);
@@ -42,7 +41,8 @@ pub fn export(diagram: &Diagram) -> String {
     }
     writer.events(diagram.rows.len());
     for (yarn, op) in writer.carriers.take_out() {
-        let _ = writeln!(writer.out, "{} {}", op.keyword(), yarn + 1);
+        let carrier = diagram.machine.carrier(yarn);
+        let _ = writeln!(writer.out, "{} {carrier}", op.keyword());
     }
     let mut out = writer.out;
     take_off(diagram, &mut out);
@@ -111,11 +111,12 @@ fn header(diagram: &Diagram, out: &mut String) {
             .chars()
             .map(|c| if c == '-' { '_' } else { c })
             .collect();
-        let _ = writeln!(out, ";;Yarn-{}: 0-0 {plain}", i + 1);
+        let carrier = setup.carrier(i as u32);
+        let _ = writeln!(out, ";;Yarn-{carrier}: 0-0 {plain}");
     }
     let count = match setup.carriers {
         Some(n) => n as usize,
-        None => diagram.yarns.len().max(MACHINE_CARRIERS),
+        None => diagram.yarns.len().max(DEFAULT_CARRIERS as usize),
     };
     let carriers = (1..=count)
         .map(|c| c.to_string())
@@ -131,7 +132,7 @@ fn header(diagram: &Diagram, out: &mut String) {
         let _ = writeln!(
             out,
             "{META}yarn {} {} color \"{}\"{radius}",
-            i + 1,
+            setup.carrier(i as u32),
             yarn.name,
             yarn.color_hex()
         );
@@ -257,7 +258,8 @@ impl PassWriter<'_> {
                 DirectiveKind::Carrier { op, yarn } => {
                     // The lowering refused what the carriers cannot do.
                     let _ = self.carriers.apply(*op, *yarn);
-                    let _ = writeln!(self.out, "{} {}", op.keyword(), yarn + 1);
+                    let carrier = diagram.machine.carrier(*yarn);
+                    let _ = writeln!(self.out, "{} {carrier}", op.keyword());
                 }
                 DirectiveKind::Miss {
                     yarn,
@@ -266,7 +268,7 @@ impl PassWriter<'_> {
                 } => {
                     self.bring_in(*yarn, *direction);
                     for needle in needles {
-                        let (sign, carrier) = (sign(*direction), yarn + 1);
+                        let (sign, carrier) = (sign(*direction), diagram.machine.carrier(*yarn));
                         let _ = writeln!(self.out, "miss {sign} {} {carrier}", knitout(*needle));
                     }
                 }
@@ -277,14 +279,15 @@ impl PassWriter<'_> {
     /// Brings the carrier in for a pass when it is out.
     fn bring_in(&mut self, yarn: u32, direction: Direction) {
         if let Some(op) = self.carriers.bring_in(yarn, direction) {
-            let _ = writeln!(self.out, "{} {}", op.keyword(), yarn + 1);
+            let carrier = self.diagram.machine.carrier(yarn);
+            let _ = writeln!(self.out, "{} {carrier}", op.keyword());
         }
     }
 
     fn row(&mut self, r: usize) {
         let diagram = self.diagram;
         let row = &diagram.rows[r];
-        let carrier = row.yarn as usize + 1;
+        let carrier = diagram.machine.carrier(row.yarn);
         let sign = sign(row.direction);
         let _ = writeln!(self.out, "{META}course {}", row.course);
         self.rack(knitting_racking(diagram.gating));
@@ -497,6 +500,35 @@ mod tests {
                 "drop f4",
             ]
         );
+    }
+
+    #[test]
+    fn a_yarn_is_its_carrier() {
+        let program = export_text(
+            "wales 2 carriers 6 yarn a carrier 3 yarn b carrier 5\nrow a front \"KK\"\n\
+             miss b <- f2\nrow b <- front \"KK\"\nout a\n",
+        );
+        assert!(
+            program.contains(";;Yarn-3: 0-0 a\n;;Yarn-5: 0-0 b\n"),
+            "{program}"
+        );
+        assert!(program.contains(";knitc yarn 3 a color"), "{program}");
+        assert!(program.contains(";;Carriers: 1 2 3 4 5 6\n"), "{program}");
+        assert_eq!(
+            body(&program)[..9],
+            [
+                "in 3",
+                "knit + f1 3",
+                "knit + f2 3",
+                "inhook 5",
+                "miss - f2 5",
+                "knit - f2 5",
+                "knit - f1 5",
+                "releasehook 5",
+                "out 3",
+            ]
+        );
+        assert_eq!(body(&program)[9], "outhook 5");
     }
 
     #[test]

@@ -14,6 +14,8 @@ pub(super) struct YarnDecl {
     pub name: String,
     pub color: Option<[u8; 3]>,
     pub radius: Option<f64>,
+    /// The knitout carrier, when it is not the yarn's place among the yarns.
+    pub carrier: Option<u32>,
     /// Written as a comment after the declaration (where the yarn came from).
     pub note: String,
 }
@@ -98,6 +100,9 @@ pub(super) fn write(file: &KnitFile) -> String {
         }
         if let Some(radius) = yarn.radius {
             let _ = write!(line, " radius {radius:?}");
+        }
+        if let Some(carrier) = yarn.carrier {
+            let _ = write!(line, " carrier {carrier}");
         }
         if !yarn.note.is_empty() {
             let _ = write!(line, "  # {}", yarn.note);
@@ -358,6 +363,7 @@ mod tests {
                 name: "a".to_owned(),
                 color: None,
                 radius: None,
+                carrier: None,
                 note: String::new(),
             }],
             params: Vec::new(),

@@ -131,6 +131,8 @@ pub struct YarnDecl {
     pub name: Ident,
     pub colors: Vec<StringLit>,
     pub radii: Vec<NumberLit>,
+    /// `carrier N`: the yarn's knitout carrier (else its place among the yarns, from 1).
+    pub carriers: Vec<NumberLit>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]

@@ -57,6 +57,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::cross | Rule::kw_over | Rule::kw_under => "`over` or `under`",
         Rule::kw_color => "`color`",
         Rule::kw_radius => "`radius`",
+        Rule::kw_carrier => "`carrier`",
         Rule::EOI => "end of file",
         _ => return None,
     })

@@ -76,11 +76,13 @@ impl Builder<'_, '_> {
                 let name = ident(inner.next()?);
                 let mut colors = Vec::new();
                 let mut radii = Vec::new();
+                let mut carriers = Vec::new();
                 for attribute in inner {
                     let rule = attribute.as_rule();
                     let value = attribute.into_inner().find(|p| !is_keyword(p.as_rule()))?;
                     match rule {
                         Rule::yarn_color => colors.push(self.string(value)),
+                        Rule::yarn_carrier => carriers.push(self.number(value)),
                         _ => radii.push(self.number(value)),
                     }
                 }
@@ -88,6 +90,7 @@ impl Builder<'_, '_> {
                     name,
                     colors,
                     radii,
+                    carriers,
                 })
             }
             Rule::set_stmt => {
@@ -414,6 +417,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_yarn
             | Rule::kw_color
             | Rule::kw_radius
+            | Rule::kw_carrier
             | Rule::kw_set
             | Rule::kw_row
             | Rule::kw_course

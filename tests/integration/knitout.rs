@@ -623,19 +623,15 @@ fn stitch_numbers_survive_import_and_export_before_the_same_passes() {
     let expected: Vec<_> = [("-", five, 6)]
         .into_iter()
         .chain((0..4).map(|r| (if r % 2 == 0 { "+" } else { "-" }, three.clone(), 6)))
-        .map(|(d, s, n)| (d.to_owned(), "1".to_owned(), s, n))
+        .map(|(d, s, n)| (d.to_owned(), "3".to_owned(), s, n))
         .collect();
     assert_eq!(
         passes_with_stitch_numbers(&exported),
         expected,
         "{exported}"
     );
-    // The source's passes, on carrier 3.
-    let source_passes: Vec<_> = passes_with_stitch_numbers(&program)
-        .into_iter()
-        .map(|(d, _, s, n)| (d, "1".to_owned(), s, n))
-        .collect();
-    assert_eq!(source_passes, expected);
+    // The source's passes, on the same carrier 3.
+    assert_eq!(passes_with_stitch_numbers(&program), expected);
 }
 
 /// A gauge-7 Kniterate program (the Kniterate backend's small square) keeps its machine,

@@ -141,6 +141,7 @@ fn directives(setup: &MachineSetup) -> impl PartialEq + std::fmt::Debug + '_ {
         &setup.position,
         setup.width,
         setup.carriers,
+        &setup.yarn_carriers,
     );
     (header, placed)
 }
@@ -151,6 +152,8 @@ fn directives(setup: &MachineSetup) -> impl PartialEq + std::fmt::Debug + '_ {
 struct MachineTrace {
     stitches: usize,
     stitch_numbers: Vec<Option<u32>>,
+    /// The carrier of each stitch, in order.
+    carriers: Vec<String>,
     drops: usize,
     /// Needles still holding loops at the end.
     held_at_end: usize,
@@ -165,9 +168,10 @@ fn trace(program: &str) -> MachineTrace {
         let code = line.split(';').next().unwrap_or("");
         let words: Vec<&str> = code.split_whitespace().collect();
         match words.as_slice() {
-            ["knit" | "tuck", _, needle, _, ..] => {
+            ["knit" | "tuck", _, needle, carrier, ..] => {
                 trace.stitches += 1;
                 trace.stitch_numbers.push(stitch);
+                trace.carriers.push(carrier.to_string());
                 let held = loops.entry(needle.to_string()).or_default();
                 *held = if words[0] == "knit" { 1 } else { *held + 1 };
             }
@@ -216,6 +220,8 @@ fn every_import_survives_export_and_import_again_with_its_drops_stitch_numbers_a
             source.stitch_numbers, export.stitch_numbers,
             "{name}: stitch numbers"
         );
+        // Every stitch on the source's carrier: a program on carriers 3 and 5 stays on them.
+        assert_eq!(source.carriers, export.carriers, "{name}: carriers");
         // The export drops what the source dropped, and then takes off what it left on.
         assert_eq!(
             source.drops + source.held_at_end,

@@ -7,7 +7,9 @@ use super::check::{Checker, Cost};
 use super::header::{Header, closest};
 use super::machine::Machine;
 use crate::diagnostics::{Diagnostic, Span};
-use crate::diagram::directives::{CarrierRefusal, Carriers, MAX_STITCH_NUMBER, is_extension};
+use crate::diagram::directives::{
+    CarrierRefusal, Carriers, DEFAULT_CARRIERS, MAX_STITCH_NUMBER, is_extension,
+};
 use crate::diagram::*;
 use crate::syntax::ast::{CarrierOp, Ident, IntLit, MachineStmt, Statement, StatementKind};
 
@@ -109,8 +111,8 @@ pub(super) fn machine_header(
                     .with_label("the machine's carriers are 1..N");
                     match found < low {
                         true => d.with_help(format!(
-                            "yarn i is carrier i (in declaration order): {yarns} yarns need at \
-                             least {low} carriers"
+                            "each yarn has a carrier of its own: {yarns} yarns need at least \
+                             {low} carriers"
                         )),
                         false => d.with_help(format!("machines have 1 to {MAX_CARRIERS} carriers")),
                     }
@@ -119,7 +121,108 @@ pub(super) fn machine_header(
             _ => {}
         }
     }
+    setup.yarn_carriers = yarn_carriers(statements, header, setup.carriers, diagnostics);
     setup
+}
+
+/// Each yarn's knitout carrier: its `carrier N`, else its place among the yarns (from 1). A
+/// carrier must be one of the machine's (1 to `carriers`, by default ten or one per yarn), and
+/// holds one yarn.
+fn yarn_carriers(
+    statements: &[Statement],
+    header: &Header,
+    carriers: Option<u32>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<u32> {
+    let count = carriers.unwrap_or((header.yarns.len() as u32).max(DEFAULT_CARRIERS));
+    let mut numbers: Vec<u32> = (1..=header.yarns.len() as u32).collect();
+    // Where each yarn's carrier is given (its `carrier N`, or the yarn's name for its place).
+    let mut given: Vec<Option<Span>> = vec![None; header.yarns.len()];
+    for statement in statements {
+        let StatementKind::Yarn(decl) = &statement.kind else {
+            continue;
+        };
+        let Some(yarn) = header.yarn_index(&decl.name.name) else {
+            continue;
+        };
+        // A second declaration of the name is reported by the header checks.
+        if header.yarns[yarn as usize].span != statement.span {
+            continue;
+        }
+        for (i, literal) in decl.carriers.iter().enumerate() {
+            let value = literal.value;
+            let d = if i > 0 {
+                Diagnostic::error("knit::duplicate", "`carrier` is given twice", literal.span)
+                    .with_label("second carrier")
+                    .with_help("a yarn is on one carrier: keep one")
+            } else if value.fract() != 0.0 || !value.is_finite() {
+                Diagnostic::error(
+                    "knit::yarn_carrier",
+                    format!("carrier {value} is not a carrier number"),
+                    literal.span,
+                )
+                .with_label("not a whole number")
+                .with_help(format!(
+                    "carriers are numbered 1 to {count}, as knitout's `;;Carriers:` lists them"
+                ))
+            } else if !(1.0..=f64::from(count)).contains(&value) {
+                let help = match carriers {
+                    Some(_) => format!("the machine's carriers are 1 to {count} (`carriers`)"),
+                    None => format!(
+                        "the machine has {count} carriers unless the header says `carriers N`"
+                    ),
+                };
+                Diagnostic::error(
+                    "knit::yarn_carrier",
+                    format!("carrier {value} is not one of the machine's {count} carriers"),
+                    literal.span,
+                )
+                .with_label("no such carrier")
+                .with_help(help)
+            } else {
+                numbers[yarn as usize] = value as u32;
+                given[yarn as usize] = Some(literal.span);
+                continue;
+            };
+            diagnostics.push(d);
+        }
+    }
+    for later in 0..numbers.len() {
+        let Some(first) = (0..later).find(|&y| numbers[y] == numbers[later]) else {
+            continue;
+        };
+        let at = |y: usize| given[y].unwrap_or(header.yarns[y].span);
+        let (names, carrier) = (&header.yarns, numbers[later]);
+        let place = |y: usize| match given[y] {
+            Some(_) => String::new(),
+            None => " (its place among the yarns: it names no `carrier`)".to_owned(),
+        };
+        diagnostics.push(
+            Diagnostic::error(
+                "knit::yarn_carrier",
+                format!(
+                    "yarns {} and {} are both on carrier {carrier}",
+                    names[first].name, names[later].name
+                ),
+                at(later),
+            )
+            .with_label(format!(
+                "yarn {} on carrier {carrier}{}",
+                names[later].name,
+                place(later)
+            ))
+            .with_related(
+                at(first),
+                format!(
+                    "yarn {} on carrier {carrier}{}",
+                    names[first].name,
+                    place(first)
+                ),
+            )
+            .with_help("a carrier holds one yarn: give each yarn its own `carrier N`"),
+        );
+    }
+    numbers
 }
 
 /// `value` when it lies in `low..=high`, else the diagnostic `error` makes of it.
@@ -514,5 +617,56 @@ mod tests {
         let result = lowered(&format!("{head}out a\n"));
         assert!(has_errors(&result.diagnostics));
         assert!(result.diagnostics[0].message.contains("is not in"));
+    }
+
+    #[test]
+    fn a_yarn_names_its_carrier_and_a_carrier_holds_one_yarn() {
+        let result = lowered("wales 1 yarn a carrier 3 yarn b\nrow a front \"K\"\n");
+        assert!(result.diagnostics.is_empty(), "{:#?}", result.diagnostics);
+        assert_eq!(result.diagram.unwrap().machine.yarn_carriers, [3, 2]);
+        // (code, message, label, related label) of each error.
+        let errors = |text: &str| -> Vec<(&'static str, String, String, Vec<String>)> {
+            lowered(&format!("{text}\nrow a front \"K\"\n"))
+                .diagnostics
+                .iter()
+                .map(|d| {
+                    let related = d.related.iter().map(|(_, label)| label.clone()).collect();
+                    (d.code, d.message.clone(), d.label.clone(), related)
+                })
+                .collect()
+        };
+        let head = "wales 1 carriers 4 yarn a";
+        let out_of_range = errors(&format!("{head} carrier 5"));
+        assert_eq!(out_of_range.len(), 1);
+        assert_eq!(
+            out_of_range[0].1,
+            "carrier 5 is not one of the machine's 4 carriers"
+        );
+        assert_eq!(
+            errors("wales 1 yarn a carrier 11")[0].0,
+            "knit::yarn_carrier"
+        );
+        assert_eq!(
+            errors("wales 1 yarn a carrier 0")[0].0,
+            "knit::yarn_carrier"
+        );
+        let fraction = errors(&format!("{head} carrier 2.5"));
+        assert_eq!(fraction[0].1, "carrier 2.5 is not a carrier number");
+        assert_eq!(fraction[0].2, "not a whole number");
+        assert_eq!(
+            errors(&format!("{head} carrier 2 carrier 3"))[0].0,
+            "knit::duplicate"
+        );
+        // Two yarns on one carrier: both are labelled, the one without `carrier` by its place.
+        let shared = errors(&format!("{head} carrier 2 yarn b"));
+        assert_eq!(shared.len(), 1);
+        assert_eq!(shared[0].1, "yarns a and b are both on carrier 2");
+        assert_eq!(
+            shared[0].2,
+            "yarn b on carrier 2 (its place among the yarns: it names no `carrier`)"
+        );
+        assert_eq!(shared[0].3, ["yarn a on carrier 2"]);
+        let both = errors(&format!("{head} carrier 4 yarn b carrier 4"));
+        assert_eq!(both[0].2, "yarn b on carrier 4");
     }
 }

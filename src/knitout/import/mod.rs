@@ -484,6 +484,33 @@ mod tests {
     }
 
     #[test]
+    fn carriers_keep_their_numbers() {
+        // Carriers 3 and 5 of six: the yarns say so; carrier 12 of a machine the header does
+        // not describe raises the carriers past the ten of the default.
+        let text = ";!knitout-2\n;;Carriers: 1 2 3 4 5 6\nin 5\nin 3\nknit + f1 3\n\
+                    knit + f1 5\n";
+        let lines = body(text);
+        assert_eq!(
+            lines[1..4],
+            [
+                "carriers 6",
+                "yarn c3 carrier 3  # carrier 3",
+                "yarn c5 carrier 5  # carrier 5"
+            ]
+        );
+        let text = ";!knitout-2\nin 1\nin 12\nknit + f1 1\nknit + f1 12\n";
+        let lines = body(text);
+        assert_eq!(
+            lines[1..4],
+            [
+                "carriers 12",
+                "yarn c1  # carrier 1",
+                "yarn c12 carrier 12  # carrier 12"
+            ]
+        );
+    }
+
+    #[test]
     fn a_missing_version_line_and_an_unreadable_knitc_comment_are_warnings() {
         let (source, diagnostics) = import(";knitc wales many\nin 1\nknit + f1 1\n");
         assert!(source.is_some());

@@ -7,7 +7,7 @@ use super::machine::{Carrier, KnitoutNeedle, Pass, PassOp, Reader, Step, Stitch}
 use super::parse::is_identifier;
 use crate::diagnostics::{Diagnostic, Span, has_errors};
 use crate::diagram::courses::machine_courses;
-use crate::diagram::directives::{CarrierOp, Carriers};
+use crate::diagram::directives::{CarrierOp, Carriers, DEFAULT_CARRIERS};
 use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op};
 use crate::knitout::colors::{hex_color, named_color};
 use crate::knitout::knit_text::{self, Item, KnitFile, YarnDecl};
@@ -63,10 +63,33 @@ pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Optio
         wales: layout.wales,
         yarns: yarn_decls(&reader.carriers, &yarns),
         params: reader.meta.params.clone(),
-        machine: reader.machine.lines.clone(),
+        machine: machine_lines(reader, &yarns),
         body,
     };
     Some(knit_text::write(&file))
+}
+
+/// The machine header statements, with `carriers N` raised to the highest carrier a yarn is
+/// on when the machine's carriers (`;;Carriers:`, else ten or one per yarn) stop short of it.
+fn machine_lines(reader: &Reader, yarns: &[usize]) -> Vec<String> {
+    let mut lines = reader.machine.lines.clone();
+    let given = lines.iter().position(|l| l.starts_with("carriers "));
+    let count = given
+        .and_then(|i| lines[i]["carriers ".len()..].parse::<u32>().ok())
+        .unwrap_or((yarns.len() as u32).max(DEFAULT_CARRIERS));
+    let highest = yarns
+        .iter()
+        .filter_map(|&c| reader.carriers[c].name.parse::<u32>().ok())
+        .max()
+        .unwrap_or(0);
+    if highest > count {
+        let line = format!("carriers {highest}");
+        match given {
+            Some(i) => lines[i] = line,
+            None => lines.push(line),
+        }
+    }
+    lines
 }
 
 /// `N`, `N+2` or `N-1`: a wale as knitout needle N plus an offset.
@@ -275,15 +298,21 @@ pub(super) fn yarns(reader: &Reader, passes: &[&Pass]) -> Vec<usize> {
 
 /// The yarn declarations: names and colours from `;knitc yarn` comments, else from the
 /// `;;Yarn-N` description (its last word that is a name, a colour word or `#rrggbb`), else
-/// `cN` for carrier N and a palette colour.
+/// `cN` for carrier N and a palette colour; `carrier N` when the yarn's carrier is not its
+/// place among the yarns.
 pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl> {
     let mut taken: HashSet<String> = yarns
         .iter()
         .filter_map(|&c| carriers[c].meta.as_ref().map(|m| m.name.clone()))
         .collect();
     let mut decls = Vec::new();
-    for &c in yarns {
+    for (place, &c) in yarns.iter().enumerate() {
         let record = &carriers[c];
+        let carrier = record
+            .name
+            .parse::<u32>()
+            .ok()
+            .filter(|&n| n != place as u32 + 1);
         let note = match &record.description {
             Some(description) => format!("carrier {}: {description}", record.name),
             None => format!("carrier {}", record.name),
@@ -293,6 +322,7 @@ pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl>
                 name: meta.name.clone(),
                 color: meta.color,
                 radius: meta.radius,
+                carrier,
                 note: format!("carrier {}", record.name),
             });
             continue;
@@ -327,6 +357,7 @@ pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl>
             name,
             color,
             radius: None,
+            carrier,
             note,
         });
     }
