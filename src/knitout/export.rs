@@ -4,9 +4,7 @@ use std::fmt::Write as _;
 
 use super::{NeedleMap, knitting_racking, racking_text};
 use crate::diagram::directives::{Carriers, DEFAULT_CARRIERS};
-use crate::diagram::{
-    Bed, Diagram, Direction, DirectiveKind, EventKind, Needle, Op, Params, column,
-};
+use crate::diagram::{Bed, Diagram, Direction, DirectiveKind, EventKind, Needle, Op, Params};
 
 /// The machine named in the header unless the file names one: a 15-gauge Shima Seiki
 /// SWG091N2 with ten carriers is what knitout programs are most often written for, and what
@@ -33,7 +31,6 @@ pub fn export(diagram: &Diagram) -> String {
         next_directive: 0,
         stitches: diagram.machine.row_stitches(diagram.rows.len()),
         stitch: None,
-        own_misses: own_misses(diagram),
     };
     for row in 0..diagram.rows.len() {
         writer.events(row);
@@ -47,33 +44,6 @@ pub fn export(diagram: &Diagram) -> String {
     let mut out = writer.out;
     take_off(diagram, &mut out);
     out
-}
-
-/// Whether the export carries each row's yarn on to where its next row starts: not when a
-/// `miss` of that yarn stands between them (the file says where the carrier goes).
-fn own_misses(diagram: &Diagram) -> Vec<bool> {
-    let rows = &diagram.rows;
-    let misses: Vec<(u32, u32)> = diagram
-        .machine
-        .directives
-        .iter()
-        .filter_map(|d| match d.kind {
-            DirectiveKind::Miss { yarn, .. } => Some((yarn, d.before_row)),
-            _ => None,
-        })
-        .collect();
-    (0..rows.len())
-        .map(|r| {
-            let yarn = rows[r].yarn;
-            let next = rows[r + 1..]
-                .iter()
-                .position(|n| n.yarn == yarn)
-                .map_or(rows.len(), |i| r + 1 + i) as u32;
-            !misses
-                .iter()
-                .any(|&(y, before)| y == yarn && before > r as u32 && before <= next)
-        })
-        .collect()
 }
 
 /// The take-off: every needle that still holds loops drops them, front bed then back, left
@@ -190,8 +160,6 @@ struct PassWriter<'a> {
     /// Each row's stitch number, and the one last written.
     stitches: Vec<Option<u32>>,
     stitch: Option<u32>,
-    /// Per row, whether the export writes its own carry-on miss ([`own_misses`]).
-    own_misses: Vec<bool>,
 }
 
 impl PassWriter<'_> {
@@ -313,51 +281,23 @@ impl PassWriter<'_> {
         }
     }
 
-    /// Where the yarn must be carried past needles it does not stitch: across the whole bed
-    /// in a row of floats only, and on to where the yarn's next row starts when that row comes
-    /// back from beyond this row's last stitch (unless the file's misses say where it goes).
+    /// A row of floats only carries its yarn across the whole bed. Any other carrier move is
+    /// the file's `miss`: the machine takes a carrier to a pass's first needle by itself.
     fn misses(&self, r: usize, stitches: &[(Needle, Op)]) -> Vec<Needle> {
         let diagram = self.diagram;
-        let row = &diagram.rows[r];
-        let Some(&(last, _)) = stitches.last() else {
-            let ends = [1, diagram.wales].map(|index| Needle {
-                bed: Bed::Front,
-                index,
-            });
-            let mut ends = match row.direction {
-                Direction::Right => ends.to_vec(),
-                Direction::Left => vec![ends[1], ends[0]],
-            };
-            ends.dedup();
-            return ends;
-        };
-        if !self.own_misses[r] {
+        if !stitches.is_empty() {
             return Vec::new();
         }
-        let next = diagram.rows[r + 1..]
-            .iter()
-            .position(|n| n.yarn == row.yarn);
-        let Some(next) = next.map(|i| r + 1 + i) else {
-            return Vec::new();
+        let ends = [1, diagram.wales].map(|index| Needle {
+            bed: Bed::Front,
+            index,
+        });
+        let mut ends = match diagram.rows[r].direction {
+            Direction::Right => ends.to_vec(),
+            Direction::Left => vec![ends[1], ends[0]],
         };
-        if diagram.rows[next].direction == row.direction {
-            return Vec::new();
-        }
-        let start = stitches_in_pass_order(diagram, next)
-            .first()
-            .map(|&(needle, _)| needle)
-            .unwrap_or(Needle {
-                bed: Bed::Front,
-                index: match row.direction {
-                    Direction::Right => diagram.wales,
-                    Direction::Left => 1,
-                },
-            });
-        let beyond = match row.direction {
-            Direction::Right => column(start) > column(last),
-            Direction::Left => column(start) < column(last),
-        };
-        if beyond { vec![start] } else { Vec::new() }
+        ends.dedup();
+        ends
     }
 }
 
@@ -473,9 +413,9 @@ mod tests {
     }
 
     #[test]
-    fn misses_carry_the_yarn_where_it_floats() {
-        // A row of floats passes the whole bed; a row that ends short of where the next row
-        // of its yarn starts carries the yarn on.
+    fn only_a_row_of_floats_and_the_files_misses_move_a_carrier_without_stitching() {
+        // A row of floats passes the whole bed; a row that ends short of where the next row of
+        // its yarn starts writes no miss of its own (the machine carries the yarn there).
         let program = export_text(
             "wales 4 yarn a yarn b\nrow b front \"----\"\nrow a front \"KK--\"\n\
              row a front \"--KK\"\n",
@@ -489,7 +429,6 @@ mod tests {
                 "in 1",
                 "knit + f1 1",
                 "knit + f2 1",
-                "miss + f4 1",
                 "knit - f4 1",
                 "knit - f3 1",
                 "out 1",
@@ -500,6 +439,14 @@ mod tests {
                 "drop f4",
             ]
         );
+        let given = export_text(
+            "wales 4 yarn a\nrow a front \"KK--\"\nmiss a -> f3..f4\nrow a front \"--KK\"\n",
+        );
+        let misses: Vec<&str> = body(&given)
+            .into_iter()
+            .filter(|l| l.starts_with("miss"))
+            .collect();
+        assert_eq!(misses, ["miss + f3 1", "miss + f4 1"]);
     }
 
     #[test]
@@ -585,19 +532,5 @@ mod tests {
                 "drop b1",
             ]
         );
-    }
-
-    #[test]
-    fn a_miss_of_the_file_replaces_the_exports_own() {
-        let own = export_text("wales 4 yarn a\nrow a front \"KK--\"\nrow a front \"--KK\"\n");
-        assert!(body(&own).contains(&"miss + f4 1"), "{own}");
-        let given = export_text(
-            "wales 4 yarn a\nrow a front \"KK--\"\nmiss a -> f3\nrow a front \"--KK\"\n",
-        );
-        let misses: Vec<&str> = body(&given)
-            .into_iter()
-            .filter(|l| l.starts_with("miss"))
-            .collect();
-        assert_eq!(misses, ["miss + f3 1"]);
     }
 }

@@ -228,6 +228,8 @@ fn every_import_survives_export_and_import_again_with_its_drops_stitch_numbers_a
             export.drops,
             "{name}: drops"
         );
+        // The source's misses, and no miss of the export's own.
+        assert_eq!(source.misses, export.misses, "{name}: misses");
         misses.0 += source.misses;
         misses.1 += export.misses;
     }
