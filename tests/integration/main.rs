@@ -10,6 +10,7 @@ mod generate;
 mod geometry;
 mod knitout;
 mod knitout_corpus;
+mod knitout_milano;
 mod model;
 mod paths;
 mod properties;
