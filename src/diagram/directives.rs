@@ -16,9 +16,15 @@ pub const MAX_STITCH_NUMBER: i64 = 999;
 /// Seiki SWG091N2 the export names by default, or one per yarn when there are more yarns.
 pub const DEFAULT_CARRIERS: u32 = 10;
 
-/// `x-NAME` and its arguments on one line, without a comment: what a `knitout` directive may
-/// carry.
+/// `x-NAME` and its arguments on one line, without a comment, or knitout's `stitch LENGTH
+/// TENSION` (two whole numbers): what a `knitout` directive may carry.
 pub fn is_extension(line: &str) -> bool {
+    let words: Vec<&str> = line.split(' ').collect();
+    if let ["stitch", length, tension] = words.as_slice() {
+        return [length, tension]
+            .iter()
+            .all(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+    }
     let name = line.split_whitespace().next().unwrap_or("");
     let named = name.strip_prefix("x-").is_some_and(|rest| {
         !rest.is_empty()
@@ -62,10 +68,13 @@ pub enum DirectiveKind {
     Stitch(u32),
     /// The machine stops, with a message for the operator when given.
     Pause(Option<String>),
-    /// A carrier operation of a yarn (index into the diagram's yarns).
-    Carrier { op: CarrierOp, yarn: u32 },
-    /// The yarn's carrier moves past these needles, in this order, without stitching.
+    /// A carrier operation on one or more yarns' carriers at once (indices into the diagram's
+    /// yarns), as knitout's `inhook 1 2`.
+    Carrier { op: CarrierOp, yarns: Vec<u32> },
+    /// The yarn's carrier moves past these needles, in this order, without stitching; a
+    /// `kick` (knitout's move of a carrier out of the way) when `kick`.
     Miss {
+        kick: bool,
         yarn: u32,
         direction: Direction,
         needles: Vec<Needle>,
@@ -118,32 +127,33 @@ enum CarrierState {
     },
 }
 
-/// Why a carrier operation cannot be done.
+/// Why a carrier operation cannot be done, and the yarn it cannot be done to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum CarrierRefusal {
-    AlreadyIn,
+    AlreadyIn(u32),
     /// The hook holds this other yarn.
     HookBusy(u32),
-    NotOnHook,
-    NotIn,
+    NotOnHook(u32),
+    NotIn(u32),
 }
 
 /// The carriers as a program runs, by knitout's rules: a carrier is brought in once and taken
-/// out once, the yarn-inserting hook holds one carrier at a time. A row (or a miss) of a yarn
+/// out once, the yarn-inserting hook holds the carriers of one `inhook` at a time. A row (or a miss) of a yarn
 /// whose carrier is out brings it in: with `inhook` for a leftward pass (the hook brings a
 /// carrier in from the right) when the hook is free, released after that row, else with `in`.
 /// Lowering checks a file by it and the export writes by it, so they agree.
 #[derive(Clone, Debug)]
 pub struct Carriers {
     state: Vec<CarrierState>,
-    hook: Option<u32>,
+    /// The carriers on the hook (those of one `inhook`).
+    hook: Vec<u32>,
 }
 
 impl Carriers {
     pub fn new(yarns: usize) -> Carriers {
         Carriers {
             state: vec![CarrierState::Out; yarns],
-            hook: None,
+            hook: Vec::new(),
         }
     }
 
@@ -152,8 +162,8 @@ impl Carriers {
         if self.state[yarn as usize] != CarrierState::Out {
             return None;
         }
-        if direction == Direction::Left && self.hook.is_none() {
-            self.hook = Some(yarn);
+        if direction == Direction::Left && self.hook.is_empty() {
+            self.hook = vec![yarn];
             self.state[yarn as usize] = CarrierState::Hooked { auto: true };
             Some(CarrierOp::Inhook)
         } else {
@@ -172,47 +182,47 @@ impl Carriers {
     }
 
     fn release(&mut self, yarn: u32) {
-        self.hook = None;
+        self.hook.retain(|&y| y != yarn);
         self.state[yarn as usize] = CarrierState::In { hooked: true };
     }
 
-    /// A carrier operation the file gives.
-    pub fn apply(&mut self, op: CarrierOp, yarn: u32) -> Result<(), CarrierRefusal> {
-        let state = self.state[yarn as usize];
-        match op {
-            CarrierOp::In | CarrierOp::Inhook if state != CarrierState::Out => {
-                Err(CarrierRefusal::AlreadyIn)
-            }
-            CarrierOp::Inhook => match self.hook {
-                Some(holder) => Err(CarrierRefusal::HookBusy(holder)),
-                None => {
-                    self.hook = Some(yarn);
-                    self.state[yarn as usize] = CarrierState::Hooked { auto: false };
-                    Ok(())
+    /// A carrier operation the file gives, on every yarn listed or (refused) on none.
+    pub fn apply(&mut self, op: CarrierOp, yarns: &[u32]) -> Result<(), CarrierRefusal> {
+        for &yarn in yarns {
+            let state = self.state[yarn as usize];
+            let refusal = match op {
+                CarrierOp::In | CarrierOp::Inhook if state != CarrierState::Out => {
+                    Some(CarrierRefusal::AlreadyIn(yarn))
                 }
-            },
-            CarrierOp::In => {
-                self.state[yarn as usize] = CarrierState::In { hooked: false };
-                Ok(())
-            }
-            CarrierOp::Releasehook => match state {
-                CarrierState::Hooked { .. } => {
-                    self.release(yarn);
-                    Ok(())
+                CarrierOp::Inhook => self.hook.first().map(|&h| CarrierRefusal::HookBusy(h)),
+                CarrierOp::Releasehook if !matches!(state, CarrierState::Hooked { .. }) => {
+                    Some(CarrierRefusal::NotOnHook(yarn))
                 }
-                _ => Err(CarrierRefusal::NotOnHook),
-            },
-            CarrierOp::Out | CarrierOp::Outhook => {
-                if state == CarrierState::Out {
-                    return Err(CarrierRefusal::NotIn);
+                CarrierOp::Out | CarrierOp::Outhook if state == CarrierState::Out => {
+                    Some(CarrierRefusal::NotIn(yarn))
                 }
-                if self.hook == Some(yarn) {
-                    self.hook = None;
-                }
-                self.state[yarn as usize] = CarrierState::Out;
-                Ok(())
+                _ => None,
+            };
+            if let Some(refusal) = refusal {
+                return Err(refusal);
             }
         }
+        for &yarn in yarns {
+            let state = &mut self.state[yarn as usize];
+            match op {
+                CarrierOp::Inhook => {
+                    self.hook.push(yarn);
+                    *state = CarrierState::Hooked { auto: false };
+                }
+                CarrierOp::In => *state = CarrierState::In { hooked: false },
+                CarrierOp::Releasehook => self.release(yarn),
+                CarrierOp::Out | CarrierOp::Outhook => {
+                    *state = CarrierState::Out;
+                    self.hook.retain(|&y| y != yarn);
+                }
+            }
+        }
+        Ok(())
     }
 
     /// The operations that take out the carriers still in, in yarn order: `outhook` for one
@@ -230,7 +240,7 @@ impl Carriers {
             self.state[yarn as usize] = CarrierState::Out;
             ops.push((yarn, op));
         }
-        self.hook = None;
+        self.hook.clear();
         ops
     }
 }
@@ -261,27 +271,38 @@ mod tests {
     #[test]
     fn explicit_operations_follow_knitouts_rules() {
         let mut carriers = Carriers::new(2);
-        assert_eq!(carriers.apply(CarrierOp::Inhook, 0), Ok(()));
+        assert_eq!(carriers.apply(CarrierOp::Inhook, &[0]), Ok(()));
         assert_eq!(
-            carriers.apply(CarrierOp::Inhook, 1),
+            carriers.apply(CarrierOp::Inhook, &[1]),
             Err(CarrierRefusal::HookBusy(0))
         );
         assert_eq!(
-            carriers.apply(CarrierOp::In, 0),
-            Err(CarrierRefusal::AlreadyIn)
+            carriers.apply(CarrierOp::In, &[1, 0]),
+            Err(CarrierRefusal::AlreadyIn(0))
+        );
+        // Refused as a whole: yarn 1 did not come in.
+        assert_eq!(
+            carriers.apply(CarrierOp::Out, &[1]),
+            Err(CarrierRefusal::NotIn(1))
         );
         // Hooked by the file: a row does not release it.
         assert_eq!(carriers.after_row(0), None);
-        assert_eq!(carriers.apply(CarrierOp::Releasehook, 0), Ok(()));
+        assert_eq!(carriers.apply(CarrierOp::Releasehook, &[0]), Ok(()));
         assert_eq!(
-            carriers.apply(CarrierOp::Releasehook, 0),
-            Err(CarrierRefusal::NotOnHook)
+            carriers.apply(CarrierOp::Releasehook, &[0]),
+            Err(CarrierRefusal::NotOnHook(0))
         );
+        assert_eq!(carriers.apply(CarrierOp::Outhook, &[0]), Ok(()));
+        assert_eq!(carriers.take_out(), []);
+        // One `inhook` of two carriers: both on the hook, released together or one by one.
+        assert_eq!(carriers.apply(CarrierOp::Inhook, &[0, 1]), Ok(()));
+        assert_eq!(carriers.apply(CarrierOp::Releasehook, &[1]), Ok(()));
         assert_eq!(
-            carriers.apply(CarrierOp::Out, 1),
-            Err(CarrierRefusal::NotIn)
+            carriers.apply(CarrierOp::Inhook, &[1]),
+            Err(CarrierRefusal::AlreadyIn(1))
         );
-        assert_eq!(carriers.apply(CarrierOp::Outhook, 0), Ok(()));
+        assert_eq!(carriers.apply(CarrierOp::Releasehook, &[0]), Ok(()));
+        assert_eq!(carriers.apply(CarrierOp::Outhook, &[0, 1]), Ok(()));
         assert_eq!(carriers.take_out(), []);
     }
 

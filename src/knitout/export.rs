@@ -223,21 +223,27 @@ impl PassWriter<'_> {
                 DirectiveKind::Knitout(line) => {
                     let _ = writeln!(self.out, "{line}");
                 }
-                DirectiveKind::Carrier { op, yarn } => {
+                DirectiveKind::Carrier { op, yarns } => {
                     // The lowering refused what the carriers cannot do.
-                    let _ = self.carriers.apply(*op, *yarn);
-                    let carrier = diagram.machine.carrier(*yarn);
-                    let _ = writeln!(self.out, "{} {carrier}", op.keyword());
+                    let _ = self.carriers.apply(*op, yarns);
+                    let carriers: Vec<String> = yarns
+                        .iter()
+                        .map(|&y| diagram.machine.carrier(y).to_string())
+                        .collect();
+                    let _ = writeln!(self.out, "{} {}", op.keyword(), carriers.join(" "));
                 }
                 DirectiveKind::Miss {
+                    kick,
                     yarn,
                     direction,
                     needles,
                 } => {
                     self.bring_in(*yarn, *direction);
+                    let opcode = if *kick { "kick" } else { "miss" };
                     for needle in needles {
                         let (sign, carrier) = (sign(*direction), diagram.machine.carrier(*yarn));
-                        let _ = writeln!(self.out, "miss {sign} {} {carrier}", knitout(*needle));
+                        let needle = knitout(*needle);
+                        let _ = writeln!(self.out, "{opcode} {sign} {needle} {carrier}");
                     }
                 }
             }

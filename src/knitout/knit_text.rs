@@ -47,12 +47,15 @@ pub(super) enum Item {
     /// `stitch N`: the stitch number of the rows that follow.
     Stitch(u32),
     Pause(Option<String>),
+    /// One operation on the carriers of these yarns (`inhook a b`).
     Carrier {
         op: CarrierOp,
-        yarn: usize,
+        yarns: Vec<usize>,
     },
-    /// The yarn's carrier moves past these needles (bed and wale), in this order.
+    /// The yarn's carrier moves past these needles (bed and wale), in this order (`kick`:
+    /// knitout's `kick`).
     Miss {
+        kick: bool,
         yarn: usize,
         direction: Direction,
         needles: Vec<(Bed, u32)>,
@@ -182,13 +185,18 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
         Item::Stitch(n) => vec![format!("stitch {n}")],
         Item::Pause(None) => vec!["pause".to_owned()],
         Item::Pause(Some(message)) => vec![format!("pause {}", quoted(message))],
-        Item::Carrier { op, yarn } => vec![format!("{} {}", op.keyword(), file.yarns[*yarn].name)],
+        Item::Carrier { op, yarns } => {
+            let names: Vec<&str> = yarns.iter().map(|&y| file.yarns[y].name.as_str()).collect();
+            vec![format!("{} {}", op.keyword(), names.join(" "))]
+        }
         Item::Miss {
+            kick,
             yarn,
             direction,
             needles,
         } => {
-            let mut line = format!("miss {}", file.yarns[*yarn].name);
+            let opcode = if *kick { "kick" } else { "miss" };
+            let mut line = format!("{opcode} {}", file.yarns[*yarn].name);
             line.push_str(match direction {
                 Direction::Right => " ->",
                 Direction::Left => " <-",

@@ -236,9 +236,12 @@ pub enum MachineStmt {
     /// `pause` or `pause "MESSAGE"`: the machine stops for the operator.
     Pause(Option<StringLit>),
     /// `inhook a`, `in a`, `releasehook a`, `out a`, `outhook a`.
-    Carrier { op: CarrierOp, yarn: Ident },
-    /// `miss a -> f3 f9`: the carrier moves past needles without stitching.
+    /// One operation on the carriers of one or more yarns (`inhook a b`).
+    Carrier { op: CarrierOp, yarns: Vec<Ident> },
+    /// `miss a -> f3 f9`: the carrier moves past needles without stitching; `kick a -> f3`,
+    /// knitout's `kick`, the same move to get the carrier out of the way.
     Miss {
+        kick: bool,
         yarn: Ident,
         direction: (Direction, Span),
         needles: Vec<NeedleRange>,
@@ -258,6 +261,7 @@ impl MachineStmt {
             MachineStmt::Stitch(_) => "stitch",
             MachineStmt::Pause(_) => "pause",
             MachineStmt::Carrier { op, .. } => op.keyword(),
+            MachineStmt::Miss { kick: true, .. } => "kick",
             MachineStmt::Miss { .. } => "miss",
             MachineStmt::Knitout(_) => "knitout",
         }

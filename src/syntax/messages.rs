@@ -35,6 +35,7 @@ const STATEMENT_KEYWORDS: &[&str] = &[
     "releasehook",
     "outhook",
     "miss",
+    "kick",
     "knitout",
 ];
 

@@ -183,10 +183,11 @@ impl Builder<'_, '_> {
                     Rule::kw_in => CarrierOp::In,
                     _ => CarrierOp::Out,
                 };
-                let yarn = ident(inner.next()?);
-                MachineStmt::Carrier { op, yarn }.into()
+                let yarns = inner.map(ident).collect();
+                MachineStmt::Carrier { op, yarns }.into()
             }
             Rule::miss_stmt => {
+                let kick = inner.next()?.into_inner().next()?.as_rule() == Rule::kw_kick;
                 let yarn = ident(inner.next()?);
                 let part = inner.next()?;
                 let dir = if part.as_str() == "->" {
@@ -197,6 +198,7 @@ impl Builder<'_, '_> {
                 let direction = (dir, span_of(&part));
                 let needles = inner.map(|part| self.needle_range(part)).collect();
                 MachineStmt::Miss {
+                    kick,
                     yarn,
                     direction,
                     needles,
@@ -434,6 +436,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_stitch
             | Rule::kw_pause
             | Rule::kw_miss
+            | Rule::kw_kick
             | Rule::kw_knitout
     )
 }

@@ -281,7 +281,23 @@ impl Checker<'_, '_> {
                     );
                 }
             }
-            MachineStmt::Carrier { yarn, .. } => self.check_yarn(yarn),
+            MachineStmt::Carrier { yarns, .. } => {
+                for (i, yarn) in yarns.iter().enumerate() {
+                    self.check_yarn(yarn);
+                    if let Some(first) = yarns[..i].iter().find(|y| y.name == yarn.name) {
+                        self.diagnostics.push(
+                            Diagnostic::error(
+                                "knit::duplicate",
+                                format!("yarn `{}` is named twice", yarn.name),
+                                yarn.span,
+                            )
+                            .with_label("named again here")
+                            .with_related(first.span, "first named here")
+                            .with_help("name each yarn once"),
+                        );
+                    }
+                }
+            }
             MachineStmt::Miss { yarn, needles, .. } => {
                 self.check_yarn(yarn);
                 for range in needles {
@@ -300,8 +316,8 @@ impl Checker<'_, '_> {
                     .with_label("expected `x-NAME` and its arguments")
                     .with_help(
                         "`knitout` carries an `x-` extension such as \
-                         \"x-speed-number 100\"; stitches, transfers and carriers are \
-                         written from the diagram",
+                         \"x-speed-number 100\" or knitout's \"stitch 10 20\"; stitches, \
+                         transfers and carriers are written from the diagram",
                     ),
                 );
             }
@@ -371,19 +387,24 @@ impl Machine {
                 DirectiveKind::Pause(message.as_ref().map(|m| m.value.clone()))
             }
             MachineStmt::Knitout(line) => DirectiveKind::Knitout(line.value.clone()),
-            MachineStmt::Carrier { op, yarn } => {
-                let Some(index) = yarn_of(self, yarn) else {
+            MachineStmt::Carrier { op, yarns } => {
+                let Some(indices) = yarns.iter().map(|y| yarn_of(self, y)).collect() else {
                     return;
                 };
-                if !self.carrier_op(*op, index, yarn, span) {
-                    return;
+                let indices: Vec<u32> = indices;
+                let mut distinct = indices.clone();
+                distinct.sort_unstable();
+                distinct.dedup();
+                if distinct.len() < indices.len() || !self.carrier_op(*op, &indices, span) {
+                    return; // a yarn named twice is reported by the static checks
                 }
                 DirectiveKind::Carrier {
                     op: *op,
-                    yarn: index,
+                    yarns: indices,
                 }
             }
             MachineStmt::Miss {
+                kick,
                 yarn,
                 direction,
                 needles,
@@ -396,6 +417,7 @@ impl Machine {
                 };
                 self.bring_in(index, direction.0, span);
                 DirectiveKind::Miss {
+                    kick: *kick,
                     yarn: index,
                     direction: direction.0,
                     needles,
@@ -455,13 +477,14 @@ impl Machine {
     }
 
     /// An explicit carrier operation; false (with an error) when the machine cannot do it.
-    fn carrier_op(&mut self, op: CarrierOp, yarn: u32, name: &Ident, span: Span) -> bool {
+    fn carrier_op(&mut self, op: CarrierOp, yarns: &[u32], span: Span) -> bool {
         let run = &mut self.carrier_run;
-        let refusal = match run.carriers.apply(op, yarn) {
+        let refusal = match run.carriers.apply(op, yarns) {
             Ok(()) => {
-                match op {
-                    CarrierOp::In | CarrierOp::Inhook => run.brought_in[yarn as usize] = Some(span),
-                    _ => {}
+                for &yarn in yarns {
+                    if matches!(op, CarrierOp::In | CarrierOp::Inhook) {
+                        run.brought_in[yarn as usize] = Some(span);
+                    }
                 }
                 if op == CarrierOp::Inhook {
                     run.hooked = Some(span);
@@ -470,54 +493,60 @@ impl Machine {
             }
             Err(refusal) => refusal,
         };
-        let keyword = op.keyword();
-        let yarn_name = &name.name;
+        let name = |yarn: u32| self.diagram.yarns[yarn as usize].name.clone();
+        let names: Vec<String> = yarns.iter().map(|&y| name(y)).collect();
+        let keyword = format!("{} {}", op.keyword(), names.join(" "));
         let d = match refusal {
-            CarrierRefusal::AlreadyIn => {
+            CarrierRefusal::AlreadyIn(yarn) => {
+                let yarn_name = name(yarn);
                 let d = Diagnostic::error(
                     "knit::carrier",
-                    format!("`{keyword} {yarn_name}`, but the carrier of yarn {yarn_name} is in"),
+                    format!("`{keyword}`, but the carrier of yarn {yarn_name} is in"),
                     span,
                 )
                 .with_label("brought in again")
                 .with_help(format!("take it out first with `out {yarn_name}`"));
-                match run.brought_in[yarn as usize] {
+                match self.carrier_run.brought_in[yarn as usize] {
                     Some(at) => d.with_related(at, "brought in here"),
                     None => d,
                 }
             }
             CarrierRefusal::HookBusy(holder) => {
-                let holder = self.diagram.yarns[holder as usize].name.clone();
+                let holder = name(holder);
                 let d = Diagnostic::error(
                     "knit::carrier",
-                    format!(
-                        "`inhook {yarn_name}` while the yarn-inserting hook holds yarn {holder}"
-                    ),
+                    format!("`{keyword}` while the yarn-inserting hook holds yarn {holder}"),
                     span,
                 )
                 .with_label("the hook is in use")
                 .with_help(format!("release it first: `releasehook {holder}`"));
-                match run.hooked {
+                match self.carrier_run.hooked {
                     Some(at) => d.with_related(at, "hooked here"),
                     None => d,
                 }
             }
-            CarrierRefusal::NotOnHook => Diagnostic::error(
-                "knit::carrier",
-                format!("`releasehook {yarn_name}`, but the hook does not hold yarn {yarn_name}"),
-                span,
-            )
-            .with_label("nothing to release")
-            .with_help(format!(
-                "bring the carrier in with `inhook {yarn_name}` first"
-            )),
-            CarrierRefusal::NotIn => Diagnostic::error(
-                "knit::carrier",
-                format!("`{keyword} {yarn_name}`, but the carrier of yarn {yarn_name} is not in"),
-                span,
-            )
-            .with_label("taken out while out")
-            .with_help("leave this out, or bring the carrier in before it"),
+            CarrierRefusal::NotOnHook(yarn) => {
+                let yarn_name = name(yarn);
+                Diagnostic::error(
+                    "knit::carrier",
+                    format!("`{keyword}`, but the hook does not hold yarn {yarn_name}"),
+                    span,
+                )
+                .with_label("nothing to release")
+                .with_help(format!(
+                    "bring the carrier in with `inhook {yarn_name}` first"
+                ))
+            }
+            CarrierRefusal::NotIn(yarn) => {
+                let yarn_name = name(yarn);
+                Diagnostic::error(
+                    "knit::carrier",
+                    format!("`{keyword}`, but the carrier of yarn {yarn_name} is not in"),
+                    span,
+                )
+                .with_label("taken out while out")
+                .with_help("leave this out, or bring the carrier in before it")
+            }
         };
         self.report(d);
         false
@@ -562,6 +591,7 @@ mod tests {
             index,
         };
         let miss = DirectiveKind::Miss {
+            kick: false,
             yarn: 0,
             direction: Direction::Left,
             needles: vec![f(3), f(2)],
@@ -583,7 +613,7 @@ mod tests {
                     2,
                     &DirectiveKind::Carrier {
                         op: CarrierOp::Outhook,
-                        yarn: 0
+                        yarns: vec![0]
                     }
                 ),
             ]
@@ -617,6 +647,54 @@ mod tests {
         let result = lowered(&format!("{head}out a\n"));
         assert!(has_errors(&result.diagnostics));
         assert!(result.diagnostics[0].message.contains("is not in"));
+    }
+
+    #[test]
+    fn one_operation_takes_several_carriers_as_knitout_writes_it() {
+        let head = "wales 2 yarn a yarn b yarn c\n";
+        let result = lowered(&format!(
+            "{head}inhook a b\nrow a <- front \"KK\"\nrow b <- front \"KK\"\n\
+             releasehook a b\nrow c front \"KK\"\nouthook a b\n"
+        ));
+        assert!(result.diagnostics.is_empty(), "{:#?}", result.diagnostics);
+        let ops: Vec<DirectiveKind> = result
+            .diagram
+            .unwrap()
+            .machine
+            .directives
+            .into_iter()
+            .map(|d| d.kind)
+            .collect();
+        let carrier = |op, yarns: &[u32]| DirectiveKind::Carrier {
+            op,
+            yarns: yarns.to_vec(),
+        };
+        assert_eq!(
+            ops,
+            [
+                carrier(CarrierOp::Inhook, &[0, 1]),
+                carrier(CarrierOp::Releasehook, &[0, 1]),
+                carrier(CarrierOp::Outhook, &[0, 1]),
+            ]
+        );
+        // The list ends at the next statement; a yarn named twice, or one already in, is an
+        // error that names it.
+        let messages = |text: &str| -> Vec<String> {
+            lowered(&format!("{head}{text}\nrow a front \"KK\"\n"))
+                .diagnostics
+                .iter()
+                .map(|d| d.message.clone())
+                .collect()
+        };
+        assert_eq!(messages("in a a"), ["yarn `a` is named twice"]);
+        assert_eq!(
+            messages("in b\nin a b"),
+            ["`in a b`, but the carrier of yarn b is in"]
+        );
+        assert_eq!(
+            messages("inhook c\ninhook a b"),
+            ["`inhook a b` while the yarn-inserting hook holds yarn c"]
+        );
     }
 
     #[test]

@@ -113,10 +113,17 @@ pub(super) enum Step {
         needle: KnitoutNeedle,
         span: Span,
     },
-    /// A carrier operation the machine accepted.
+    /// A carrier operation the machine accepted, on the carriers of one instruction.
     Carrier {
         op: CarrierOp,
+        carriers: Vec<usize>,
+    },
+    /// knitout's `kick`: a carrier moved past a needle to get it out of the way.
+    Kick {
         carrier: usize,
+        direction: Direction,
+        needle: KnitoutNeedle,
+        span: Span,
     },
     Pause(Option<String>),
     /// An `x-` extension line, kept as it is.
@@ -216,7 +223,8 @@ impl Reader {
         }
     }
 
-    pub(super) fn carrier_op(&mut self, opcode: &str, carrier: usize, span: Span) {
+    /// A carrier operation on one carrier of an instruction; whether the machine accepts it.
+    pub(super) fn carrier_op(&mut self, opcode: &str, carrier: usize, span: Span) -> bool {
         let name = self.carriers[carrier].name.clone();
         let state = self.carriers[carrier].state;
         match opcode {
@@ -232,7 +240,7 @@ impl Reader {
                         .with_label("brought in again")
                         .with_related(at, "brought in here"),
                     );
-                    return;
+                    return false;
                 }
                 // Carriers hooked by this same instruction share the hook.
                 if opcode == "inhook"
@@ -260,21 +268,16 @@ impl Reader {
                 if opcode == "inhook" && self.hook.iter().all(|(_, at)| *at == span) {
                     self.hook.push((carrier, span));
                 }
-                let op = match opcode {
-                    "in" => CarrierOp::In,
-                    _ => CarrierOp::Inhook,
-                };
-                self.steps.push(Step::Carrier { op, carrier });
+                true
             }
-            "releasehook" => match self.hook.iter().position(|&(c, _)| c == carrier) {
-                Some(i) => {
-                    self.hook.remove(i);
-                    self.steps.push(Step::Carrier {
-                        op: CarrierOp::Releasehook,
-                        carrier,
-                    });
-                }
-                None => self.report(
+            "releasehook" => {
+                match self.hook.iter().position(|&(c, _)| c == carrier) {
+                    Some(i) => {
+                        self.hook.remove(i);
+                        true
+                    }
+                    None => {
+                        self.report(
                     Diagnostic::error(
                         "knitout::hook",
                         format!("`releasehook {name}`, but the hook does not hold carrier {name}"),
@@ -282,8 +285,11 @@ impl Reader {
                     )
                     .with_label("nothing to release")
                     .with_help(format!("bring the carrier in with `inhook {name}` first")),
-                ),
-            },
+                    );
+                        false
+                    }
+                }
+            }
             _ => {
                 if state == CarrierState::Out {
                     self.report(
@@ -294,15 +300,11 @@ impl Reader {
                         )
                         .with_label("taken out while out"),
                     );
-                    return;
+                    return false;
                 }
                 self.carriers[carrier].state = CarrierState::Out;
                 self.hook.retain(|&(c, _)| c != carrier);
-                let op = match opcode {
-                    "out" => CarrierOp::Out,
-                    _ => CarrierOp::Outhook,
-                };
-                self.steps.push(Step::Carrier { op, carrier });
+                true
             }
         }
     }
@@ -420,6 +422,38 @@ impl Reader {
                 span,
             });
         }
+    }
+
+    /// knitout's `kick`: the carrier moves past the needle, as a miss, to get out of the way.
+    pub(super) fn kick(
+        &mut self,
+        carrier: usize,
+        direction: Direction,
+        needle: KnitoutNeedle,
+        span: Span,
+    ) {
+        self.end_pass();
+        if needle.slider {
+            return self.slider_stitch(Stitch::Miss, needle, span);
+        }
+        if self.carriers[carrier].state == CarrierState::Out {
+            let name = self.carriers[carrier].name.clone();
+            return self.report(
+                Diagnostic::error(
+                    "knitout::carrier",
+                    format!("carrier {name} is kicked while it is not in"),
+                    span,
+                )
+                .with_label("carrier not in")
+                .with_help(format!("bring it in first with `in {name}`")),
+            );
+        }
+        self.steps.push(Step::Kick {
+            carrier,
+            direction,
+            needle,
+            span,
+        });
     }
 
     /// A slider holds loops but cannot form one.

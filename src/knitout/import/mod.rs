@@ -375,37 +375,50 @@ mod tests {
     }
 
     #[test]
-    fn pauses_and_extensions_are_kept_and_what_is_not_is_warned_by_name() {
+    fn pauses_extensions_kicks_and_stitch_settings_are_kept_and_what_is_not_is_warned_by_name() {
         let text = program(
             "x-speed-number 100\nstitch 10 20\nin 1\nknit + f1 1\nx-roller-advance 50\n\
              pause change yarn\npause\nknit - f1 1\nkick + f3 1\nkick - f0 1\nknit + f1 1\n\
-             x-vis-color #ff0000 1\nknit + f2 1\nout 1\n",
+             x-vis-color #ff0000 1\nknit + f2 1\nkick + f2 1 2\nout 1\n",
         );
         let (source, diagnostics) = import(&text);
         let messages: Vec<&str> = diagnostics.iter().map(|d| d.message.as_str()).collect();
-        assert!(messages[0].starts_with("`stitch`"), "{messages:?}");
-        assert!(messages[1].starts_with("`kick`"), "{messages:?}");
         // Between two stitches of one pass an extension has no place: named, not kept.
         assert_eq!(
-            messages[2],
-            "`x-vis-color` in the middle of a carriage pass is not kept"
+            messages,
+            [
+                "`x-vis-color` in the middle of a carriage pass is not kept",
+                "`kick` of 2 carriers is not kept: a `.knit` `kick` moves one yarn's carrier",
+            ]
         );
-        assert_eq!(messages.len(), 3);
         assert!(diagnostics.iter().all(|d| d.code == "knitout::ignored"));
         let source = source.unwrap();
         let lines: Vec<&str> = source.lines().skip_while(|l| !l.is_empty()).collect();
+        // The kicks' needles are renumbered with the others (f0 is wale 1).
         assert_eq!(
             lines[1..],
             [
                 "knitout \"x-speed-number 100\"",
-                "row c1 front \"K-\"",
+                "knitout \"stitch 10 20\"",
+                "row c1 front \"-K--\"",
                 "knitout \"x-roller-advance 50\"",
                 "pause \"change yarn\"",
                 "pause",
-                "row c1 front \"K-\"",
-                "row c1 front \"K\" * 2",
+                "row c1 front \"-K--\"",
+                "kick c1 -> f4",
+                "kick c1 <- f1",
+                "row c1 front \"-KK-\"",
             ]
         );
+        // Exported, the kicks and the stitch setting are knitout's again, on the source's needles
+        // shifted by one.
+        let compiled = crate::compile("t.knit", source.as_bytes());
+        let exported = crate::knitout::export(&compiled.diagram.unwrap());
+        let kept: Vec<&str> = exported
+            .lines()
+            .filter(|l| l.starts_with("kick") || l.starts_with("stitch"))
+            .collect();
+        assert_eq!(kept, ["stitch 10 20", "kick + f4 1", "kick - f1 1"]);
     }
 
     #[test]
@@ -508,6 +521,30 @@ mod tests {
                 "yarn c12 carrier 12  # carrier 12"
             ]
         );
+    }
+
+    #[test]
+    fn an_operation_on_several_carriers_stays_one_statement() {
+        let text = program(
+            "inhook 1 2\nknit - f2 1\nknit - f1 1\nknit - f2 2\nknit - f1 2\n\
+             releasehook 1 2\nknit + f1 1\nknit + f2 1\nouthook 1 2\n",
+        );
+        assert_eq!(
+            &body(&text)[3..],
+            [
+                "inhook c1 c2",
+                "row c1 <- front \"K\" * 2",
+                "row c2 <- front \"K\" * 2",
+                "releasehook c1 c2",
+                "row c1 front \"K\" * 2",
+                "outhook c1 c2",
+            ]
+        );
+        let compiled = crate::compile("t.knit", imported(&text).as_bytes());
+        let exported = crate::knitout::export(&compiled.diagram.unwrap());
+        for line in ["inhook 1 2\n", "releasehook 1 2\n", "outhook 1 2\n"] {
+            assert!(exported.contains(line), "{exported}");
+        }
     }
 
     #[test]

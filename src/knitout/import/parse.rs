@@ -4,7 +4,7 @@
 use super::MAX_NEEDLE_NUMBER;
 use super::machine::{Carrier, CarrierState, KnitoutNeedle, MetaYarn, Reader, Step, Stitch};
 use crate::diagnostics::{Diagnostic, Span};
-use crate::diagram::directives::{MAX_STITCH_NUMBER, is_extension};
+use crate::diagram::directives::{CarrierOp, MAX_STITCH_NUMBER, is_extension};
 use crate::diagram::params::SetOutcome;
 use crate::diagram::{Bed, Direction, MAX_WALES, Params};
 use crate::knitout::colors::hex_color;
@@ -311,10 +311,26 @@ impl Reader {
                 if args.is_empty() {
                     self.syntax(span, &format!("{} CARRIERS", opcode.text));
                 }
+                let mut accepted = Vec::new();
                 for token in args {
-                    if let Some(carrier) = self.carrier(*token) {
-                        self.carrier_op(opcode.text, carrier, span);
+                    if let Some(carrier) = self.carrier(*token)
+                        && self.carrier_op(opcode.text, carrier, span)
+                    {
+                        accepted.push(carrier);
                     }
+                }
+                let op = match opcode.text {
+                    "in" => CarrierOp::In,
+                    "inhook" => CarrierOp::Inhook,
+                    "releasehook" => CarrierOp::Releasehook,
+                    "out" => CarrierOp::Out,
+                    _ => CarrierOp::Outhook,
+                };
+                if !accepted.is_empty() {
+                    self.steps.push(Step::Carrier {
+                        op,
+                        carriers: accepted,
+                    });
                 }
             }
             "knit" | "tuck" | "miss" => {
@@ -413,14 +429,13 @@ impl Reader {
                     ),
                 }
             }
-            "stitch" => self.ignored(
-                "stitch",
-                "`stitch` (loop length and tension) is not kept: knitc keeps a machine's \
-                 stitch number (`x-stitch-number`); the model's loop size comes from \
-                 `wale_pitch` and `course_height`"
-                    .to_owned(),
-                span,
-            ),
+            // Loop length and tension: a machine setting the model has no use for, kept as it
+            // is (docs/decisions.md, 2026-12-22).
+            "stitch" if is_extension(&code_text(words)) => {
+                let line = code_text(words);
+                self.directive(Step::Extension(line), "stitch", span);
+            }
+            "stitch" => self.syntax(span, "stitch LENGTH TENSION"),
             "x-stitch-number"
                 if args.len() == 1
                     && args[0]
@@ -431,13 +446,32 @@ impl Reader {
                 // A setting of the passes that follow; a `.knit` `stitch` before the row.
                 self.stitch_number = args[0].text.parse().ok();
             }
-            "kick" => self.ignored(
-                "kick",
-                "`kick` (carriers moved aside, a knitout extension) is ignored: it stitches \
-                 nothing"
-                    .to_owned(),
-                span,
-            ),
+            "kick" => {
+                let [direction, needle, carriers @ ..] = args else {
+                    return self.syntax(span, "kick DIRECTION NEEDLE CARRIERS");
+                };
+                let (Some(direction), Some(needle)) =
+                    (self.direction(*direction), self.needle(*needle))
+                else {
+                    return;
+                };
+                match carriers {
+                    [one] => {
+                        if let Some(carrier) = self.carrier(*one) {
+                            self.kick(carrier, direction, needle, span);
+                        }
+                    }
+                    _ => self.ignored(
+                        "kick",
+                        format!(
+                            "`kick` of {} carriers is not kept: a `.knit` `kick` moves one \
+                             yarn's carrier",
+                            carriers.len()
+                        ),
+                        span,
+                    ),
+                }
+            }
             "pause" => {
                 let message = code_text(&words[1..]);
                 let message = (!message.is_empty()).then_some(message);

@@ -197,7 +197,9 @@ pub(super) fn layout(
                 let to = facing(from.bed, from.number, *racking);
                 include(from.bed.opposite(), to, *span);
             }
-            Step::Drop { needle, span } => include(needle.bed, needle.number, *span),
+            Step::Drop { needle, span } | Step::Kick { needle, span, .. } => {
+                include(needle.bed, needle.number, *span)
+            }
             Step::Carrier { .. } | Step::Pause(_) | Step::Extension(_) => {}
         }
     }
@@ -387,6 +389,7 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
         )
     };
     let miss = |pass: &Pass, ops: &[PassOp]| Item::Miss {
+        kick: false,
         yarn: yarn_of(pass.carrier).unwrap_or(0),
         direction: pass.direction,
         needles: ops.iter().map(needle).collect(),
@@ -490,11 +493,43 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     )),
                 }
             }
-            Step::Carrier { op, carrier } => {
+            Step::Carrier { op, carriers } => {
                 // A carrier that never knits or misses is not a yarn: its operations say
                 // nothing of the fabric.
-                if let Some(yarn) = yarn_of(*carrier) {
-                    flat.push((Item::Carrier { op: *op, yarn }, None));
+                let yarns: Vec<usize> = carriers.iter().filter_map(|&c| yarn_of(c)).collect();
+                if !yarns.is_empty() {
+                    flat.push((Item::Carrier { op: *op, yarns }, None));
+                }
+            }
+            Step::Kick {
+                carrier,
+                direction,
+                needle,
+                ..
+            } => {
+                let Some(yarn) = yarn_of(*carrier) else {
+                    continue;
+                };
+                let at = (needle.bed, map.wale(needle.bed, needle.number) as u32);
+                match flat.last_mut() {
+                    Some((
+                        Item::Miss {
+                            kick: true,
+                            yarn: y,
+                            direction: d,
+                            needles,
+                        },
+                        _,
+                    )) if *y == yarn && d == direction => needles.push(at),
+                    _ => flat.push((
+                        Item::Miss {
+                            kick: true,
+                            yarn,
+                            direction: *direction,
+                            needles: vec![at],
+                        },
+                        None,
+                    )),
                 }
             }
             Step::Pause(message) => flat.push((Item::Pause(message.clone()), None)),
@@ -520,11 +555,21 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
 /// Leaves out the carrier operations that the export writes on its own (docs/knitout.md,
 /// "Carriers"): `inhook` just before a yarn's leftward row with `releasehook` just after it,
 /// `in` just before a rightward row, and at the end the `outhook` or `out` of the carriers
-/// still in (the export takes them all out). What is left stands where the source had it.
+/// still in (the export takes them all out), each of one carrier. What is left, and every
+/// operation on several carriers, stands where the source had it.
 fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
     let carrier = |item: &Item| match item {
-        Item::Carrier { op, yarn } => Some((*op, *yarn)),
+        Item::Carrier { op, yarns } if yarns.len() == 1 => Some((*op, yarns[0])),
         _ => None,
+    };
+    let closes = |item: &Item| {
+        matches!(
+            item,
+            Item::Carrier {
+                op: CarrierOp::Out | CarrierOp::Outhook,
+                ..
+            }
+        )
     };
     let mut elided = vec![false; flat.len()];
     let mut i = 0;
@@ -562,12 +607,7 @@ fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
     // The carriers' state before the closing run of `out`s and `outhook`s.
     let closing = flat
         .iter()
-        .rposition(|(item, _)| {
-            !matches!(
-                carrier(item),
-                Some((CarrierOp::Out | CarrierOp::Outhook, _))
-            )
-        })
+        .rposition(|(item, _)| !closes(item))
         .map_or(0, |i| i + 1);
     let mut carriers = Carriers::new(yarns);
     for (item, _) in &flat[..closing] {
@@ -583,19 +623,23 @@ fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
             } => {
                 carriers.bring_in(*yarn as u32, *direction);
             }
-            Item::Carrier { op, yarn } => {
-                let _ = carriers.apply(*op, *yarn as u32);
+            Item::Carrier { op, yarns } => {
+                let yarns: Vec<u32> = yarns.iter().map(|&y| y as u32).collect();
+                let _ = carriers.apply(*op, &yarns);
             }
             _ => {}
         }
     }
-    let outs: Vec<(u32, CarrierOp)> = flat[closing..]
+    let outs: Vec<Option<(u32, CarrierOp)>> = flat[closing..]
         .iter()
-        .filter_map(|(item, _)| carrier(item).map(|(op, yarn)| (yarn as u32, op)))
+        .map(|(item, _)| carrier(item).map(|(op, yarn)| (yarn as u32, op)))
         .collect();
     // The export takes out every carrier still in, so one the source left in goes out too.
     let closing_ops = carriers.take_out();
-    if outs.iter().all(|out| closing_ops.contains(out)) {
+    if outs
+        .iter()
+        .all(|out| out.is_some_and(|out| closing_ops.contains(&out)))
+    {
         elided[closing..].fill(true);
     }
     let mut keep = elided.into_iter().map(|e| !e);
