@@ -3,10 +3,8 @@
 use std::fmt::Write as _;
 
 use super::{NeedleMap, knitting_racking, racking_text};
-use crate::diagram::directives::Carriers;
-use crate::diagram::{
-    Bed, Diagram, Direction, DirectiveKind, EventKind, Needle, Op, Params, column,
-};
+use crate::diagram::directives::{Carriers, DEFAULT_CARRIERS};
+use crate::diagram::{Bed, Diagram, Direction, DirectiveKind, EventKind, Needle, Op, Params};
 
 /// The machine named in the header unless the file names one: a 15-gauge Shima Seiki
 /// SWG091N2 with ten carriers is what knitout programs are most often written for, and what
@@ -14,14 +12,13 @@ use crate::diagram::{
 const MACHINE: &str = "SWG091N2";
 const GAUGE: u32 = 15;
 const POSITION: &str = "Keep";
-const MACHINE_CARRIERS: usize = 10;
 
 /// Prefix of the comments that carry what knitout has no place for (pattern name, parameters,
 /// exact yarn names and colours, courses); [`super::import`] reads them back.
 pub(super) const META: &str = ";knitc ";
 
-/// The knitout program for a diagram. Wale N is needle N on both beds; yarn i (0-based) is
-/// carrier i + 1.
+/// The knitout program for a diagram. Wale N is needle N on both beds; a yarn is its
+/// `carrier` ([`crate::diagram::MachineSetup::carrier`]).
 pub fn export(diagram: &Diagram) -> String {
     let mut out = String::new();
     header(diagram, &mut out);
@@ -34,7 +31,6 @@ pub fn export(diagram: &Diagram) -> String {
         next_directive: 0,
         stitches: diagram.machine.row_stitches(diagram.rows.len()),
         stitch: None,
-        own_misses: own_misses(diagram),
     };
     for row in 0..diagram.rows.len() {
         writer.events(row);
@@ -42,38 +38,12 @@ pub fn export(diagram: &Diagram) -> String {
     }
     writer.events(diagram.rows.len());
     for (yarn, op) in writer.carriers.take_out() {
-        let _ = writeln!(writer.out, "{} {}", op.keyword(), yarn + 1);
+        let carrier = diagram.machine.carrier(yarn);
+        let _ = writeln!(writer.out, "{} {carrier}", op.keyword());
     }
     let mut out = writer.out;
     take_off(diagram, &mut out);
     out
-}
-
-/// Whether the export carries each row's yarn on to where its next row starts: not when a
-/// `miss` of that yarn stands between them (the file says where the carrier goes).
-fn own_misses(diagram: &Diagram) -> Vec<bool> {
-    let rows = &diagram.rows;
-    let misses: Vec<(u32, u32)> = diagram
-        .machine
-        .directives
-        .iter()
-        .filter_map(|d| match d.kind {
-            DirectiveKind::Miss { yarn, .. } => Some((yarn, d.before_row)),
-            _ => None,
-        })
-        .collect();
-    (0..rows.len())
-        .map(|r| {
-            let yarn = rows[r].yarn;
-            let next = rows[r + 1..]
-                .iter()
-                .position(|n| n.yarn == yarn)
-                .map_or(rows.len(), |i| r + 1 + i) as u32;
-            !misses
-                .iter()
-                .any(|&(y, before)| y == yarn && before > r as u32 && before <= next)
-        })
-        .collect()
 }
 
 /// The take-off: every needle that still holds loops drops them, front bed then back, left
@@ -111,11 +81,12 @@ fn header(diagram: &Diagram, out: &mut String) {
             .chars()
             .map(|c| if c == '-' { '_' } else { c })
             .collect();
-        let _ = writeln!(out, ";;Yarn-{}: 0-0 {plain}", i + 1);
+        let carrier = setup.carrier(i as u32);
+        let _ = writeln!(out, ";;Yarn-{carrier}: 0-0 {plain}");
     }
     let count = match setup.carriers {
         Some(n) => n as usize,
-        None => diagram.yarns.len().max(MACHINE_CARRIERS),
+        None => diagram.yarns.len().max(DEFAULT_CARRIERS as usize),
     };
     let carriers = (1..=count)
         .map(|c| c.to_string())
@@ -131,7 +102,7 @@ fn header(diagram: &Diagram, out: &mut String) {
         let _ = writeln!(
             out,
             "{META}yarn {} {} color \"{}\"{radius}",
-            i + 1,
+            setup.carrier(i as u32),
             yarn.name,
             yarn.color_hex()
         );
@@ -189,8 +160,6 @@ struct PassWriter<'a> {
     /// Each row's stitch number, and the one last written.
     stitches: Vec<Option<u32>>,
     stitch: Option<u32>,
-    /// Per row, whether the export writes its own carry-on miss ([`own_misses`]).
-    own_misses: Vec<bool>,
 }
 
 impl PassWriter<'_> {
@@ -254,20 +223,27 @@ impl PassWriter<'_> {
                 DirectiveKind::Knitout(line) => {
                     let _ = writeln!(self.out, "{line}");
                 }
-                DirectiveKind::Carrier { op, yarn } => {
+                DirectiveKind::Carrier { op, yarns } => {
                     // The lowering refused what the carriers cannot do.
-                    let _ = self.carriers.apply(*op, *yarn);
-                    let _ = writeln!(self.out, "{} {}", op.keyword(), yarn + 1);
+                    let _ = self.carriers.apply(*op, yarns);
+                    let carriers: Vec<String> = yarns
+                        .iter()
+                        .map(|&y| diagram.machine.carrier(y).to_string())
+                        .collect();
+                    let _ = writeln!(self.out, "{} {}", op.keyword(), carriers.join(" "));
                 }
                 DirectiveKind::Miss {
+                    kick,
                     yarn,
                     direction,
                     needles,
                 } => {
                     self.bring_in(*yarn, *direction);
+                    let opcode = if *kick { "kick" } else { "miss" };
                     for needle in needles {
-                        let (sign, carrier) = (sign(*direction), yarn + 1);
-                        let _ = writeln!(self.out, "miss {sign} {} {carrier}", knitout(*needle));
+                        let (sign, carrier) = (sign(*direction), diagram.machine.carrier(*yarn));
+                        let needle = knitout(*needle);
+                        let _ = writeln!(self.out, "{opcode} {sign} {needle} {carrier}");
                     }
                 }
             }
@@ -277,14 +253,15 @@ impl PassWriter<'_> {
     /// Brings the carrier in for a pass when it is out.
     fn bring_in(&mut self, yarn: u32, direction: Direction) {
         if let Some(op) = self.carriers.bring_in(yarn, direction) {
-            let _ = writeln!(self.out, "{} {}", op.keyword(), yarn + 1);
+            let carrier = self.diagram.machine.carrier(yarn);
+            let _ = writeln!(self.out, "{} {carrier}", op.keyword());
         }
     }
 
     fn row(&mut self, r: usize) {
         let diagram = self.diagram;
         let row = &diagram.rows[r];
-        let carrier = row.yarn as usize + 1;
+        let carrier = diagram.machine.carrier(row.yarn);
         let sign = sign(row.direction);
         let _ = writeln!(self.out, "{META}course {}", row.course);
         self.rack(knitting_racking(diagram.gating));
@@ -310,51 +287,23 @@ impl PassWriter<'_> {
         }
     }
 
-    /// Where the yarn must be carried past needles it does not stitch: across the whole bed
-    /// in a row of floats only, and on to where the yarn's next row starts when that row comes
-    /// back from beyond this row's last stitch (unless the file's misses say where it goes).
+    /// A row of floats only carries its yarn across the whole bed. Any other carrier move is
+    /// the file's `miss`: the machine takes a carrier to a pass's first needle by itself.
     fn misses(&self, r: usize, stitches: &[(Needle, Op)]) -> Vec<Needle> {
         let diagram = self.diagram;
-        let row = &diagram.rows[r];
-        let Some(&(last, _)) = stitches.last() else {
-            let ends = [1, diagram.wales].map(|index| Needle {
-                bed: Bed::Front,
-                index,
-            });
-            let mut ends = match row.direction {
-                Direction::Right => ends.to_vec(),
-                Direction::Left => vec![ends[1], ends[0]],
-            };
-            ends.dedup();
-            return ends;
-        };
-        if !self.own_misses[r] {
+        if !stitches.is_empty() {
             return Vec::new();
         }
-        let next = diagram.rows[r + 1..]
-            .iter()
-            .position(|n| n.yarn == row.yarn);
-        let Some(next) = next.map(|i| r + 1 + i) else {
-            return Vec::new();
+        let ends = [1, diagram.wales].map(|index| Needle {
+            bed: Bed::Front,
+            index,
+        });
+        let mut ends = match diagram.rows[r].direction {
+            Direction::Right => ends.to_vec(),
+            Direction::Left => vec![ends[1], ends[0]],
         };
-        if diagram.rows[next].direction == row.direction {
-            return Vec::new();
-        }
-        let start = stitches_in_pass_order(diagram, next)
-            .first()
-            .map(|&(needle, _)| needle)
-            .unwrap_or(Needle {
-                bed: Bed::Front,
-                index: match row.direction {
-                    Direction::Right => diagram.wales,
-                    Direction::Left => 1,
-                },
-            });
-        let beyond = match row.direction {
-            Direction::Right => column(start) > column(last),
-            Direction::Left => column(start) < column(last),
-        };
-        if beyond { vec![start] } else { Vec::new() }
+        ends.dedup();
+        ends
     }
 }
 
@@ -470,9 +419,9 @@ mod tests {
     }
 
     #[test]
-    fn misses_carry_the_yarn_where_it_floats() {
-        // A row of floats passes the whole bed; a row that ends short of where the next row
-        // of its yarn starts carries the yarn on.
+    fn only_a_row_of_floats_and_the_files_misses_move_a_carrier_without_stitching() {
+        // A row of floats passes the whole bed; a row that ends short of where the next row of
+        // its yarn starts writes no miss of its own (the machine carries the yarn there).
         let program = export_text(
             "wales 4 yarn a yarn b\nrow b front \"----\"\nrow a front \"KK--\"\n\
              row a front \"--KK\"\n",
@@ -486,7 +435,6 @@ mod tests {
                 "in 1",
                 "knit + f1 1",
                 "knit + f2 1",
-                "miss + f4 1",
                 "knit - f4 1",
                 "knit - f3 1",
                 "out 1",
@@ -497,6 +445,43 @@ mod tests {
                 "drop f4",
             ]
         );
+        let given = export_text(
+            "wales 4 yarn a\nrow a front \"KK--\"\nmiss a -> f3..f4\nrow a front \"--KK\"\n",
+        );
+        let misses: Vec<&str> = body(&given)
+            .into_iter()
+            .filter(|l| l.starts_with("miss"))
+            .collect();
+        assert_eq!(misses, ["miss + f3 1", "miss + f4 1"]);
+    }
+
+    #[test]
+    fn a_yarn_is_its_carrier() {
+        let program = export_text(
+            "wales 2 carriers 6 yarn a carrier 3 yarn b carrier 5\nrow a front \"KK\"\n\
+             miss b <- f2\nrow b <- front \"KK\"\nout a\n",
+        );
+        assert!(
+            program.contains(";;Yarn-3: 0-0 a\n;;Yarn-5: 0-0 b\n"),
+            "{program}"
+        );
+        assert!(program.contains(";knitc yarn 3 a color"), "{program}");
+        assert!(program.contains(";;Carriers: 1 2 3 4 5 6\n"), "{program}");
+        assert_eq!(
+            body(&program)[..9],
+            [
+                "in 3",
+                "knit + f1 3",
+                "knit + f2 3",
+                "inhook 5",
+                "miss - f2 5",
+                "knit - f2 5",
+                "knit - f1 5",
+                "releasehook 5",
+                "out 3",
+            ]
+        );
+        assert_eq!(body(&program)[9], "outhook 5");
     }
 
     #[test]
@@ -553,19 +538,5 @@ mod tests {
                 "drop b1",
             ]
         );
-    }
-
-    #[test]
-    fn a_miss_of_the_file_replaces_the_exports_own() {
-        let own = export_text("wales 4 yarn a\nrow a front \"KK--\"\nrow a front \"--KK\"\n");
-        assert!(body(&own).contains(&"miss + f4 1"), "{own}");
-        let given = export_text(
-            "wales 4 yarn a\nrow a front \"KK--\"\nmiss a -> f3\nrow a front \"--KK\"\n",
-        );
-        let misses: Vec<&str> = body(&given)
-            .into_iter()
-            .filter(|l| l.starts_with("miss"))
-            .collect();
-        assert_eq!(misses, ["miss + f3 1"]);
     }
 }

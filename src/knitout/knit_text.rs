@@ -14,6 +14,8 @@ pub(super) struct YarnDecl {
     pub name: String,
     pub color: Option<[u8; 3]>,
     pub radius: Option<f64>,
+    /// The knitout carrier, when it is not the yarn's place among the yarns.
+    pub carrier: Option<u32>,
     /// Written as a comment after the declaration (where the yarn came from).
     pub note: String,
 }
@@ -45,12 +47,15 @@ pub(super) enum Item {
     /// `stitch N`: the stitch number of the rows that follow.
     Stitch(u32),
     Pause(Option<String>),
+    /// One operation on the carriers of these yarns (`inhook a b`).
     Carrier {
         op: CarrierOp,
-        yarn: usize,
+        yarns: Vec<usize>,
     },
-    /// The yarn's carrier moves past these needles (bed and wale), in this order.
+    /// The yarn's carrier moves past these needles (bed and wale), in this order (`kick`:
+    /// knitout's `kick`).
     Miss {
+        kick: bool,
         yarn: usize,
         direction: Direction,
         needles: Vec<(Bed, u32)>,
@@ -98,6 +103,9 @@ pub(super) fn write(file: &KnitFile) -> String {
         }
         if let Some(radius) = yarn.radius {
             let _ = write!(line, " radius {radius:?}");
+        }
+        if let Some(carrier) = yarn.carrier {
+            let _ = write!(line, " carrier {carrier}");
         }
         if !yarn.note.is_empty() {
             let _ = write!(line, "  # {}", yarn.note);
@@ -177,13 +185,18 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
         Item::Stitch(n) => vec![format!("stitch {n}")],
         Item::Pause(None) => vec!["pause".to_owned()],
         Item::Pause(Some(message)) => vec![format!("pause {}", quoted(message))],
-        Item::Carrier { op, yarn } => vec![format!("{} {}", op.keyword(), file.yarns[*yarn].name)],
+        Item::Carrier { op, yarns } => {
+            let names: Vec<&str> = yarns.iter().map(|&y| file.yarns[y].name.as_str()).collect();
+            vec![format!("{} {}", op.keyword(), names.join(" "))]
+        }
         Item::Miss {
+            kick,
             yarn,
             direction,
             needles,
         } => {
-            let mut line = format!("miss {}", file.yarns[*yarn].name);
+            let opcode = if *kick { "kick" } else { "miss" };
+            let mut line = format!("{opcode} {}", file.yarns[*yarn].name);
             line.push_str(match direction {
                 Direction::Right => " ->",
                 Direction::Left => " <-",
@@ -358,6 +371,7 @@ mod tests {
                 name: "a".to_owned(),
                 color: None,
                 radius: None,
+                carrier: None,
                 note: String::new(),
             }],
             params: Vec::new(),

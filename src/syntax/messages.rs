@@ -35,6 +35,7 @@ const STATEMENT_KEYWORDS: &[&str] = &[
     "releasehook",
     "outhook",
     "miss",
+    "kick",
     "knitout",
 ];
 
@@ -57,6 +58,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::cross | Rule::kw_over | Rule::kw_under => "`over` or `under`",
         Rule::kw_color => "`color`",
         Rule::kw_radius => "`radius`",
+        Rule::kw_carrier => "`carrier`",
         Rule::EOI => "end of file",
         _ => return None,
     })

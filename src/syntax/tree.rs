@@ -76,11 +76,13 @@ impl Builder<'_, '_> {
                 let name = ident(inner.next()?);
                 let mut colors = Vec::new();
                 let mut radii = Vec::new();
+                let mut carriers = Vec::new();
                 for attribute in inner {
                     let rule = attribute.as_rule();
                     let value = attribute.into_inner().find(|p| !is_keyword(p.as_rule()))?;
                     match rule {
                         Rule::yarn_color => colors.push(self.string(value)),
+                        Rule::yarn_carrier => carriers.push(self.number(value)),
                         _ => radii.push(self.number(value)),
                     }
                 }
@@ -88,6 +90,7 @@ impl Builder<'_, '_> {
                     name,
                     colors,
                     radii,
+                    carriers,
                 })
             }
             Rule::set_stmt => {
@@ -180,10 +183,11 @@ impl Builder<'_, '_> {
                     Rule::kw_in => CarrierOp::In,
                     _ => CarrierOp::Out,
                 };
-                let yarn = ident(inner.next()?);
-                MachineStmt::Carrier { op, yarn }.into()
+                let yarns = inner.map(ident).collect();
+                MachineStmt::Carrier { op, yarns }.into()
             }
             Rule::miss_stmt => {
+                let kick = inner.next()?.into_inner().next()?.as_rule() == Rule::kw_kick;
                 let yarn = ident(inner.next()?);
                 let part = inner.next()?;
                 let dir = if part.as_str() == "->" {
@@ -194,6 +198,7 @@ impl Builder<'_, '_> {
                 let direction = (dir, span_of(&part));
                 let needles = inner.map(|part| self.needle_range(part)).collect();
                 MachineStmt::Miss {
+                    kick,
                     yarn,
                     direction,
                     needles,
@@ -414,6 +419,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_yarn
             | Rule::kw_color
             | Rule::kw_radius
+            | Rule::kw_carrier
             | Rule::kw_set
             | Rule::kw_row
             | Rule::kw_course
@@ -430,6 +436,7 @@ fn is_keyword(rule: Rule) -> bool {
             | Rule::kw_stitch
             | Rule::kw_pause
             | Rule::kw_miss
+            | Rule::kw_kick
             | Rule::kw_knitout
     )
 }

@@ -7,7 +7,9 @@ use super::check::{Checker, Cost};
 use super::header::{Header, closest};
 use super::machine::Machine;
 use crate::diagnostics::{Diagnostic, Span};
-use crate::diagram::directives::{CarrierRefusal, Carriers, MAX_STITCH_NUMBER, is_extension};
+use crate::diagram::directives::{
+    CarrierRefusal, Carriers, DEFAULT_CARRIERS, MAX_STITCH_NUMBER, is_extension,
+};
 use crate::diagram::*;
 use crate::syntax::ast::{CarrierOp, Ident, IntLit, MachineStmt, Statement, StatementKind};
 
@@ -109,8 +111,8 @@ pub(super) fn machine_header(
                     .with_label("the machine's carriers are 1..N");
                     match found < low {
                         true => d.with_help(format!(
-                            "yarn i is carrier i (in declaration order): {yarns} yarns need at \
-                             least {low} carriers"
+                            "each yarn has a carrier of its own: {yarns} yarns need at least \
+                             {low} carriers"
                         )),
                         false => d.with_help(format!("machines have 1 to {MAX_CARRIERS} carriers")),
                     }
@@ -119,7 +121,108 @@ pub(super) fn machine_header(
             _ => {}
         }
     }
+    setup.yarn_carriers = yarn_carriers(statements, header, setup.carriers, diagnostics);
     setup
+}
+
+/// Each yarn's knitout carrier: its `carrier N`, else its place among the yarns (from 1). A
+/// carrier must be one of the machine's (1 to `carriers`, by default ten or one per yarn), and
+/// holds one yarn.
+fn yarn_carriers(
+    statements: &[Statement],
+    header: &Header,
+    carriers: Option<u32>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<u32> {
+    let count = carriers.unwrap_or((header.yarns.len() as u32).max(DEFAULT_CARRIERS));
+    let mut numbers: Vec<u32> = (1..=header.yarns.len() as u32).collect();
+    // Where each yarn's carrier is given (its `carrier N`, or the yarn's name for its place).
+    let mut given: Vec<Option<Span>> = vec![None; header.yarns.len()];
+    for statement in statements {
+        let StatementKind::Yarn(decl) = &statement.kind else {
+            continue;
+        };
+        let Some(yarn) = header.yarn_index(&decl.name.name) else {
+            continue;
+        };
+        // A second declaration of the name is reported by the header checks.
+        if header.yarns[yarn as usize].span != statement.span {
+            continue;
+        }
+        for (i, literal) in decl.carriers.iter().enumerate() {
+            let value = literal.value;
+            let d = if i > 0 {
+                Diagnostic::error("knit::duplicate", "`carrier` is given twice", literal.span)
+                    .with_label("second carrier")
+                    .with_help("a yarn is on one carrier: keep one")
+            } else if value.fract() != 0.0 || !value.is_finite() {
+                Diagnostic::error(
+                    "knit::yarn_carrier",
+                    format!("carrier {value} is not a carrier number"),
+                    literal.span,
+                )
+                .with_label("not a whole number")
+                .with_help(format!(
+                    "carriers are numbered 1 to {count}, as knitout's `;;Carriers:` lists them"
+                ))
+            } else if !(1.0..=f64::from(count)).contains(&value) {
+                let help = match carriers {
+                    Some(_) => format!("the machine's carriers are 1 to {count} (`carriers`)"),
+                    None => format!(
+                        "the machine has {count} carriers unless the header says `carriers N`"
+                    ),
+                };
+                Diagnostic::error(
+                    "knit::yarn_carrier",
+                    format!("carrier {value} is not one of the machine's {count} carriers"),
+                    literal.span,
+                )
+                .with_label("no such carrier")
+                .with_help(help)
+            } else {
+                numbers[yarn as usize] = value as u32;
+                given[yarn as usize] = Some(literal.span);
+                continue;
+            };
+            diagnostics.push(d);
+        }
+    }
+    for later in 0..numbers.len() {
+        let Some(first) = (0..later).find(|&y| numbers[y] == numbers[later]) else {
+            continue;
+        };
+        let at = |y: usize| given[y].unwrap_or(header.yarns[y].span);
+        let (names, carrier) = (&header.yarns, numbers[later]);
+        let place = |y: usize| match given[y] {
+            Some(_) => String::new(),
+            None => " (its place among the yarns: it names no `carrier`)".to_owned(),
+        };
+        diagnostics.push(
+            Diagnostic::error(
+                "knit::yarn_carrier",
+                format!(
+                    "yarns {} and {} are both on carrier {carrier}",
+                    names[first].name, names[later].name
+                ),
+                at(later),
+            )
+            .with_label(format!(
+                "yarn {} on carrier {carrier}{}",
+                names[later].name,
+                place(later)
+            ))
+            .with_related(
+                at(first),
+                format!(
+                    "yarn {} on carrier {carrier}{}",
+                    names[first].name,
+                    place(first)
+                ),
+            )
+            .with_help("a carrier holds one yarn: give each yarn its own `carrier N`"),
+        );
+    }
+    numbers
 }
 
 /// `value` when it lies in `low..=high`, else the diagnostic `error` makes of it.
@@ -178,7 +281,23 @@ impl Checker<'_, '_> {
                     );
                 }
             }
-            MachineStmt::Carrier { yarn, .. } => self.check_yarn(yarn),
+            MachineStmt::Carrier { yarns, .. } => {
+                for (i, yarn) in yarns.iter().enumerate() {
+                    self.check_yarn(yarn);
+                    if let Some(first) = yarns[..i].iter().find(|y| y.name == yarn.name) {
+                        self.diagnostics.push(
+                            Diagnostic::error(
+                                "knit::duplicate",
+                                format!("yarn `{}` is named twice", yarn.name),
+                                yarn.span,
+                            )
+                            .with_label("named again here")
+                            .with_related(first.span, "first named here")
+                            .with_help("name each yarn once"),
+                        );
+                    }
+                }
+            }
             MachineStmt::Miss { yarn, needles, .. } => {
                 self.check_yarn(yarn);
                 for range in needles {
@@ -197,8 +316,8 @@ impl Checker<'_, '_> {
                     .with_label("expected `x-NAME` and its arguments")
                     .with_help(
                         "`knitout` carries an `x-` extension such as \
-                         \"x-speed-number 100\"; stitches, transfers and carriers are \
-                         written from the diagram",
+                         \"x-speed-number 100\" or knitout's \"stitch 10 20\"; stitches, \
+                         transfers and carriers are written from the diagram",
                     ),
                 );
             }
@@ -268,19 +387,24 @@ impl Machine {
                 DirectiveKind::Pause(message.as_ref().map(|m| m.value.clone()))
             }
             MachineStmt::Knitout(line) => DirectiveKind::Knitout(line.value.clone()),
-            MachineStmt::Carrier { op, yarn } => {
-                let Some(index) = yarn_of(self, yarn) else {
+            MachineStmt::Carrier { op, yarns } => {
+                let Some(indices) = yarns.iter().map(|y| yarn_of(self, y)).collect() else {
                     return;
                 };
-                if !self.carrier_op(*op, index, yarn, span) {
-                    return;
+                let indices: Vec<u32> = indices;
+                let mut distinct = indices.clone();
+                distinct.sort_unstable();
+                distinct.dedup();
+                if distinct.len() < indices.len() || !self.carrier_op(*op, &indices, span) {
+                    return; // a yarn named twice is reported by the static checks
                 }
                 DirectiveKind::Carrier {
                     op: *op,
-                    yarn: index,
+                    yarns: indices,
                 }
             }
             MachineStmt::Miss {
+                kick,
                 yarn,
                 direction,
                 needles,
@@ -293,6 +417,7 @@ impl Machine {
                 };
                 self.bring_in(index, direction.0, span);
                 DirectiveKind::Miss {
+                    kick: *kick,
                     yarn: index,
                     direction: direction.0,
                     needles,
@@ -352,13 +477,14 @@ impl Machine {
     }
 
     /// An explicit carrier operation; false (with an error) when the machine cannot do it.
-    fn carrier_op(&mut self, op: CarrierOp, yarn: u32, name: &Ident, span: Span) -> bool {
+    fn carrier_op(&mut self, op: CarrierOp, yarns: &[u32], span: Span) -> bool {
         let run = &mut self.carrier_run;
-        let refusal = match run.carriers.apply(op, yarn) {
+        let refusal = match run.carriers.apply(op, yarns) {
             Ok(()) => {
-                match op {
-                    CarrierOp::In | CarrierOp::Inhook => run.brought_in[yarn as usize] = Some(span),
-                    _ => {}
+                for &yarn in yarns {
+                    if matches!(op, CarrierOp::In | CarrierOp::Inhook) {
+                        run.brought_in[yarn as usize] = Some(span);
+                    }
                 }
                 if op == CarrierOp::Inhook {
                     run.hooked = Some(span);
@@ -367,54 +493,60 @@ impl Machine {
             }
             Err(refusal) => refusal,
         };
-        let keyword = op.keyword();
-        let yarn_name = &name.name;
+        let name = |yarn: u32| self.diagram.yarns[yarn as usize].name.clone();
+        let names: Vec<String> = yarns.iter().map(|&y| name(y)).collect();
+        let keyword = format!("{} {}", op.keyword(), names.join(" "));
         let d = match refusal {
-            CarrierRefusal::AlreadyIn => {
+            CarrierRefusal::AlreadyIn(yarn) => {
+                let yarn_name = name(yarn);
                 let d = Diagnostic::error(
                     "knit::carrier",
-                    format!("`{keyword} {yarn_name}`, but the carrier of yarn {yarn_name} is in"),
+                    format!("`{keyword}`, but the carrier of yarn {yarn_name} is in"),
                     span,
                 )
                 .with_label("brought in again")
                 .with_help(format!("take it out first with `out {yarn_name}`"));
-                match run.brought_in[yarn as usize] {
+                match self.carrier_run.brought_in[yarn as usize] {
                     Some(at) => d.with_related(at, "brought in here"),
                     None => d,
                 }
             }
             CarrierRefusal::HookBusy(holder) => {
-                let holder = self.diagram.yarns[holder as usize].name.clone();
+                let holder = name(holder);
                 let d = Diagnostic::error(
                     "knit::carrier",
-                    format!(
-                        "`inhook {yarn_name}` while the yarn-inserting hook holds yarn {holder}"
-                    ),
+                    format!("`{keyword}` while the yarn-inserting hook holds yarn {holder}"),
                     span,
                 )
                 .with_label("the hook is in use")
                 .with_help(format!("release it first: `releasehook {holder}`"));
-                match run.hooked {
+                match self.carrier_run.hooked {
                     Some(at) => d.with_related(at, "hooked here"),
                     None => d,
                 }
             }
-            CarrierRefusal::NotOnHook => Diagnostic::error(
-                "knit::carrier",
-                format!("`releasehook {yarn_name}`, but the hook does not hold yarn {yarn_name}"),
-                span,
-            )
-            .with_label("nothing to release")
-            .with_help(format!(
-                "bring the carrier in with `inhook {yarn_name}` first"
-            )),
-            CarrierRefusal::NotIn => Diagnostic::error(
-                "knit::carrier",
-                format!("`{keyword} {yarn_name}`, but the carrier of yarn {yarn_name} is not in"),
-                span,
-            )
-            .with_label("taken out while out")
-            .with_help("leave this out, or bring the carrier in before it"),
+            CarrierRefusal::NotOnHook(yarn) => {
+                let yarn_name = name(yarn);
+                Diagnostic::error(
+                    "knit::carrier",
+                    format!("`{keyword}`, but the hook does not hold yarn {yarn_name}"),
+                    span,
+                )
+                .with_label("nothing to release")
+                .with_help(format!(
+                    "bring the carrier in with `inhook {yarn_name}` first"
+                ))
+            }
+            CarrierRefusal::NotIn(yarn) => {
+                let yarn_name = name(yarn);
+                Diagnostic::error(
+                    "knit::carrier",
+                    format!("`{keyword}`, but the carrier of yarn {yarn_name} is not in"),
+                    span,
+                )
+                .with_label("taken out while out")
+                .with_help("leave this out, or bring the carrier in before it")
+            }
         };
         self.report(d);
         false
@@ -459,6 +591,7 @@ mod tests {
             index,
         };
         let miss = DirectiveKind::Miss {
+            kick: false,
             yarn: 0,
             direction: Direction::Left,
             needles: vec![f(3), f(2)],
@@ -480,7 +613,7 @@ mod tests {
                     2,
                     &DirectiveKind::Carrier {
                         op: CarrierOp::Outhook,
-                        yarn: 0
+                        yarns: vec![0]
                     }
                 ),
             ]
@@ -514,5 +647,104 @@ mod tests {
         let result = lowered(&format!("{head}out a\n"));
         assert!(has_errors(&result.diagnostics));
         assert!(result.diagnostics[0].message.contains("is not in"));
+    }
+
+    #[test]
+    fn one_operation_takes_several_carriers_as_knitout_writes_it() {
+        let head = "wales 2 yarn a yarn b yarn c\n";
+        let result = lowered(&format!(
+            "{head}inhook a b\nrow a <- front \"KK\"\nrow b <- front \"KK\"\n\
+             releasehook a b\nrow c front \"KK\"\nouthook a b\n"
+        ));
+        assert!(result.diagnostics.is_empty(), "{:#?}", result.diagnostics);
+        let ops: Vec<DirectiveKind> = result
+            .diagram
+            .unwrap()
+            .machine
+            .directives
+            .into_iter()
+            .map(|d| d.kind)
+            .collect();
+        let carrier = |op, yarns: &[u32]| DirectiveKind::Carrier {
+            op,
+            yarns: yarns.to_vec(),
+        };
+        assert_eq!(
+            ops,
+            [
+                carrier(CarrierOp::Inhook, &[0, 1]),
+                carrier(CarrierOp::Releasehook, &[0, 1]),
+                carrier(CarrierOp::Outhook, &[0, 1]),
+            ]
+        );
+        // The list ends at the next statement; a yarn named twice, or one already in, is an
+        // error that names it.
+        let messages = |text: &str| -> Vec<String> {
+            lowered(&format!("{head}{text}\nrow a front \"KK\"\n"))
+                .diagnostics
+                .iter()
+                .map(|d| d.message.clone())
+                .collect()
+        };
+        assert_eq!(messages("in a a"), ["yarn `a` is named twice"]);
+        assert_eq!(
+            messages("in b\nin a b"),
+            ["`in a b`, but the carrier of yarn b is in"]
+        );
+        assert_eq!(
+            messages("inhook c\ninhook a b"),
+            ["`inhook a b` while the yarn-inserting hook holds yarn c"]
+        );
+    }
+
+    #[test]
+    fn a_yarn_names_its_carrier_and_a_carrier_holds_one_yarn() {
+        let result = lowered("wales 1 yarn a carrier 3 yarn b\nrow a front \"K\"\n");
+        assert!(result.diagnostics.is_empty(), "{:#?}", result.diagnostics);
+        assert_eq!(result.diagram.unwrap().machine.yarn_carriers, [3, 2]);
+        // (code, message, label, related label) of each error.
+        let errors = |text: &str| -> Vec<(&'static str, String, String, Vec<String>)> {
+            lowered(&format!("{text}\nrow a front \"K\"\n"))
+                .diagnostics
+                .iter()
+                .map(|d| {
+                    let related = d.related.iter().map(|(_, label)| label.clone()).collect();
+                    (d.code, d.message.clone(), d.label.clone(), related)
+                })
+                .collect()
+        };
+        let head = "wales 1 carriers 4 yarn a";
+        let out_of_range = errors(&format!("{head} carrier 5"));
+        assert_eq!(out_of_range.len(), 1);
+        assert_eq!(
+            out_of_range[0].1,
+            "carrier 5 is not one of the machine's 4 carriers"
+        );
+        assert_eq!(
+            errors("wales 1 yarn a carrier 11")[0].0,
+            "knit::yarn_carrier"
+        );
+        assert_eq!(
+            errors("wales 1 yarn a carrier 0")[0].0,
+            "knit::yarn_carrier"
+        );
+        let fraction = errors(&format!("{head} carrier 2.5"));
+        assert_eq!(fraction[0].1, "carrier 2.5 is not a carrier number");
+        assert_eq!(fraction[0].2, "not a whole number");
+        assert_eq!(
+            errors(&format!("{head} carrier 2 carrier 3"))[0].0,
+            "knit::duplicate"
+        );
+        // Two yarns on one carrier: both are labelled, the one without `carrier` by its place.
+        let shared = errors(&format!("{head} carrier 2 yarn b"));
+        assert_eq!(shared.len(), 1);
+        assert_eq!(shared[0].1, "yarns a and b are both on carrier 2");
+        assert_eq!(
+            shared[0].2,
+            "yarn b on carrier 2 (its place among the yarns: it names no `carrier`)"
+        );
+        assert_eq!(shared[0].3, ["yarn a on carrier 2"]);
+        let both = errors(&format!("{head} carrier 4 yarn b carrier 4"));
+        assert_eq!(both[0].2, "yarn b on carrier 4");
     }
 }

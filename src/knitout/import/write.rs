@@ -7,7 +7,7 @@ use super::machine::{Carrier, KnitoutNeedle, Pass, PassOp, Reader, Step, Stitch}
 use super::parse::is_identifier;
 use crate::diagnostics::{Diagnostic, Span, has_errors};
 use crate::diagram::courses::machine_courses;
-use crate::diagram::directives::{CarrierOp, Carriers};
+use crate::diagram::directives::{CarrierOp, Carriers, DEFAULT_CARRIERS};
 use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op};
 use crate::knitout::colors::{hex_color, named_color};
 use crate::knitout::knit_text::{self, Item, KnitFile, YarnDecl};
@@ -63,10 +63,33 @@ pub(super) fn build(reader: &Reader, diagnostics: &mut Vec<Diagnostic>) -> Optio
         wales: layout.wales,
         yarns: yarn_decls(&reader.carriers, &yarns),
         params: reader.meta.params.clone(),
-        machine: reader.machine.lines.clone(),
+        machine: machine_lines(reader, &yarns),
         body,
     };
     Some(knit_text::write(&file))
+}
+
+/// The machine header statements, with `carriers N` raised to the highest carrier a yarn is
+/// on when the machine's carriers (`;;Carriers:`, else ten or one per yarn) stop short of it.
+fn machine_lines(reader: &Reader, yarns: &[usize]) -> Vec<String> {
+    let mut lines = reader.machine.lines.clone();
+    let given = lines.iter().position(|l| l.starts_with("carriers "));
+    let count = given
+        .and_then(|i| lines[i]["carriers ".len()..].parse::<u32>().ok())
+        .unwrap_or((yarns.len() as u32).max(DEFAULT_CARRIERS));
+    let highest = yarns
+        .iter()
+        .filter_map(|&c| reader.carriers[c].name.parse::<u32>().ok())
+        .max()
+        .unwrap_or(0);
+    if highest > count {
+        let line = format!("carriers {highest}");
+        match given {
+            Some(i) => lines[i] = line,
+            None => lines.push(line),
+        }
+    }
+    lines
 }
 
 /// `N`, `N+2` or `N-1`: a wale as knitout needle N plus an offset.
@@ -174,7 +197,9 @@ pub(super) fn layout(
                 let to = facing(from.bed, from.number, *racking);
                 include(from.bed.opposite(), to, *span);
             }
-            Step::Drop { needle, span } => include(needle.bed, needle.number, *span),
+            Step::Drop { needle, span } | Step::Kick { needle, span, .. } => {
+                include(needle.bed, needle.number, *span)
+            }
             Step::Carrier { .. } | Step::Pause(_) | Step::Extension(_) => {}
         }
     }
@@ -275,15 +300,21 @@ pub(super) fn yarns(reader: &Reader, passes: &[&Pass]) -> Vec<usize> {
 
 /// The yarn declarations: names and colours from `;knitc yarn` comments, else from the
 /// `;;Yarn-N` description (its last word that is a name, a colour word or `#rrggbb`), else
-/// `cN` for carrier N and a palette colour.
+/// `cN` for carrier N and a palette colour; `carrier N` when the yarn's carrier is not its
+/// place among the yarns.
 pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl> {
     let mut taken: HashSet<String> = yarns
         .iter()
         .filter_map(|&c| carriers[c].meta.as_ref().map(|m| m.name.clone()))
         .collect();
     let mut decls = Vec::new();
-    for &c in yarns {
+    for (place, &c) in yarns.iter().enumerate() {
         let record = &carriers[c];
+        let carrier = record
+            .name
+            .parse::<u32>()
+            .ok()
+            .filter(|&n| n != place as u32 + 1);
         let note = match &record.description {
             Some(description) => format!("carrier {}: {description}", record.name),
             None => format!("carrier {}", record.name),
@@ -293,6 +324,7 @@ pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl>
                 name: meta.name.clone(),
                 color: meta.color,
                 radius: meta.radius,
+                carrier,
                 note: format!("carrier {}", record.name),
             });
             continue;
@@ -327,6 +359,7 @@ pub(super) fn yarn_decls(carriers: &[Carrier], yarns: &[usize]) -> Vec<YarnDecl>
             name,
             color,
             radius: None,
+            carrier,
             note,
         });
     }
@@ -356,6 +389,7 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
         )
     };
     let miss = |pass: &Pass, ops: &[PassOp]| Item::Miss {
+        kick: false,
         yarn: yarn_of(pass.carrier).unwrap_or(0),
         direction: pass.direction,
         needles: ops.iter().map(needle).collect(),
@@ -459,11 +493,43 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     )),
                 }
             }
-            Step::Carrier { op, carrier } => {
+            Step::Carrier { op, carriers } => {
                 // A carrier that never knits or misses is not a yarn: its operations say
                 // nothing of the fabric.
-                if let Some(yarn) = yarn_of(*carrier) {
-                    flat.push((Item::Carrier { op: *op, yarn }, None));
+                let yarns: Vec<usize> = carriers.iter().filter_map(|&c| yarn_of(c)).collect();
+                if !yarns.is_empty() {
+                    flat.push((Item::Carrier { op: *op, yarns }, None));
+                }
+            }
+            Step::Kick {
+                carrier,
+                direction,
+                needle,
+                ..
+            } => {
+                let Some(yarn) = yarn_of(*carrier) else {
+                    continue;
+                };
+                let at = (needle.bed, map.wale(needle.bed, needle.number) as u32);
+                match flat.last_mut() {
+                    Some((
+                        Item::Miss {
+                            kick: true,
+                            yarn: y,
+                            direction: d,
+                            needles,
+                        },
+                        _,
+                    )) if *y == yarn && d == direction => needles.push(at),
+                    _ => flat.push((
+                        Item::Miss {
+                            kick: true,
+                            yarn,
+                            direction: *direction,
+                            needles: vec![at],
+                        },
+                        None,
+                    )),
                 }
             }
             Step::Pause(message) => flat.push((Item::Pause(message.clone()), None)),
@@ -482,100 +548,28 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
             flat.insert(at, (Item::Rack(last), None));
         }
     }
-    elide_own_misses(&mut flat);
     elide_carriers(&mut flat, yarns.len());
     group_courses(flat, w)
-}
-
-/// Leaves out the miss the export writes on its own after a row (docs/knitout.md, "Export"):
-/// one miss, on the first needle of the yarn's next row, when that row comes back from beyond
-/// this row's last stitch and no other miss of the yarn stands between them.
-fn elide_own_misses(flat: &mut Vec<(Item, Option<u32>)>) {
-    let mut elided = vec![false; flat.len()];
-    for i in 1..flat.len() {
-        let (
-            Item::Row {
-                yarn,
-                direction,
-                front,
-                back,
-            },
-            Item::Miss {
-                yarn: y,
-                direction: d,
-                needles,
-            },
-        ) = (&flat[i - 1].0, &flat[i].0)
-        else {
-            continue;
-        };
-        if y != yarn || d != direction || needles.len() != 1 {
-            continue;
-        }
-        let next = flat[i + 1..].iter().find_map(|(item, _)| match item {
-            Item::Row { yarn: y, .. } if y == yarn => Some(Some(item)),
-            Item::Miss { yarn: y, .. } if y == yarn => Some(None),
-            _ => None,
-        });
-        let Some(Some(Item::Row {
-            direction: next_direction,
-            front: f,
-            back: b,
-            ..
-        })) = next
-        else {
-            continue;
-        };
-        let last = pass_order(front, back, *direction).last().copied();
-        let start = pass_order(f, b, *next_direction).first().copied();
-        let (Some(last), Some(start)) = (last, start) else {
-            continue;
-        };
-        let beyond = match direction {
-            Direction::Right => column(start) > column(last),
-            Direction::Left => column(start) < column(last),
-        };
-        if next_direction != direction && beyond && needles[0] == start {
-            elided[i] = true;
-        }
-    }
-    let mut keep = elided.into_iter().map(|e| !e);
-    flat.retain(|_| keep.next().unwrap_or(true));
-}
-
-/// A row's stitches (bed, wale) in the order the carriage meets them, as the export writes
-/// them: column order (f1, b1, f2, …) rightward, reversed leftward.
-fn pass_order(front: &[Op], back: &[Op], direction: Direction) -> Vec<(Bed, u32)> {
-    let mut order = Vec::new();
-    for wale in 0..front.len() {
-        for (bed, ops) in [(Bed::Front, front), (Bed::Back, back)] {
-            if ops[wale] != Op::Float {
-                order.push((bed, wale as u32 + 1));
-            }
-        }
-    }
-    if direction == Direction::Left {
-        order.reverse();
-    }
-    order
-}
-
-/// The order of a needle along the bed's columns (f1, b1, f2, b2, …).
-fn column((bed, wale): (Bed, u32)) -> u32 {
-    match bed {
-        Bed::Front => 2 * wale - 1,
-        Bed::Back => 2 * wale,
-    }
 }
 
 /// Leaves out the carrier operations that the export writes on its own (docs/knitout.md,
 /// "Carriers"): `inhook` just before a yarn's leftward row with `releasehook` just after it,
 /// `in` just before a rightward row, and at the end the `outhook` or `out` of the carriers
-/// still in (the export takes them all out). What is left stands where the source had it.
+/// still in (the export takes them all out), each of one carrier. What is left, and every
+/// operation on several carriers, stands where the source had it.
 fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
     let carrier = |item: &Item| match item {
-        Item::Carrier { op, yarn } => Some((*op, *yarn)),
+        Item::Carrier { op, yarns } if yarns.len() == 1 => Some((*op, yarns[0])),
         _ => None,
+    };
+    let closes = |item: &Item| {
+        matches!(
+            item,
+            Item::Carrier {
+                op: CarrierOp::Out | CarrierOp::Outhook,
+                ..
+            }
+        )
     };
     let mut elided = vec![false; flat.len()];
     let mut i = 0;
@@ -613,12 +607,7 @@ fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
     // The carriers' state before the closing run of `out`s and `outhook`s.
     let closing = flat
         .iter()
-        .rposition(|(item, _)| {
-            !matches!(
-                carrier(item),
-                Some((CarrierOp::Out | CarrierOp::Outhook, _))
-            )
-        })
+        .rposition(|(item, _)| !closes(item))
         .map_or(0, |i| i + 1);
     let mut carriers = Carriers::new(yarns);
     for (item, _) in &flat[..closing] {
@@ -634,19 +623,23 @@ fn elide_carriers(flat: &mut Vec<(Item, Option<u32>)>, yarns: usize) {
             } => {
                 carriers.bring_in(*yarn as u32, *direction);
             }
-            Item::Carrier { op, yarn } => {
-                let _ = carriers.apply(*op, *yarn as u32);
+            Item::Carrier { op, yarns } => {
+                let yarns: Vec<u32> = yarns.iter().map(|&y| y as u32).collect();
+                let _ = carriers.apply(*op, &yarns);
             }
             _ => {}
         }
     }
-    let outs: Vec<(u32, CarrierOp)> = flat[closing..]
+    let outs: Vec<Option<(u32, CarrierOp)>> = flat[closing..]
         .iter()
-        .filter_map(|(item, _)| carrier(item).map(|(op, yarn)| (yarn as u32, op)))
+        .map(|(item, _)| carrier(item).map(|(op, yarn)| (yarn as u32, op)))
         .collect();
     // The export takes out every carrier still in, so one the source left in goes out too.
     let closing_ops = carriers.take_out();
-    if outs.iter().all(|out| closing_ops.contains(out)) {
+    if outs
+        .iter()
+        .all(|out| out.is_some_and(|out| closing_ops.contains(&out)))
+    {
         elided[closing..].fill(true);
     }
     let mut keep = elided.into_iter().map(|e| !e);
