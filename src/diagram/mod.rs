@@ -57,6 +57,16 @@ impl Gating {
             Gating::Rib => "rib",
         }
     }
+
+    /// The machine racking its plain rows are knitted at: needle to needle (0) for
+    /// interlock, the quarter-pitch all-needle racking for rib, where `bN` stands between
+    /// `fN` and `f(N+1)`.
+    pub fn row_racking(self) -> f64 {
+        match self {
+            Gating::Interlock => 0.0,
+            Gating::Rib => 0.25,
+        }
+    }
 }
 
 /// A needle on one bed; `index` is 1-based (1..=wales).
@@ -101,6 +111,28 @@ pub struct Row {
     /// Index of this row's first entry in [`Diagram::loops`]; a row's loops and tucks are
     /// stored in column order (f1, b1, f2, b2, ...).
     pub first_loop: u32,
+    /// `at rack R`: the machine racking the row is knitted at (knitout's: `bN` stands at
+    /// N + R), or None for the gating's own.
+    pub rack: Option<f64>,
+}
+
+/// Where a needle stands along the bed while a row is knitted at racking `rack`, in wale
+/// pitches from needle 1's front: the front bed fixed, the back bed shifted. The quarter-pitch
+/// all-needle racking (R = k + 0.25) is drawn half a pitch over, as rib gating draws it, so
+/// that a row at the gating's racking stands where its plain row stands (docs/model.md,
+/// "Racked rows").
+pub fn racked_position(needle: Needle, rack: f64) -> f64 {
+    let at = f64::from(needle.index - 1);
+    match needle.bed {
+        Bed::Front => at,
+        Bed::Back => at + rack.floor() + if rack.fract() == 0.0 { 0.0 } else { 0.5 },
+    }
+}
+
+/// Whether a machine knits both beds at racking `rack`: a whole racking or the quarter-pitch
+/// all-needle one beside it (k + 0.25).
+pub fn knittable_racking(rack: f64) -> bool {
+    rack.is_finite() && matches!(rack - rack.floor(), 0.0 | 0.25)
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -233,6 +265,25 @@ impl Diagram {
             .get(row + 1)
             .map_or(self.loops.len(), |r| r.first_loop as usize);
         start..end
+    }
+
+    /// The loops and tucks of a row in the order its yarn meets them: column order, or for a
+    /// row at its own racking, the order of [`racked_position`] (a front needle before the
+    /// back needle standing at its place, as in column order).
+    pub fn yarn_order(&self, row: usize) -> Vec<usize> {
+        let mut order: Vec<usize> = self.row_loops(row).collect();
+        if let Some(rack) = self.rows[row].rack {
+            // Positions are multiples of half a pitch: exact as integers of half pitches.
+            let key = |&i: &usize| {
+                let needle = self.loops[i].formed;
+                (
+                    (2.0 * racked_position(needle, rack)) as i64,
+                    needle.bed as u8,
+                )
+            };
+            order.sort_by_key(key);
+        }
+        order
     }
 
     /// The loop or tuck formed at a needle in a row, if the op there formed one.

@@ -287,7 +287,8 @@ impl PassWriter<'_> {
         let carrier = row.yarn as usize + 1;
         let sign = sign(row.direction);
         let _ = writeln!(self.out, "{META}course {}", row.course);
-        self.rack(knitting_racking(diagram.gating));
+        // A racked row racks for itself; the next row or transfer racks back.
+        self.rack(row.rack.unwrap_or(knitting_racking(diagram.gating)));
         self.bring_in(row.yarn, row.direction);
         if self.stitches[r].is_some() && self.stitches[r] != self.stitch {
             self.stitch = self.stitches[r];
@@ -307,6 +308,11 @@ impl PassWriter<'_> {
         }
         if let Some(op) = self.carriers.after_row(row.yarn) {
             let _ = writeln!(self.out, "{} {carrier}", op.keyword());
+        }
+        // Back to the gating's racking after a racked row, unless the next row keeps it.
+        let next = diagram.rows.get(r + 1).map(|n| n.rack);
+        if row.rack.is_some() && next != Some(row.rack) {
+            self.rack(knitting_racking(diagram.gating));
         }
     }
 
@@ -358,21 +364,19 @@ impl PassWriter<'_> {
     }
 }
 
-/// The loops and tucks of a row in the order the carriage meets them: column order (f1, b1,
-/// f2, b2, …) rightward, reversed leftward. At rib racking this is the needles' order along
-/// the bed; at rack 0 a front needle and the back needle facing it stand together.
+/// The loops and tucks of a row in the order the carriage meets them: the order its yarn
+/// meets them rightward ([`Diagram::yarn_order`]: column order f1, b1, f2, b2, …, or a racked
+/// row's order along the bed), reversed leftward. At rib racking column order is the needles'
+/// order along the bed; at rack 0 a front needle and the back needle facing it stand together.
 fn stitches_in_pass_order(diagram: &Diagram, r: usize) -> Vec<(Needle, Op)> {
-    let front = diagram.row_ops(r, Bed::Front);
-    let back = diagram.row_ops(r, Bed::Back);
-    let mut stitches = Vec::new();
-    for i in 0..diagram.wales as usize {
-        for (bed, ops) in [(Bed::Front, front), (Bed::Back, back)] {
-            if ops[i] != Op::Float {
-                let index = i as u32 + 1;
-                stitches.push((Needle { bed, index }, ops[i]));
-            }
-        }
-    }
+    let mut stitches: Vec<(Needle, Op)> = diagram
+        .yarn_order(r)
+        .into_iter()
+        .map(|id| {
+            let needle = diagram.loops[id].formed;
+            (needle, diagram.op(r, needle))
+        })
+        .collect();
     if diagram.rows[r].direction == Direction::Left {
         stitches.reverse();
     }

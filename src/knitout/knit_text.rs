@@ -26,6 +26,8 @@ pub(super) enum Item {
         direction: Direction,
         front: Vec<Op>,
         back: Vec<Op>,
+        /// `at rack R` (diagram racking), for a both-bed pass at another racking.
+        rack: Option<f64>,
     },
     /// Needles (wales) of one bed, in transfer order, each to the needle across; either end
     /// may be the needles' sliders.
@@ -137,8 +139,12 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
             direction,
             front,
             back,
+            rack,
         } => {
             let mut line = format!("row {}", file.yarns[*yarn].name);
+            if let Some(rack) = rack {
+                let _ = write!(line, " at rack {}", super::racking_text(*rack));
+            }
             if defaults[*yarn] != *direction {
                 line.push_str(match direction {
                     Direction::Right => " ->",
@@ -345,6 +351,7 @@ mod tests {
             direction,
             front: ops(front),
             back: ops(&"-".repeat(front.len())),
+            rack: None,
         }
     }
 
@@ -426,6 +433,7 @@ mod tests {
                 direction: Direction::Left,
                 front: ops("----"),
                 back: ops("-T--"),
+                rack: None,
             },
         ])];
         let text = write(&file(body));

@@ -18,10 +18,7 @@ use crate::diagram::{Bed, Gating};
 /// at the quarter-pitch all-needle racking, where `bN` sits a quarter pitch right of `fN`, i.e.
 /// between `fN` and `f(N+1)` as rib gating says.
 pub fn knitting_racking(gating: Gating) -> f64 {
-    match gating {
-        Gating::Interlock => 0.0,
-        Gating::Rib => 0.25,
-    }
+    gating.row_racking()
 }
 
 /// Where a needle stands along the bed at a racking, in front-needle pitches: the front bed is

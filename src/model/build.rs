@@ -4,7 +4,7 @@
 use super::hinges::HingeBuilder;
 use super::*;
 use crate::diagnostics::Span;
-use crate::diagram::{Diagram, Needle, StitchKind};
+use crate::diagram::{Diagram, Needle, StitchKind, racked_position};
 
 /// Most springs a model may have (about 12 million masses).
 pub const MAX_SPRINGS: usize = 50_000_000;
@@ -253,13 +253,16 @@ impl<'d> Builder<'d> {
         let mut yarn_pairs = PairIndex::new(self.masses.len(), 0);
         let mut shear_pairs = PairIndex::new(self.masses.len(), 2 * bound / 3);
 
-        // Yarn springs: each row's visited units in column order; a tuck stands for the mass
-        // it is tied to, its rest length measured from its own needle.
+        // Yarn springs: each row's visited units in the order its yarn meets them (column
+        // order, or a racked row's order); a tuck stands for the mass it is tied to, its rest
+        // length measured from its own needle; a racked row's measured at its racking.
         for r in 0..d.rows.len() {
-            let range = d.row_loops(r);
-            for u in range.start..range.end.saturating_sub(1) {
-                let (lu, lv) = (&d.loops[u], &d.loops[u + 1]);
-                let (a, b) = (self.mass_of_loop[u], self.mass_of_loop[u + 1]);
+            let order = d.yarn_order(r);
+            let rack = d.rows[r].rack;
+            for pair in order.windows(2) {
+                let (u, v) = (pair[0], pair[1]);
+                let (lu, lv) = (&d.loops[u], &d.loops[v]);
+                let (a, b) = (self.mass_of_loop[u], self.mass_of_loop[v]);
                 if a == b {
                     self.self_springs_skipped += 1;
                     continue;
@@ -270,7 +273,13 @@ impl<'d> Builder<'d> {
                     }
                     yarn_pairs.add(self.springs.len(), a, b);
                 }
-                let dx = self.x(lv.formed) - self.x(lu.formed);
+                let dx = match rack {
+                    Some(rack) => {
+                        p.wale_pitch
+                            * (racked_position(lv.formed, rack) - racked_position(lu.formed, rack))
+                    }
+                    None => self.x(lv.formed) - self.x(lu.formed),
+                };
                 let dz = self.z(lv.formed.bed) - self.z(lu.formed.bed);
                 let rest = (dx * dx + dz * dz).sqrt();
                 let k = p.k_yarn * p.wale_pitch / rest;
@@ -332,7 +341,8 @@ impl<'d> Builder<'d> {
         }
         let mut builder = HingeBuilder::new(&self.params, positions);
         for r in 0..d.rows.len() {
-            builder.row(d.row_loops(r).map(|u| self.mass_of_loop[u]), &repeatable);
+            let order = d.yarn_order(r);
+            builder.row(order.iter().map(|&u| self.mass_of_loop[u]), &repeatable);
         }
         for a in 0..self.masses.len() {
             builder.wale(a as MassId, &self.up, NO_MASS);

@@ -282,3 +282,73 @@ fn a_loop_held_on_a_slider_is_placed_as_a_loop_moved_through_an_empty_needle() {
         assert_eq!(slider.positions[m as usize], through_b3.positions[i]);
     }
 }
+
+#[test]
+fn a_racked_row_joins_its_needles_in_the_carriage_order_at_rest_lengths_of_its_racking() {
+    // Half gauge: front on even wales, back on odd ones; at rack -2 b3 stands at 1, left of f2
+    // (at 2), and b5 at 3: the yarn meets b3 f2 b5 f4 (column order is f2 b3 f4 b5).
+    let text = "wales 5\nyarn a\nset bed_gap = 0.5\n\
+                row a at rack -2 front \"-K-K-\" back \"--K-K\"\n\
+                row a front \"-K-K-\" back \"--K-K\"\n";
+    let m = model(text);
+    // Masses in column order: f2 = 0, b3 = 1, f4 = 2, b5 = 3; then the next row 4..8.
+    let yarn = springs(&m, SpringKind::Yarn);
+    let g = 0.5f64;
+    let across = (1.0 + g * g).sqrt();
+    // The racked row: b3 - f2 - b5 - f4, every step one pitch along the bed and across.
+    assert_eq!(
+        &yarn[..3],
+        &[
+            (1, 0, across, 1.0 / across),
+            (0, 3, across, 1.0 / across),
+            (3, 2, across, 1.0 / across),
+        ]
+    );
+    // The plain row in column order: f2 b3 f4 b5, one pitch and across each.
+    assert_eq!(
+        &yarn[3..],
+        &[
+            (4, 5, across, 1.0 / across),
+            (5, 6, across, 1.0 / across),
+            (6, 7, across, 1.0 / across),
+        ]
+    );
+    // The loops stay on their needles: each knitted off by the next row's loop on it.
+    let intermesh = springs(&m, SpringKind::Intermesh);
+    for mass in 0..4 {
+        assert!(
+            intermesh
+                .iter()
+                .any(|&(a, b, _, _)| (a, b) == (mass, mass + 4))
+        );
+    }
+    // Placed on their needles as in every row (the rack is undone before the next row).
+    assert_eq!(m.positions[1][0], 2.0);
+    assert_eq!(m.positions[0][0], 1.0);
+}
+
+#[test]
+fn a_row_at_the_gatings_own_racking_builds_the_plain_rows_model() {
+    let rib = "gating rib\nwales 3\nyarn a\n";
+    let rows = "row a front \"KKK\" back \"KKK\"\nrow a front \"KKK\" back \"KKK\"\n";
+    let plain = model(&format!("{rib}{rows}"));
+    let racked = model(&format!(
+        "{rib}{}",
+        rows.replacen("row a", "row a at rack 0.25", 1)
+    ));
+    assert_eq!(
+        springs(&plain, SpringKind::Yarn),
+        springs(&racked, SpringKind::Yarn)
+    );
+    // At -0.75 every back needle stands half a pitch left of its front one: b1 f1 b2 f2 b3 f3.
+    let left = model(&format!(
+        "{rib}{}",
+        rows.replacen("row a", "row a at rack -0.75", 1)
+    ));
+    let g = 0.5f64;
+    let half = (0.25 + g * g).sqrt();
+    let yarn = springs(&left, SpringKind::Yarn);
+    let order: Vec<(MassId, MassId)> = yarn[..5].iter().map(|s| (s.0, s.1)).collect();
+    assert_eq!(order, [(1, 0), (0, 3), (3, 2), (2, 5), (5, 4)]);
+    assert!(yarn[..5].iter().all(|s| close(s.2, half)));
+}

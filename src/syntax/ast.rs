@@ -177,6 +177,8 @@ pub struct BedLit {
 #[derive(Clone, Debug, PartialEq)]
 pub struct RowStmt {
     pub yarn: Ident,
+    /// Extension: `at rack R`, the racking the row is knitted at (None: the gating's).
+    pub rack: Option<NumberLit>,
     pub direction: Option<(Direction, Span)>,
     pub charts: Vec<(BedLit, Chart)>,
 }

@@ -48,6 +48,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::bed | Rule::bed_chart | Rule::kw_front | Rule::kw_back => "`front` or `back`",
         Rule::needle_range | Rule::needle => "a needle such as `f3` or `b2..b5`",
         Rule::kw_slider => "`slider`",
+        Rule::row_rack | Rule::kw_at => "`at rack R`",
         Rule::equals => "`=`",
         Rule::arrow => "`->`",
         Rule::star => "`*`",

@@ -98,9 +98,11 @@ impl Builder<'_, '_> {
             Rule::row_stmt => {
                 let yarn = ident(inner.next()?);
                 let mut direction = None;
+                let mut rack = None;
                 let mut charts = Vec::new();
                 for part in inner {
                     match part.as_rule() {
+                        Rule::row_rack => rack = Some(self.number(part.into_inner().nth(2)?)),
                         Rule::direction => {
                             let dir = if part.as_str() == "->" {
                                 Direction::Right
@@ -118,6 +120,7 @@ impl Builder<'_, '_> {
                 }
                 StatementKind::Row(RowStmt {
                     yarn,
+                    rack,
                     direction,
                     charts,
                 })

@@ -277,6 +277,9 @@ impl Checker<'_, '_> {
             *slot = Some(bed.span);
             self.check_chart(chart);
         }
+        if let Some(rack) = &row.rack {
+            self.check_row_rack(row, rack);
+        }
     }
 
     pub(super) fn check_chart(&mut self, chart: &Chart) {

@@ -419,7 +419,8 @@ impl Machine {
                 )),
             );
         }
-        if self.racking != 0 {
+        // A racked row says its racking: the machine racks for it and back (docs/language.md).
+        if self.racking != 0 && row.rack.is_none() {
             let mut d = Diagnostic::error(
                 "knit::row_racked",
                 format!(
@@ -429,7 +430,10 @@ impl Machine {
                 span,
             )
             .with_label("knitted while racked")
-            .with_help("add `rack 0` before the row");
+            .with_help(format!(
+                "add `rack 0` before the row, or knit it at this racking: `row {} at rack {} …`",
+                row.yarn.name, self.racking
+            ));
             if let Some(rack) = self.rack_span {
                 d = d.with_related(rack, "racking set here");
             }
@@ -480,6 +484,7 @@ impl Machine {
             course,
             span,
             first_loop: self.diagram.loops.len() as u32,
+            rack: row.rack.as_ref().map(|r| r.value),
         });
         let closed = if self.block_course.is_some() {
             self.courses.interrupt()

@@ -4,6 +4,7 @@ mod check;
 mod directives;
 mod header;
 mod machine;
+mod racked;
 
 use super::courses;
 use super::*;

@@ -259,10 +259,10 @@ mod tests {
     }
 
     #[test]
-    fn a_half_gauge_tube_cast_on_at_rack_minus_two_is_refused_where_its_yarn_crosses() {
+    fn a_half_gauge_tube_cast_on_at_rack_minus_two_is_a_racked_row() {
         // CMU's J-30: front on even needles, back on odd ones, a zig-zag of tucks at rack -2,
         // then the tube at rack 0. At rack -2 b9 stands left of f8, so the carriage meets f8
-        // then b9 leftwards; a row meets b9 (right of f8 in column order) first.
+        // then b9 leftwards: a row at its own racking; the rack-0 tube is plain rows.
         let mut text = program("inhook 3\nrack -2\n");
         for n in (1..=4).rev() {
             text += &format!("tuck - f{} 3\ntuck - b{} 3\n", 2 * n, 2 * n + 1);
@@ -272,22 +272,25 @@ mod tests {
             text += &format!("knit + f{} 3\nknit + b{} 3\n", 2 * n, 2 * n + 1);
         }
         text += "releasehook 3\n";
-        assert_eq!(refused(&text), ("knitout::racked_knitting", 5));
-        assert_eq!(
-            refusal_label(&text),
-            "this pass meets f8 just before b9; a row meets them the other way round"
-        );
-        // The tube itself, at rack 0, imports: the odd back needles stand between the even
-        // front ones, in column order.
-        let tube = text.replace("rack -2\n", "").replace("tuck", "knit");
-        let lines = body(&tube);
+        let lines = body(&text);
         assert_eq!(lines[0], "wales 8");
+        let rows: Vec<&String> = lines.iter().filter(|l| l.starts_with("row")).collect();
+        assert_eq!(rows.len(), 2, "{lines:?}");
+        assert!(
+            rows[0].starts_with("row c3 at rack -2 <- front \"T-\" * 4 back \"-T\" * 4"),
+            "{}",
+            rows[0]
+        );
+        assert!(!rows[1].contains("at rack"), "{}", rows[1]);
+        // No `rack` statement: no transfer needs one, and the racked row racks for itself.
+        assert!(!lines.iter().any(|l| l.starts_with("rack")), "{lines:?}");
     }
 
     #[test]
-    fn full_rib_rows_at_rack_quarter_and_minus_three_quarters_are_refused_at_the_second() {
+    fn full_rib_rows_at_minus_three_quarters_beside_a_cast_on_at_a_quarter_are_racked_rows() {
         // knitout-tools' jump_econ: a closed tube cast-on at 0.25 (bN right of fN), then full
-        // rib rows at -0.75, where bN stands left of fN.
+        // rib rows at -0.75, where bN stands left of fN: the first sets the rib gating, the
+        // second is a row at its own racking.
         let mut text = program("in 1\nrack 0.25\n");
         for n in 0..4 {
             text += &format!("knit + f{n} 1\nknit + b{n} 1\n");
@@ -296,11 +299,16 @@ mod tests {
         for n in (0..4).rev() {
             text += &format!("knit - f{n} 1\nknit - b{n} 1\n");
         }
-        assert_eq!(refused(&text), ("knitout::racked_knitting", 14));
-        assert_eq!(
-            refusal_label(&text),
-            "this pass meets f3 just before b3; a row meets them the other way round"
-        );
+        let lines = body(&text);
+        assert!(lines.contains(&"gating rib".to_owned()), "{lines:?}");
+        let rows: Vec<&String> = lines.iter().filter(|l| l.starts_with("row")).collect();
+        assert_eq!(rows.len(), 2, "{lines:?}");
+        assert!(!rows[0].contains("at rack"), "{}", rows[0]);
+        assert!(rows[1].contains(" at rack -0.75 "), "{}", rows[1]);
+        // What the machine cannot knit at stays refused: rack 1.5 beside the rib gating's 0.25.
+        let mixed = text.replace("rack -0.75", "rack 1.5");
+        assert_eq!(refused(&mixed), ("knitout::racked_knitting", 15));
+        assert_eq!(refusal_label(&mixed), "a row at racking 1.5 of the diagram");
     }
 
     #[test]
@@ -335,12 +343,7 @@ mod tests {
             ),
             ("in 1\nin 2\nknit + f1 1 2\n", "knitout::plating", 5),
             (
-                "in 1\nrack 1\nknit + f1 1\nknit + b1 1\n",
-                "knitout::racked_knitting",
-                5,
-            ),
-            (
-                "in 1\nrack 0.25\nknit + f1 1\nknit + b1 1\nrack -0.75\nknit - b2 1\n\
+                "in 1\nrack 0.25\nknit + f1 1\nknit + b1 1\nrack 2.5\nknit - b2 1\n\
                  knit - f1 1\n",
                 "knitout::racked_knitting",
                 8,

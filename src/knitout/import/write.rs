@@ -3,12 +3,12 @@
 
 use std::collections::HashSet;
 
-use super::machine::{Carrier, KnitoutNeedle, Pass, PassOp, Reader, Step, Stitch};
+use super::machine::{Carrier, Pass, PassOp, Reader, Step, Stitch};
 use super::parse::is_identifier;
 use crate::diagnostics::{Diagnostic, Span, has_errors};
 use crate::diagram::courses::machine_courses;
 use crate::diagram::directives::{CarrierOp, Carriers};
-use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op};
+use crate::diagram::{Bed, Direction, Gating, MAX_STITCHES, MAX_WALES, Op, knittable_racking};
 use crate::knitout::colors::{hex_color, named_color};
 use crate::knitout::knit_text::{self, Item, KnitFile, YarnDecl};
 use crate::knitout::{NeedleMap, facing, racking_text};
@@ -97,26 +97,16 @@ pub(super) fn layout(
     };
     for pass in passes.iter().filter(|p| p.both_beds()) {
         let r = pass.racking;
-        let readable = match gating {
-            Gating::Interlock => r == 0.0,
-            Gating::Rib if r.fract() != 0.0 => r.floor() as i64 == back_offset,
-            Gating::Rib => (0..=1).contains(&(r as i64 - back_offset)),
-        };
-        if readable {
+        if in_gating(gating, back_offset, r) || knittable_racking(r - back_offset as f64) {
             continue;
         }
         let message = format!(
             "knitting on both beds at racking {} cannot be represented",
             racking_text(r)
         );
-        let label = match crossed_pair(pass, back_offset) {
-            Some((a, b)) => {
-                format!("this pass meets {a} just before {b}; a row meets them the other way round")
-            }
-            None => "this pass stitches on both beds".to_owned(),
-        };
-        let mut d =
-            Diagnostic::error("knitout::racked_knitting", message, pass.span()).with_label(label);
+        let diagram_racking = racking_text(r - back_offset as f64);
+        let mut d = Diagnostic::error("knitout::racked_knitting", message, pass.span())
+            .with_label(format!("a row at racking {diagram_racking} of the diagram"));
         if let Some(at) = pass.rack_span {
             d = d.with_related(at, "racking set here");
         }
@@ -127,15 +117,14 @@ pub(super) fn layout(
                     "the all-needle knitting that sets the rib gating",
                 )
                 .with_help(format!(
-                    "a diagram has one gating: this program knits both beds at racking {}, \
-                     so only that racking and the whole rackings {} and {} beside it can be read",
+                    "a row is knitted at a whole racking or a quarter pitch right of one; \
+                     this program's rib gating, from its knitting at racking {}, puts this \
+                     pass at {diagram_racking}: two all-needle rackings a diagram cannot mix",
                     racking_text(first.racking),
-                    back_offset,
-                    back_offset + 1
                 )),
             None => d.with_help(
-                "rows knit both beds at racking 0 (interlock) or at one all-needle racking \
-                 such as 0.25 (rib); knitting while racked moves loops a diagram cannot follow",
+                "a row is knitted at a whole racking or at the quarter-pitch all-needle racking \
+                 beside it (such as 0.25 or -0.75)",
             ),
         };
         diagnostics.push(d);
@@ -231,27 +220,25 @@ pub(super) fn layout(
     })
 }
 
-/// The first two stitches of a pass that the carriage meets in the other order than a row
-/// does (column order: f1 b1 f2 b2 … with the back needles in their slots): there the yarn
-/// crosses between the beds on the other side of a loop than the diagram can say.
-fn crossed_pair(pass: &Pass, back_offset: i64) -> Option<(KnitoutNeedle, KnitoutNeedle)> {
-    let map = NeedleMap {
-        base: 1,
-        back_offset,
-    };
-    let column = |n: KnitoutNeedle| {
-        let wale = map.wale(n.bed, n.number);
-        2 * wale - i64::from(n.bed == Bed::Front)
-    };
-    let stitches: Vec<KnitoutNeedle> = pass.stitches().map(|op| op.needle).collect();
-    stitches.windows(2).find_map(|pair| {
-        let (a, b) = (column(pair[0]), column(pair[1]));
-        let reversed = match pass.direction {
-            Direction::Right => b < a,
-            Direction::Left => b > a,
-        };
-        reversed.then_some((pair[0], pair[1]))
-    })
+/// Whether a both-bed pass at knitout racking `r` is a plain row of the gating: interlock at
+/// rack 0; rib at its all-needle racking and at the whole rackings `floor(R)` and
+/// `floor(R)+1` beside it, where every back needle stands between the same two front needles
+/// or level with one of them (the carriage meets them in column order).
+fn in_gating(gating: Gating, back_offset: i64, r: f64) -> bool {
+    match gating {
+        Gating::Interlock => r == 0.0,
+        Gating::Rib if r.fract() != 0.0 => r.floor() as i64 == back_offset,
+        Gating::Rib => (0..=1).contains(&(r as i64 - back_offset)),
+    }
+}
+
+/// The `at rack R` of a pass: none for a pass on one bed (the other bed's offset changes
+/// nothing for it) or a plain row of the gating; otherwise its racking in the diagram's
+/// terms (knitout's less the back needles' offset), where its yarn meets the needles.
+fn row_rack(layout: &Layout, pass: &Pass) -> Option<f64> {
+    let offset = layout.map.back_offset;
+    (pass.both_beds() && !in_gating(layout.gating, offset, pass.racking))
+        .then(|| pass.racking - offset as f64)
 }
 
 /// The carriers that become yarns, in the machine's carrier order: those that knit and those
@@ -373,7 +360,9 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                 let first = pass.ops.iter().position(|op| op.stitch != Stitch::Miss);
                 let last = pass.ops.iter().rposition(|op| op.stitch != Stitch::Miss);
                 let (first, last) = (first.unwrap_or(0), last.unwrap_or(ends));
-                if racking != 0 {
+                // A racked row racks for itself and leaves the transfers' racking as it was.
+                let rack = row_rack(layout, pass);
+                if racking != 0 && rack.is_none() {
                     racking = 0;
                     flat.push((Item::Rack(0), None));
                 }
@@ -403,6 +392,7 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
                     direction: pass.direction,
                     front,
                     back,
+                    rack,
                 };
                 flat.push((row, pass.course));
                 if last + 1 < pass.ops.len() {
@@ -499,6 +489,7 @@ fn elide_own_misses(flat: &mut Vec<(Item, Option<u32>)>) {
                 direction,
                 front,
                 back,
+                ..
             },
             Item::Miss {
                 yarn: y,
