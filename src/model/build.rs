@@ -341,8 +341,28 @@ impl<'d> Builder<'d> {
         }
         let mut builder = HingeBuilder::new(&self.params, positions);
         for r in 0..d.rows.len() {
-            let order = d.yarn_order(r);
-            builder.row(order.iter().map(|&u| self.mass_of_loop[u]), &repeatable);
+            let chain: Vec<MassId> = d
+                .yarn_order(r)
+                .iter()
+                .map(|&u| self.mass_of_loop[u])
+                .collect();
+            if d.rows[r].rack.is_none() {
+                builder.row(chain.into_iter(), &repeatable);
+                continue;
+            }
+            // (R) A racked row's yarn doubles back wherever it crosses to a needle that
+            // stands on the other side at the gating: there its in-plane turning angle is ±π,
+            // undefined, so it bends only along its runs that keep one direction.
+            let x = |m: MassId| positions[m as usize][0];
+            let mut start = 0;
+            for i in 1..chain.len() {
+                let reverses = i + 1 < chain.len()
+                    && (x(chain[i]) - x(chain[i - 1])) * (x(chain[i + 1]) - x(chain[i])) < 0.0;
+                if reverses || i + 1 == chain.len() {
+                    builder.row(chain[start..=i].iter().copied(), &repeatable);
+                    start = i;
+                }
+            }
         }
         for a in 0..self.masses.len() {
             builder.wale(a as MassId, &self.up, NO_MASS);
