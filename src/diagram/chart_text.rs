@@ -90,9 +90,10 @@ pub fn chart_text(diagram: &Diagram, options: &ChartOptions) -> String {
             Direction::Right => "->",
             Direction::Left => "<-",
         };
+        let rack = row.rack.map_or(String::new(), |r| format!("  at rack {r}"));
         let _ = writeln!(
             out,
-            "{:>5} {:>6} {:<name_width$} {:<3}  {front}  {back}",
+            "{:>5} {:>6} {:<name_width$} {:<3}  {front}  {back}{rack}",
             r + 1,
             row.course + 1,
             diagram.yarns[row.yarn as usize].name,

@@ -334,7 +334,9 @@ impl PassWriter<'_> {
             ends.dedup();
             return ends;
         };
-        if !self.own_misses[r] {
+        // After a racked row the needles move: the export carries the yarn on only between
+        // rows at the gating's racking.
+        if !self.own_misses[r] || row.rack.is_some() {
             return Vec::new();
         }
         let next = diagram.rows[r + 1..]

@@ -131,6 +131,7 @@ impl<'d> Builder<'d> {
             mass_of_loop: self.mass_of_loop,
             tucks_tied: self.tucks_tied,
             self_springs_skipped: self.self_springs_skipped,
+            row_racks: d.rows.iter().map(|r| r.rack).collect(),
         }
     }
 

@@ -188,6 +188,9 @@ pub struct Model {
     pub tucks_tied: usize,
     /// Yarn springs that would have joined a mass to itself (a tuck tied to its neighbour).
     pub self_springs_skipped: usize,
+    /// Every diagram row's `at rack` racking: its yarn was laid in that layout, which the
+    /// fold metrics compare its yarn springs with (docs/model.md, "Racked rows").
+    pub row_racks: Vec<Option<f64>>,
 }
 
 /// The result of building a model: the model unless a limit was exceeded, and diagnostics.

@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use crate::diagram::{Needle, racked_position};
 use crate::model::{Model, SpringKind, turning_angle};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -10,7 +11,8 @@ pub struct FoldMetrics {
     /// Intermesh springs whose vector from the lower loop to the loop knitting it off points
     /// down or sideways (y ≤ 0).
     pub inverted_wales: usize,
-    /// Yarn springs whose x direction reversed (springs starting with dx = 0 are skipped).
+    /// Yarn springs whose x direction reversed (springs starting with dx = 0 are skipped, and
+    /// so are a racked row's springs laid at its racking the other way than they start).
     pub row_flips: usize,
     /// Springs between a front and a back mass whose z order reversed.
     pub layer_crossings: usize,
@@ -34,7 +36,21 @@ pub fn fold_metrics(model: &Model, relaxed: &[[f64; 3]]) -> FoldMetrics {
     let mut up = vec![u32::MAX; model.masses.len()];
     for i in 0..s.len() {
         let (a, b) = (s.a[i] as usize, s.b[i] as usize);
-        let before = [0, 1, 2].map(|c| initial[b][c] - initial[a][c]);
+        let mut before = [0, 1, 2].map(|c| initial[b][c] - initial[a][c]);
+        // A racked row's yarn crossing to a needle that stands on the other side at the
+        // gating was laid one way and is stretched the other way: relaxed, either is no fold.
+        if s.kind[i] == SpringKind::Yarn
+            && let Some(rack) = model.row_racks.get(s.row[i] as usize).copied().flatten()
+        {
+            let needle = |m: usize| Needle {
+                bed: model.masses.bed[m],
+                index: model.masses.needle[m],
+            };
+            let at = |m: usize| racked_position(needle(m), rack);
+            if (at(b) - at(a)) * before[0] <= 0.0 {
+                before[0] = 0.0;
+            }
+        }
         let after = [0, 1, 2].map(|c| relaxed[b][c] - relaxed[a][c]);
         match s.kind[i] {
             SpringKind::Intermesh => {

@@ -154,8 +154,8 @@ pub(crate) fn assert_same_diagram(name: &str, a: &Diagram, b: &Diagram, compared
     for r in 0..a.rows.len() {
         let (x, y) = (&a.rows[r], &b.rows[r]);
         assert_eq!(
-            (x.yarn, x.direction, x.course),
-            (y.yarn, y.direction, y.course),
+            (x.yarn, x.direction, x.course, x.rack),
+            (y.yarn, y.direction, y.course, y.rack),
             "{name}: row {r}"
         );
         for bed in [Bed::Front, Bed::Back] {

@@ -13,6 +13,7 @@ mod knitout_corpus;
 mod model;
 mod paths;
 mod properties;
+mod racked_rows;
 mod relax;
 mod sliders;
 mod tui;

@@ -1,6 +1,7 @@
 //! The static checks of a row knitted at its own racking (`row a at rack -2 …`,
 //! docs/language.md §Racked rows).
 
+use super::MAX_WALES;
 use super::check::Checker;
 use crate::diagnostics::Diagnostic;
 use crate::diagram::knittable_racking;
@@ -28,17 +29,15 @@ impl Checker<'_, '_> {
             );
             return;
         }
-        if let Some(wales) = self.header.wales
-            && r.abs() >= f64::from(wales)
-        {
+        if r.abs() > f64::from(MAX_WALES) {
             self.diagnostics.push(
                 Diagnostic::error(
                     "knit::row_rack_range",
-                    format!("racking {r} moves the back bed past all {wales} wales"),
+                    format!("racking {r} is beyond the widest bed ({MAX_WALES} wales)"),
                     rack.span,
                 )
-                .with_label("racked off the bed")
-                .with_help("a racking R needs |R| < wales, as for `rack R`"),
+                .with_label("racked too far")
+                .with_help(format!("a row's racking R needs |R| ≤ {MAX_WALES}")),
             );
             return;
         }

@@ -479,7 +479,8 @@ pub(super) fn body(reader: &Reader, layout: &Layout, yarns: &[usize]) -> Vec<Ite
 
 /// Leaves out the miss the export writes on its own after a row (docs/knitout.md, "Export"):
 /// one miss, on the first needle of the yarn's next row, when that row comes back from beyond
-/// this row's last stitch and no other miss of the yarn stands between them.
+/// this row's last stitch and no other miss of the yarn stands between them (never after a
+/// racked row, where the export writes none).
 fn elide_own_misses(flat: &mut Vec<(Item, Option<u32>)>) {
     let mut elided = vec![false; flat.len()];
     for i in 1..flat.len() {
@@ -489,7 +490,7 @@ fn elide_own_misses(flat: &mut Vec<(Item, Option<u32>)>) {
                 direction,
                 front,
                 back,
-                ..
+                rack: None,
             },
             Item::Miss {
                 yarn: y,
