@@ -124,7 +124,7 @@ fn the_corpus_imports_as_its_manifest_says() {
         );
     }
     eprintln!("knitout corpus, {} programs: {counts:?}", programs.len());
-    assert!(counts["imported"] >= 70, "{counts:?}");
+    assert!(counts["imported"] >= 73, "{counts:?}");
 }
 
 /// The header values and every directive with where it stands (not where in the `.knit`

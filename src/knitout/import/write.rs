@@ -238,7 +238,7 @@ fn in_gating(gating: Gating, back_offset: i64, r: f64) -> bool {
 fn row_rack(layout: &Layout, pass: &Pass) -> Option<f64> {
     let offset = layout.map.back_offset;
     (pass.both_beds() && !in_gating(layout.gating, offset, pass.racking))
-        .then(|| pass.racking - offset as f64)
+        .then_some(pass.racking - offset as f64)
 }
 
 /// The carriers that become yarns, in the machine's carrier order: those that knit and those
