@@ -28,6 +28,8 @@ pub(super) enum Item {
         direction: Direction,
         front: Vec<Op>,
         back: Vec<Op>,
+        /// `at rack R` (diagram racking), for a both-bed pass at another racking.
+        rack: Option<f64>,
     },
     /// Needles (wales) of one bed, in transfer order, each to the needle across; either end
     /// may be the needles' sliders.
@@ -145,8 +147,12 @@ fn render(item: &Item, file: &KnitFile, defaults: &mut [Direction]) -> Vec<Strin
             direction,
             front,
             back,
+            rack,
         } => {
             let mut line = format!("row {}", file.yarns[*yarn].name);
+            if let Some(rack) = rack {
+                let _ = write!(line, " at rack {}", super::racking_text(*rack));
+            }
             if defaults[*yarn] != *direction {
                 line.push_str(match direction {
                     Direction::Right => " ->",
@@ -358,6 +364,7 @@ mod tests {
             direction,
             front: ops(front),
             back: ops(&"-".repeat(front.len())),
+            rack: None,
         }
     }
 
@@ -440,6 +447,7 @@ mod tests {
                 direction: Direction::Left,
                 front: ops("----"),
                 back: ops("-T--"),
+                rack: None,
             },
         ])];
         let text = write(&file(body));

@@ -14,6 +14,7 @@ mod knitout_milano;
 mod model;
 mod paths;
 mod properties;
+mod racked_rows;
 mod relax;
 mod sliders;
 mod tui;
