@@ -81,7 +81,11 @@ fn preconditioned_step(
     let d = hessian.dims();
     hessian.assemble(run.model, run.hinges, &run.positions, floor);
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-    let mut residual: Vec<f64> = run.forces.iter().flat_map(|f| f[..d].to_vec()).collect();
+    let mut residual: Vec<f64> = run
+        .forces
+        .iter()
+        .flat_map(|f| f[..d].iter().copied())
+        .collect();
     let goal = params.preconditioned_tolerance * dot(&residual, &residual).sqrt();
     let mut step = vec![0.0; residual.len()];
     let mut direction = residual.clone();
