@@ -25,18 +25,9 @@ fn kernel(c: &mut Criterion) {
         let mut forces = vec![[0.0; 3]; model.masses.len()];
         // Each spring is evaluated once from each end by the per-mass gather.
         group.throughput(Throughput::Elements(kernel.ends() as u64));
-        for threads in [1, 2] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            let id = BenchmarkId::new(format!("{threads}_threads"), model.masses.len());
-            group.bench_with_input(id, &model.positions, |b, positions| {
-                pool.install(|| {
-                    b.iter(|| black_box(kernel.forces(black_box(positions), &mut forces)))
-                })
-            });
-        }
+        on_one_and_two_threads(&mut group, &model, |positions| {
+            black_box(kernel.forces(black_box(positions), &mut forces));
+        });
     }
     group.finish();
 }
@@ -58,20 +49,30 @@ fn field(c: &mut Criterion) {
             field.springs().ends(),
             field.hinge_count()
         );
-        for threads in [1, 2] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
-            let id = BenchmarkId::new(format!("{threads}_threads"), model.masses.len());
-            group.bench_with_input(id, &model.positions, |b, positions| {
-                pool.install(|| {
-                    b.iter(|| black_box(field.forces(black_box(positions), &mut forces)))
-                })
-            });
-        }
+        on_one_and_two_threads(&mut group, &model, |positions| {
+            black_box(field.forces(black_box(positions), &mut forces));
+        });
     }
     group.finish();
+}
+
+/// Benchmarks `evaluate` at the model's initial positions in a pool of 1 and of 2 threads,
+/// named `N_threads/MASSES`.
+fn on_one_and_two_threads(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    model: &knitc::model::Model,
+    mut evaluate: impl FnMut(&[[f64; 3]]) + Send,
+) {
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let id = BenchmarkId::new(format!("{threads}_threads"), model.masses.len());
+        group.bench_with_input(id, &model.positions, |b, positions| {
+            pool.install(|| b.iter(|| evaluate(positions)))
+        });
+    }
 }
 
 /// The energy (the line searches' and the descent's other per-step kernel), on one thread,

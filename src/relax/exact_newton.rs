@@ -108,15 +108,7 @@ fn preconditioned_step(
             *r -= alpha * q;
         }
         if dot(&residual, &residual).sqrt() <= goal {
-            return Some(
-                step.chunks_exact(d)
-                    .map(|c| {
-                        let mut v = [0.0; 3];
-                        v[..d].copy_from_slice(c);
-                        v
-                    })
-                    .collect(),
-            );
+            return Some(hessian.per_mass(&step));
         }
         let mut preconditioned = residual.clone();
         hessian.solve_flat(&mut preconditioned);

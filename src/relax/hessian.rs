@@ -252,12 +252,18 @@ impl ExactHessian {
             &mut self.right_side,
             &mut self.buffer,
         );
-        self.right_side
-            .chunks_exact(d)
+        self.per_mass(&self.right_side)
+    }
+
+    /// A flat vector of this matrix's coordinates as one [x, y, z] per mass (z = 0 when the
+    /// matrix has two coordinates per mass).
+    pub fn per_mass(&self, flat: &[f64]) -> Vec<[f64; 3]> {
+        let d = self.dims;
+        flat.chunks_exact(d)
             .map(|c| {
-                let mut step = [0.0; 3];
-                step[..d].copy_from_slice(c);
-                step
+                let mut v = [0.0; 3];
+                v[..d].copy_from_slice(c);
+                v
             })
             .collect()
     }

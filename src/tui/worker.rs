@@ -276,43 +276,47 @@ impl Pipeline {
     }
 
     pub fn export(&mut self, request: ExportRequest) {
-        match &mut self.mode {
-            Mode::Threaded { report_sender, .. } => {
-                let sender = report_sender.clone();
-                let spawned = std::thread::Builder::new()
-                    .name("knitc-export".to_owned())
-                    .spawn(move || {
-                        let _ = sender.send(export_report(&request));
-                    });
-                if let Err(error) = spawned {
-                    self.push(Report::Exported {
-                        message: format!("cannot start the export: {error}"),
-                        ok: false,
-                    });
-                }
-            }
-            Mode::Inline { reports, .. } => reports.push_back(export_report(&request)),
-        }
+        self.off_thread(
+            "knitc-export",
+            move || export_report(&request),
+            |error| Report::Exported {
+                message: format!("cannot start the export: {error}"),
+                ok: false,
+            },
+        );
     }
 
     /// Samples the yarns of a relaxed state again (the preview changed size), on a thread of
     /// its own.
     pub fn resample(&mut self, request: YarnRequest) {
+        self.off_thread(
+            "knitc-yarns",
+            move || yarn_report(&request),
+            |error| Report::Crashed(format!("cannot start drawing the yarns: {error}")),
+        );
+    }
+
+    /// `work`'s report, made on a thread of its own named `name` (inline, at once, in the
+    /// inline mode); `failed` says why when the thread cannot start.
+    fn off_thread(
+        &mut self,
+        name: &str,
+        work: impl FnOnce() -> Report + Send + 'static,
+        failed: impl FnOnce(std::io::Error) -> Report,
+    ) {
         match &mut self.mode {
             Mode::Threaded { report_sender, .. } => {
                 let sender = report_sender.clone();
                 let spawned = std::thread::Builder::new()
-                    .name("knitc-yarns".to_owned())
+                    .name(name.to_owned())
                     .spawn(move || {
-                        let _ = sender.send(yarn_report(&request));
+                        let _ = sender.send(work());
                     });
                 if let Err(error) = spawned {
-                    self.push(Report::Crashed(format!(
-                        "cannot start drawing the yarns: {error}"
-                    )));
+                    self.push(failed(error));
                 }
             }
-            Mode::Inline { reports, .. } => reports.push_back(yarn_report(&request)),
+            Mode::Inline { reports, .. } => reports.push_back(work()),
         }
     }
 
