@@ -1,6 +1,7 @@
 //! The editor on a 100-wale × 100-row tuck mesh written row by row: keystroke to frame (the
 //! app's update and a full draw into a 120 × 40 `TestBackend`), and the relaxation after a
-//! one-stitch edit (the editor relaxes every text from its initial state, as `knitc relax`).
+//! one-stitch edit, from the last equilibrium (what the editor does) and from the initial
+//! state (what `knitc relax` does).
 //! Results: docs/performance.md.
 
 use std::hint::black_box;
@@ -10,7 +11,7 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
-use knitc::tui::worker::{Job, process};
+use knitc::tui::worker::{Job, Warm, process};
 use knitc::tui::{App, Pipeline, draw};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -44,7 +45,7 @@ fn key(code: KeyCode) -> Event {
     Event::Key(KeyEvent::new(code, KeyModifiers::NONE))
 }
 
-fn job(text: &str, generation: u64) -> Job {
+fn job(text: &str, generation: u64, warm: Option<Warm>) -> Job {
     let diagram = knitc::compile("bench.knit", text.as_bytes())
         .diagram
         .expect("the bench pattern is clean");
@@ -52,6 +53,7 @@ fn job(text: &str, generation: u64) -> Job {
         generation,
         diagram: Arc::new(diagram),
         dots: knitc::tui::yarns::DEFAULT_DOTS,
+        warm,
     }
 }
 
@@ -100,22 +102,33 @@ fn relaxation_after_an_edit(c: &mut Criterion) {
     let at = line_start + text[line_start..].find('"').unwrap() + 51;
     let mut edited = text.clone();
     edited.replace_range(at..=at, "T");
-    let after = job(&edited, 2);
-    let run = process(&after, &mut |_| true);
-    let stats = run.stats.as_ref().unwrap();
-    eprintln!(
-        "{} masses, {} steps, {} factorizations, residual {:.2e}, converged {}",
-        run.model.as_ref().unwrap().masses.len(),
-        stats.steps,
-        stats.factorizations,
-        stats.residual,
-        stats.converged
-    );
+    let before = process(&job(&text, 1, None), &mut |_| true);
+    let warm = Warm {
+        model: before.model.clone().expect("the bench pattern builds"),
+        positions: Arc::new(before.positions.clone()),
+    };
+    let cold = job(&edited, 2, None);
+    let warmed = job(&edited, 2, Some(warm));
+    for (name, job) in [("cold", &cold), ("warm", &warmed)] {
+        let run = process(job, &mut |_| true);
+        let stats = run.stats.as_ref().unwrap();
+        eprintln!(
+            "{name}: {} masses, {} steps, {} factorizations, residual {:.2e}, converged {}",
+            run.model.as_ref().unwrap().masses.len(),
+            stats.steps,
+            stats.factorizations,
+            stats.residual,
+            stats.converged
+        );
+    }
     let mut group = c.benchmark_group("editor_relaxation");
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(30));
-    group.bench_function("one_stitch_edit", |b| {
-        b.iter(|| black_box(process(&after, &mut |_| true)))
+    group.bench_function("one_stitch_edit/from_the_last_equilibrium", |b| {
+        b.iter(|| black_box(process(&warmed, &mut |_| true)))
+    });
+    group.bench_function("one_stitch_edit/from_the_initial_state", |b| {
+        b.iter(|| black_box(process(&cold, &mut |_| true)))
     });
     group.finish();
 }

@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use knitc::model::Model;
-use knitc::relax::{RelaxOptions, Relaxed, Solver, relax, rigid_distance};
+use knitc::relax::{RelaxOptions, Relaxed, Solver, place_in_plane, relax, rigid_distance};
 use serde_json::Value;
 
 #[path = "common/patterns.rs"]
@@ -149,6 +149,13 @@ fn read_positions(path: &Path) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// A peer's final state placed on the initial one, as knitc places every planar run's.
+fn placed(positions: &[[f64; 3]], model: &Model) -> Vec<[f64; 3]> {
+    let mut placed = positions.to_vec();
+    place_in_plane(&mut placed, &model.positions);
+    placed
+}
+
 /// Largest coordinate difference, without removing rigid motion.
 fn max_difference(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
     a.iter()
@@ -204,7 +211,10 @@ fn check_same_model(python: &Path, root: &Path) {
         let peer = run_peer(python, root, "tiny_cable_check", &model, extra);
         let (_, run) = &peer[0];
         let steps = run.line["steps"].as_u64().expect("steps");
-        let difference = max_difference(&run.positions, &ours.positions);
+        // knitc reports a planar state placed on the initial one; the script's is where its
+        // Verlet ended, so it is placed the same way before the bits are compared.
+        let theirs = placed(&run.positions, &model);
+        let difference = max_difference(&theirs, &ours.positions);
         println!(
             "tiny_cable (version 2, {} hinges): knitc Verlet {} steps, numpy Verlet ({label}) \
              {steps} steps, largest position difference {difference:.1e}",
@@ -213,7 +223,7 @@ fn check_same_model(python: &Path, root: &Path) {
         );
         if exact {
             assert_eq!(steps, ours.stats.steps, "step counts differ");
-            assert_eq!(run.positions, ours.positions, "positions differ");
+            assert_eq!(theirs, ours.positions, "positions differ");
         } else {
             assert!(steps.abs_diff(ours.stats.steps) <= 1, "step counts differ");
             assert!(difference <= 1e-9, "positions differ by {difference:e}");
@@ -345,9 +355,9 @@ fn main() {
             );
             if method == "verlet" {
                 notes.push(format!(
-                    "{name}: numpy Verlet {} steps against knitc's {verlet_steps}, largest coordinate difference to knitc's Verlet {:.1e} pitches (no rigid motion removed); {:.0}× knitc {}'s time",
+                    "{name}: numpy Verlet {} steps against knitc's {verlet_steps}, largest coordinate difference to knitc's Verlet {:.1e} pitches (placed on the initial state as knitc places it); {:.0}× knitc {}'s time",
                     run.line["steps"],
-                    max_difference(&run.positions, &verlet) / model.params.wale_pitch,
+                    max_difference(&placed(&run.positions, model), &verlet) / model.params.wale_pitch,
                     run.line["seconds"].as_f64().unwrap_or(f64::NAN) / reference_seconds,
                     default_solver.name(),
                 ));
@@ -367,7 +377,7 @@ fn main() {
             notes.push(format!(
                 "{name}: numpy Verlet in knitc's summation order: {} steps, largest coordinate difference to knitc's Verlet {:.1e}",
                 run.line["steps"],
-                max_difference(&run.positions, &verlet),
+                max_difference(&placed(&run.positions, model), &verlet),
             ));
             rows.push(peer_row("numpy", "verlet, knitc's summation order", run));
         }

@@ -25,6 +25,37 @@ pub fn verlet_reference_options(model: &Model, options: &RelaxOptions) -> RelaxO
     }
 }
 
+/// Moves a planar state by the in-plane rotation and translation that fit it best onto
+/// `reference` (least squares over the masses, in mass order). A planar model's energy does
+/// not change under those motions, so each solver and each start ends somewhere along them
+/// (0.06 pitches apart on tiny_cable, between a warm and a cold start); placed on the initial
+/// state, every run of a text reports the same positions to the solvers' precision.
+pub fn place_in_plane(positions: &mut [[f64; 3]], reference: &[[f64; 3]]) {
+    let n = positions.len().min(reference.len());
+    if n == 0 {
+        return;
+    }
+    let centre = |s: &[[f64; 3]]| {
+        let (x, y) = s[..n]
+            .iter()
+            .fold((0.0, 0.0), |(x, y), p| (x + p[0], y + p[1]));
+        (x / n as f64, y / n as f64)
+    };
+    let ((px, py), (qx, qy)) = (centre(positions), centre(reference));
+    let (mut cross, mut dot) = (0.0, 0.0);
+    for (p, q) in positions[..n].iter().zip(&reference[..n]) {
+        let (ax, ay, bx, by) = (p[0] - px, p[1] - py, q[0] - qx, q[1] - qy);
+        cross += ax * by - ay * bx;
+        dot += ax * bx + ay * by;
+    }
+    let (sin, cos) = cross.atan2(dot).sin_cos();
+    for p in positions.iter_mut() {
+        let (ax, ay) = (p[0] - px, p[1] - py);
+        p[0] = cos * ax - sin * ay + qx;
+        p[1] = sin * ax + cos * ay + qy;
+    }
+}
+
 /// Largest distance between two states after removing the rigid motion between them
 /// (Kabsch: best rotation and translation), in wale pitches.
 pub fn rigid_distance(a: &[[f64; 3]], b: &[[f64; 3]], wale_pitch: f64) -> f64 {
@@ -61,4 +92,39 @@ pub fn rigid_distance(a: &[[f64; 3]], b: &[[f64; 3]], wale_pitch: f64) -> f64 {
         .map(|i| (rotation * (Vector3::from(a[i]) - ca) - (Vector3::from(b[i]) - cb)).norm())
         .fold(0.0, f64::max)
         / wale_pitch
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rotated_and_shifted_state_is_placed_back_on_its_reference() {
+        let reference: Vec<[f64; 3]> = (0..12)
+            .map(|i| {
+                [
+                    f64::from(i % 4),
+                    f64::from(i / 4) * 0.8,
+                    0.5 * f64::from(i % 2),
+                ]
+            })
+            .collect();
+        let (sin, cos) = 0.3f64.sin_cos();
+        let mut moved: Vec<[f64; 3]> = reference
+            .iter()
+            .map(|p| {
+                [
+                    cos * p[0] - sin * p[1] + 2.5,
+                    sin * p[0] + cos * p[1] - 1.0,
+                    p[2],
+                ]
+            })
+            .collect();
+        place_in_plane(&mut moved, &reference);
+        for (p, q) in moved.iter().zip(&reference) {
+            for c in 0..3 {
+                assert!((p[c] - q[c]).abs() < 1e-12, "{p:?} {q:?}");
+            }
+        }
+    }
 }

@@ -1,5 +1,5 @@
 //! Newton's method on the exact Hessian of the version 2 energy (springs and hinges), from
-//! the initial state: each step solves (H + μ·I)·δ = F by sparse Cholesky and is shortened by
+//! the run's state (the initial one, or where `auto`'s descent stopped): each step solves (H + μ·I)·δ = F by sparse Cholesky and is shortened by
 //! a backtracking line search on the energy. μ starts at a floor that only pins the rigid
 //! motions (H is singular along them) and is raised tenfold while H + μ·I is not positive
 //! definite, so every step goes downhill; it falls back towards the floor after every full

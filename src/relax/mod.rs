@@ -4,8 +4,9 @@
 //! Newton on the exact Hessian of springs and hinges (`newton`, `exact_newton.rs`), and the
 //! local–global descent with Anderson acceleration (`anderson`: one factorization of the
 //! spring Laplacian for the whole run). `auto`, the default, is the shortest route to the
-//! equilibrium: on a version 2 model (one equilibrium) Newton from the start, Verlet from
-//! where it stopped if it stalls, and the descent above `MAX_DIRECT_MASSES`; on a version 1
+//! equilibrium: on a version 2 model (one equilibrium) Newton from the start (from where the
+//! descent stopped above `DescentParams::auto_above_masses`), Verlet from where it stopped if
+//! it stalls, and the descent alone above `MAX_DIRECT_MASSES`; on a version 1
 //! model, whose equilibrium depends on the path taken (docs/model.md), the paper's Verlet.
 //! Every converged run reports an estimate of its remaining displacement error: one Newton
 //! step from the final state.
@@ -24,18 +25,22 @@ mod kernel;
 mod test_support;
 mod triangular;
 mod verlet;
+mod warm;
 
 use std::time::Instant;
 
 use crate::diagnostics::{Diagnostic, Setting, Span};
 use crate::model::Model;
 #[doc(hidden)]
-pub use compare::{VERLET_REFERENCE_TOLERANCE, rigid_distance, verlet_reference_options};
+pub use compare::{
+    VERLET_REFERENCE_TOLERANCE, place_in_plane, rigid_distance, verlet_reference_options,
+};
 pub use direct::LaplacianSolves;
 pub use field::{FieldReport, ForceField};
 pub use folds::{FoldMetrics, fold_metrics};
 use hinges::HingeKernel;
 pub use kernel::{ForceReport, Kernel, MAP_PARALLEL_THRESHOLD, PARALLEL_THRESHOLD};
+pub use warm::warm_start;
 
 /// The solvers, by the names `--solver` takes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -101,8 +106,15 @@ pub struct DescentParams {
     /// else.
     pub laplacian_shift: f64,
     /// Steps in a row without halving the least residual yet seen after which the descent
-    /// gives up (Verlet finishes): it creeps where a fabric buckles slowly.
+    /// gives up (Newton or Verlet finishes): it creeps where a fabric buckles slowly.
     pub stall: u64,
+    /// Above this many masses `auto` descends first on a version 2 model, and Newton finishes
+    /// from there (within `MAX_DIRECT_MASSES`): the descent's steps cost a pass over the
+    /// masses and its one factorization a fraction of the Hessian's, where Newton's four or
+    /// five factorizations grow as masses^1.5. On the generated tuck patterns the descent
+    /// first is faster from 2 340 masses on; below, Newton alone is as fast and never meets
+    /// the descent's saddles (docs/performance.md).
+    pub auto_above_masses: usize,
 }
 
 impl Default for DescentParams {
@@ -111,6 +123,7 @@ impl Default for DescentParams {
             history: 3,
             laplacian_shift: 1e-8,
             stall: 100,
+            auto_above_masses: 2_000,
         }
     }
 }
@@ -221,12 +234,22 @@ pub struct RelaxStats {
     pub error_estimate_exact: bool,
     /// Spring ends skipped in the last force evaluation for being shorter than 1e-12·p.
     pub zero_length_springs: usize,
-    /// Largest and smallest displacement from the initial state, in wale pitches.
+    /// Largest and smallest displacement from the initial state, in wale pitches (a planar
+    /// run's state placed on it first: no in-plane rotation or translation is counted).
     pub displacement: (f64, f64),
     /// Hinges skipped in the last force evaluation for an edge shorter than 1e-12·p.
     pub collapsed_hinges: usize,
     /// How far the relaxed state folded (MODEL.md §4): all 0 on an unfolded fabric.
     pub folds: FoldMetrics,
+}
+
+impl RelaxStats {
+    /// Converged, unfolded, at a strict minimum (Newton's last Hessian positive definite):
+    /// on a version 2 model the one equilibrium, so a start for the next run that ends where
+    /// a run from the initial state ends.
+    pub fn at_an_unfolded_minimum(&self) -> bool {
+        self.converged && self.error_estimate_exact && self.folds.unfolded()
+    }
 }
 
 /// A finished relaxation: the positions (never non-finite), statistics and diagnostics
@@ -263,8 +286,9 @@ pub fn relax_from(
 }
 
 /// Runs the chosen solver. `auto` takes the shortest route to the equilibrium: on a version
-/// 2 model (one equilibrium) Newton on the exact Hessian from the start, and Verlet from where
-/// it stopped if it stalls; on a version 1 model, whose equilibrium depends on the path
+/// 2 model (one equilibrium) Newton on the exact Hessian from the start (on a wide fabric
+/// after the descent, `newton_after_descent`), and Verlet from where it stopped if it
+/// stalls; on a version 1 model, whose equilibrium depends on the path
 /// (docs/model.md), the paper's Verlet, so that `auto` returns the paper's result.
 fn route(
     run: &mut Run,
@@ -284,11 +308,42 @@ fn route(
         // factored once; the forces and energy with the hinges).
         return descent_then_verlet(run, dt, &options.descent, progress);
     }
-    if exact_newton::run(run, &options.newton, progress) == exact_newton::Outcome::Stalled
-        && newton_route == Solver::Auto
+    let outcome = if newton_route == Solver::Auto
+        && run.positions.len() > options.descent.auto_above_masses
     {
+        newton_after_descent(run, options, progress)
+    } else {
+        exact_newton::run(run, &options.newton, progress)
+    };
+    if outcome == exact_newton::Outcome::Stalled && newton_route == Solver::Auto {
         verlet::run(run, dt, progress);
     }
+}
+
+/// `auto`'s route on a wide version 2 fabric: the descent to the tolerance, then Newton, whose
+/// first factorization finishes or confirms it (its step is the displacement error) and which
+/// takes over where the descent stalls. Where Newton finds the Hessian there not positive
+/// definite (the descent stopped at a saddle, or in another minimum's valley), Newton runs
+/// again from the start, as on a small fabric.
+fn newton_after_descent(
+    run: &mut Run,
+    options: &RelaxOptions,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> exact_newton::Outcome {
+    let start = run.positions.clone();
+    descent::run(run, &options.descent, progress);
+    if run.cancelled || run.failure.is_some() || run.steps >= run.max_steps {
+        return exact_newton::Outcome::Stopped;
+    }
+    let outcome = exact_newton::run(run, &options.newton, progress);
+    if outcome != exact_newton::Outcome::Converged || run.error_estimate.is_some_and(|e| e.1) {
+        return outcome;
+    }
+    run.positions = start;
+    run.evaluate();
+    run.error_estimate = None;
+    run.converged = false;
+    exact_newton::run(run, &options.newton, progress)
 }
 
 /// The Anderson descent; if it stalls (a fabric that buckles slowly, every version 1
@@ -561,6 +616,9 @@ impl<'a> Run<'a> {
                 .with_label("not converged")
                 .with_help("raise max_steps, or use the default solver (auto)"),
             );
+        }
+        if self.planar {
+            compare::place_in_plane(&mut self.positions, &model.positions);
         }
         let p = self.wale_pitch;
         let displacement = self

@@ -20,7 +20,7 @@ use super::locate::{Place, locate};
 use super::preview::PreviewPane;
 use super::prompt::CommandLine;
 use super::source::{Follow, SourcePane};
-use super::worker::{Format, Job, Pipeline, Report, YarnRequest};
+use super::worker::{Format, Job, Pipeline, Report, Warm, YarnRequest};
 use super::yarns::{DEFAULT_DOTS, Yarns};
 use super::{diagnostics, grid, source};
 use crate::diagnostics::{Diagnostic, SourceFile, has_errors};
@@ -533,10 +533,19 @@ impl App {
                     max_steps: 0,
                     residual: f64::NAN,
                 };
+                let warm = self
+                    .relaxed
+                    .as_ref()
+                    .filter(|p| p.stats.at_an_unfolded_minimum())
+                    .map(|p| Warm {
+                        model: p.model.clone(),
+                        positions: p.positions.clone(),
+                    });
                 let job = Job {
                     generation: self.generation,
                     diagram: diagram.clone(),
                     dots: self.preview_dots().unwrap_or(DEFAULT_DOTS),
+                    warm,
                 };
                 self.pipeline.submit(job);
             }

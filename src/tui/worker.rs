@@ -1,9 +1,9 @@
 //! The editor's pipeline off the UI thread: building the model of a clean diagram and relaxing
-//! it as `knitc relax` does (the same options, from the model's initial state, so the preview
-//! is a function of the text and not of the edit history), cancelled as soon as a newer edit
-//! exists, then the yarn curves the preview draws (sampled again when the preview changes size);
-//! and the `:export` / `:render` files. [`Pipeline::inline`] runs the same work
-//! synchronously (tests, benchmarks).
+//! it as `knitc relax` does (the same options; a version 2 model from the last equilibrium
+//! carried over, which ends where the run from the initial state ends, so the preview stays a
+//! function of the text), cancelled as soon as a newer edit exists, then the yarn curves the
+//! preview draws (sampled again when the preview changes size); and the `:export` / `:render`
+//! files. [`Pipeline::inline`] runs the same work synchronously (tests, benchmarks).
 
 use std::collections::VecDeque;
 use std::path::PathBuf;
@@ -28,6 +28,15 @@ pub struct Job {
     pub diagram: Arc<Diagram>,
     /// The preview's size in Braille dots, which the yarns are sampled for.
     pub dots: (u32, u32),
+    /// The last unfolded equilibrium, a start for a version 2 model (`relax::warm_start`).
+    pub warm: Option<Warm>,
+}
+
+/// A relaxed state to start the next relaxation from.
+#[derive(Clone, Debug)]
+pub struct Warm {
+    pub model: Arc<Model>,
+    pub positions: Arc<Vec<[f64; 3]>>,
 }
 
 /// The result of one job.
@@ -87,15 +96,7 @@ pub fn process(job: &Job, keep_going: &mut dyn FnMut(&Progress) -> bool) -> Fini
             };
         }
     };
-    // `knitc relax`'s defaults (the file's `set max_steps` included) from the initial state: a
-    // warm start from the last equilibrium made the preview depend on the edit history (a
-    // 0.9° turn after an edit and its undo) and could be 30 times slower than this.
-    let relaxed = relax::relax_from(
-        &model,
-        &RelaxOptions::default(),
-        &model.positions,
-        keep_going,
-    );
+    let relaxed = relax_as_knitc_relax(&model, job.warm.as_ref(), keep_going);
     diagnostics.extend(relaxed.diagnostics);
     let yarns = (!relaxed.stats.cancelled)
         .then(|| Arc::new(yarns(&job.diagram, &model, &relaxed.positions, job.dots)));
@@ -108,6 +109,26 @@ pub fn process(job: &Job, keep_going: &mut dyn FnMut(&Progress) -> bool) -> Fini
         yarns,
         diagnostics,
     }
+}
+
+/// `knitc relax`'s defaults (the file's `set max_steps` included). A version 2 model starts
+/// from the last equilibrium carried over, and is kept only if it converged unfolded to a strict
+/// minimum (Newton's last Hessian positive definite); else (a saddle, or a pattern with several
+/// equilibria, where a warm start could make the preview depend on the edit history) it
+/// relaxes again from the initial state, as `knitc relax` does.
+fn relax_as_knitc_relax(
+    model: &Model,
+    warm: Option<&Warm>,
+    keep_going: &mut dyn FnMut(&Progress) -> bool,
+) -> relax::Relaxed {
+    let options = RelaxOptions::default();
+    if let Some(start) = warm.and_then(|w| relax::warm_start(model, &w.model, &w.positions)) {
+        let relaxed = relax::relax_from(model, &options, &start, keep_going);
+        if relaxed.stats.cancelled || relaxed.stats.at_an_unfolded_minimum() {
+            return relaxed;
+        }
+    }
+    relax::relax_from(model, &options, &model.positions, keep_going)
 }
 
 pub use crate::export::Format;
@@ -401,6 +422,7 @@ mod tests {
             generation,
             diagram: Arc::new(compiled.diagram.expect("valid")),
             dots: (80, 40),
+            warm: None,
         }
     }
 
@@ -422,6 +444,68 @@ mod tests {
                 .iter()
                 .any(|&d| d != 0)
         );
+    }
+
+    #[test]
+    fn after_an_edit_the_preview_starts_from_the_last_equilibrium_and_ends_where_knitc_relax_does()
+    {
+        let rows = |tucked_at: Option<usize>| {
+            let mut text = "wales 16\nyarn a\nyarn b\n".to_owned();
+            for row in 0..12 {
+                let mut chart = if row % 4 == 1 { "KKKT" } else { "KKKK" }.repeat(4);
+                if row == 6
+                    && let Some(at) = tucked_at
+                {
+                    chart.replace_range(at..=at, "T");
+                }
+                let yarn = if row < 6 { "a" } else { "b" };
+                text.push_str(&format!("row {yarn} front \"{chart}\"\n"));
+            }
+            text
+        };
+        let first = process(&job(&rows(None), 1), &mut |_| true);
+        let warm = Warm {
+            model: first.model.clone().unwrap(),
+            positions: Arc::new(first.positions.clone()),
+        };
+        let after = rows(Some(9));
+        let edited = Job {
+            warm: Some(warm),
+            ..job(&after, 2)
+        };
+        let finished = process(&edited, &mut |_| true);
+        let model = finished.model.unwrap();
+        let cli = relax::relax(&model, &RelaxOptions::default());
+        let stats = finished.stats.unwrap();
+        assert!(stats.converged && stats.folds.unfolded(), "{stats:?}");
+        assert!(
+            stats.steps < cli.stats.steps,
+            "{} ≥ {}",
+            stats.steps,
+            cli.stats.steps
+        );
+        let distance =
+            relax::rigid_distance(&finished.positions, &cli.positions, model.params.wale_pitch);
+        assert!(distance < 1e-6, "{distance}");
+    }
+
+    #[test]
+    fn a_start_that_ends_folded_is_dropped_for_the_initial_state() {
+        // The 3 × 3 cable's relaxation from its initial state ends in a folded equilibrium;
+        // started there, the run converges at once, folded, and is done again from the start.
+        let text = include_str!("../../examples/cable3x3.knit");
+        let first = process(&job(text, 1), &mut |_| true);
+        assert!(!first.stats.as_ref().unwrap().folds.unfolded());
+        let again = Job {
+            warm: Some(Warm {
+                model: first.model.clone().unwrap(),
+                positions: Arc::new(first.positions.clone()),
+            }),
+            ..job(text, 2)
+        };
+        let finished = process(&again, &mut |_| true);
+        assert_eq!(finished.positions, first.positions);
+        assert_eq!(finished.stats.unwrap().steps, first.stats.unwrap().steps);
     }
 
     #[test]

@@ -136,7 +136,7 @@ fn unsaved_text_is_autosaved_to_the_recovery_file_a_few_seconds_after_an_edit() 
 }
 
 #[test]
-fn an_edit_and_its_undo_give_the_cold_relaxation_of_knitc_relax() {
+fn an_edit_and_its_undo_give_the_relaxation_of_knitc_relax() {
     let text = std::fs::read_to_string("examples/tuck_mesh.knit").unwrap();
     let compiled = knitc::compile("examples/tuck_mesh.knit", text.as_bytes());
     let model = knitc::model::build(&compiled.diagram.unwrap())
@@ -160,9 +160,25 @@ fn an_edit_and_its_undo_give_the_cold_relaxation_of_knitc_relax() {
     assert_eq!(app.buffer.text(), text);
     let undone = app.relaxed.as_ref().unwrap();
     assert_eq!(undone.generation, app.generation);
-    // Bitwise: the same route, options and start as the command line.
-    assert_eq!(*undone.positions, cli.positions);
-    assert_eq!(undone.stats.steps, cli.stats.steps);
+    // Relaxed from the edit's equilibrium, it ends where the command line's run from the
+    // initial state ends (version 2 has one equilibrium, and both are placed on the initial
+    // state), in fewer steps.
+    let distance = undone
+        .positions
+        .iter()
+        .zip(&cli.positions)
+        .map(|(a, b)| {
+            ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+        })
+        .fold(0.0, f64::max)
+        / model.params.wale_pitch;
+    assert!(distance < 1e-6, "{distance} pitches");
+    assert!(
+        undone.stats.steps < cli.stats.steps,
+        "{} ≥ {}",
+        undone.stats.steps,
+        cli.stats.steps
+    );
 }
 
 #[test]

@@ -390,3 +390,48 @@ fn a_bent_fabric_relaxes_to_the_same_bits_on_one_and_two_threads() {
     };
     assert_eq!(runs(1), runs(2));
 }
+
+/// `auto` on a wide fabric: the descent, then Newton from where it stopped, ends where Newton
+/// alone ends; and where the descent stops near a saddle (tiny_cable, with the descent asked
+/// for on every size) Newton starts again from the initial state and still ends there, at a
+/// strict minimum.
+#[test]
+fn the_descent_first_route_ends_where_newton_alone_ends() {
+    let wide = model_of(
+        "wide.knit",
+        "wales 52\nyarn a\nyarn b\nrepeat 26 {\n  row a front \"K\" * 52\n  row b front \"KKKT\" * 13\n}\nrow a front \"K\" * 52\n",
+    );
+    let tiny = example("tiny_cable.knit");
+    let always = relax::DescentParams {
+        auto_above_masses: 0,
+        ..relax::DescentParams::default()
+    };
+    for (model, descent) in [(&wide, relax::DescentParams::default()), (&tiny, always)] {
+        assert!(model.masses.len() > descent.auto_above_masses);
+        let auto = relax::relax(
+            model,
+            &RelaxOptions {
+                descent,
+                ..RelaxOptions::default()
+            },
+        );
+        let newton = relax::relax(
+            model,
+            &RelaxOptions {
+                solver: Solver::Newton,
+                ..RelaxOptions::default()
+            },
+        );
+        assert!(
+            auto.stats.converged && auto.stats.error_estimate_exact,
+            "{:?}",
+            auto.stats
+        );
+        assert!(auto.stats.error_estimate < 1e-6, "{:?}", auto.stats);
+        let distance = rigid_distance(&auto.positions, &newton.positions, model.params.wale_pitch);
+        assert!(distance < 1e-6, "{distance} pitches");
+    }
+    // The wide fabric took the descent: many cheap steps, two factorizations.
+    let route = relax::relax(&wide, &RelaxOptions::default()).stats;
+    assert!(route.steps > 20 && route.factorizations <= 3, "{route:?}");
+}
