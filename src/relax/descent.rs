@@ -120,8 +120,10 @@ fn descend_in<const D: usize>(
         let spare = last
             .take()
             .and_then(|(last_plain, last_step)| mixer.push(&plain, &step, last_plain, last_step));
+        // The forces are taken at each trial state with its energy, in the same passes: an
+        // accepted state (nearly every one) then has its forces already.
         let mixed = mixer.mix(&plain, &run.positions, &mut trial) && {
-            let mixed_energy = run.energy(&trial);
+            let mixed_energy = run.evaluate_trial(&trial);
             if no_higher(mixed_energy, energy) {
                 energy = mixed_energy;
                 true
@@ -132,8 +134,9 @@ fn descend_in<const D: usize>(
         };
         if !mixed {
             place(&plain, &run.positions, &mut trial);
-            let plain_energy = run.energy(&trial);
+            let plain_energy = run.evaluate_trial(&trial);
             if !(plain_energy.is_finite() && no_higher(plain_energy, energy)) {
+                run.evaluate();
                 return Outcome::Failed;
             }
             energy = plain_energy;
@@ -142,7 +145,6 @@ fn descend_in<const D: usize>(
         last = Some((plain, step));
         (plain, step) = spare.unwrap_or_else(|| (vec![[0.0; D]; n], vec![[0.0; D]; n]));
         run.steps += 1;
-        run.evaluate();
     }
 }
 

@@ -196,7 +196,8 @@ pub(crate) fn run(
                 let scaled: Vec<[f64; 3]> = step.iter().map(|s| s.map(|v| v * t)).collect();
                 moved(&run.positions, &scaled)
             };
-            let trial_energy = run.energy(&trial);
+            // The forces at the trial state come with its energy, in the same passes.
+            let trial_energy = run.evaluate_trial(&trial);
             let sufficient = trial_energy <= energy - params.armijo * t * slope;
             // Within an energy's rounding of the minimum a full step decides by the forces.
             if sufficient || (t == 1.0 && no_higher(trial_energy, energy)) {
@@ -208,6 +209,7 @@ pub(crate) fn run(
             }
         };
         let Some((trial, trial_energy)) = accepted else {
+            run.evaluate();
             if shift < params.shift_ceiling * unit {
                 shift = (used * params.shift_growth).max(params.first_raised_shift * unit);
                 continue;
@@ -215,7 +217,6 @@ pub(crate) fn run(
             return Outcome::Stalled;
         };
         run.positions = trial;
-        run.evaluate();
         run.steps += 1;
         energy = trial_energy;
         let full = t == 1.0 && strain <= limit;

@@ -54,6 +54,27 @@ impl<'m> ForceField<'m> {
         self.forces_then(positions, forces, &mut [], |_, _, _: &mut ()| {})
     }
 
+    /// `forces`, and the energy of the springs and hinges at the same positions from the
+    /// same passes (`energy`'s number): a solver that decides on a trial state by its energy
+    /// and then steps on from it with its forces needs both.
+    pub fn forces_and_energy(
+        &self,
+        positions: &[[f64; 3]],
+        forces: &mut [[f64; 3]],
+    ) -> (FieldReport, f64) {
+        self.evaluate::<true, ()>(positions, forces, &mut [], |_, _, _| {})
+    }
+
+    /// The energy of the springs and hinges at `positions`.
+    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+        let springs = self.springs.energy(positions);
+        if self.hinges.is_empty() {
+            springs
+        } else {
+            springs + self.hinges.energy(positions)
+        }
+    }
+
     /// `forces`, and `then(i, F_i, &mut out[i])` for every mass in the same pass (Verlet's
     /// update; see `Kernel::forces_then`).
     pub fn forces_then<T: Send>(
@@ -63,17 +84,35 @@ impl<'m> ForceField<'m> {
         out: &mut [T],
         then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
     ) -> FieldReport {
+        self.evaluate::<false, T>(positions, forces, out, then).0
+    }
+
+    fn evaluate<const ENERGY: bool, T: Send>(
+        &self,
+        positions: &[[f64; 3]],
+        forces: &mut [[f64; 3]],
+        out: &mut [T],
+        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+    ) -> (FieldReport, f64) {
         if self.springs_only() {
-            return FieldReport {
-                springs: self.springs.forces_then(positions, forces, out, then),
+            let (springs, energy) = self.springs.forces_adjusted_then::<ENERGY, T>(
+                positions,
+                forces,
+                |_, _| {},
+                out,
+                then,
+            );
+            let report = FieldReport {
+                springs,
                 collapsed_hinges: 0,
             };
+            return (report, energy);
         }
         // The hinges' terms first; then one pass over the masses: each sums its springs, adds
         // its hinges' terms, drops z on a planar model and counts in the largest force.
-        let (terms, collapsed_hinges) = self.hinges.terms(positions);
+        let (terms, collapsed_hinges, hinge_energy) = self.hinges.terms::<ENERGY>(positions);
         let planar = self.planar;
-        let springs = self.springs.forces_adjusted_then(
+        let (springs, spring_energy) = self.springs.forces_adjusted_then::<ENERGY, T>(
             positions,
             forces,
             |i, force| {
@@ -85,9 +124,56 @@ impl<'m> ForceField<'m> {
             out,
             then,
         );
-        FieldReport {
+        let report = FieldReport {
             springs,
             collapsed_hinges,
+        };
+        let energy = if self.hinges.is_empty() {
+            spring_energy
+        } else {
+            spring_energy + hinge_energy
+        };
+        (report, energy)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::relax::test_support::bent_case;
+
+    /// The forces that come with the energy are the forces alone, bit for bit, and the energy
+    /// is `energy`'s, on one and two threads (above the hinges' parallel threshold).
+    #[test]
+    fn forces_with_energy_are_the_forces_and_the_energy() {
+        let text = "wales 96\nyarn a\nyarn b\nrepeat 24 {\n  row a front \"K\" * 96\n  row b front \"KKKT\" * 24\n}\n";
+        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
+        let large = crate::model::build(&diagram).model.unwrap();
+        let (small, small_positions) = bent_case();
+        let large_positions = crate::relax::test_support::perturbed(&large);
+        for (model, positions) in [(&small, &small_positions), (&large, &large_positions)] {
+            let field = ForceField::new(model);
+            assert!(!field.springs_only());
+            let mut energies = Vec::new();
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                let mut alone = vec![[0.0; 3]; positions.len()];
+                let report = pool.install(|| field.forces(positions, &mut alone));
+                let mut with = vec![[0.0; 3]; positions.len()];
+                let (report_with, energy) =
+                    pool.install(|| field.forces_and_energy(positions, &mut with));
+                assert_eq!(report, report_with);
+                assert_eq!(alone, with);
+                assert_eq!(energy.to_bits(), field.energy(positions).to_bits());
+                energies.push(energy.to_bits());
+            }
+            assert_eq!(energies[0], energies[1]);
+            let springs_and_hinges =
+                field.springs().energy(positions) + field.hinges().energy(positions);
+            assert_eq!(energies[0], springs_and_hinges.to_bits());
         }
     }
 }

@@ -105,67 +105,93 @@ impl HingeKernel {
         })
     }
 
-    /// k·(1 − cos φ), computed as k·sin²φ/(1 + cos φ) where cos φ > 0 so that a nearly
-    /// straight hinge's energy keeps its digits.
+    /// k·(1 − cos φ) (0 for a collapsed hinge).
     fn energy_of(&self, h: usize, positions: &[[f64; 3]]) -> f64 {
-        self.state(h, positions).map_or(0.0, |s| {
-            let one_minus_cos = if s.cos > 0.0 {
-                s.sin * s.sin / (1.0 + s.cos)
-            } else {
-                1.0 - s.cos
-            };
-            self.k[h] * one_minus_cos
-        })
+        self.state(h, positions)
+            .map_or(0.0, |s| self.k[h] * one_minus_cos(s.sin, s.cos))
     }
 
-    /// The hinges' energy, summed in hinge order.
+    /// The hinges' energy: each chunk of `CHUNK` hinges summed in hinge order, the chunks'
+    /// sums then added in order, as `terms` sums it.
     pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
-        (0..self.len()).map(|h| self.energy_of(h, positions)).sum()
+        let mut total = 0.0;
+        for chunk in (0..self.len()).step_by(CHUNK) {
+            let mut sum = 0.0;
+            for h in chunk..(chunk + CHUNK).min(self.len()) {
+                sum += self.energy_of(h, positions);
+            }
+            total += sum;
+        }
+        total
     }
 
     /// Adds every hinge's force to `forces` (x and y); returns the hinges skipped for a
     /// collapsed edge. (`ForceField::forces` does the same inside its one pass over the masses.)
     #[cfg(test)]
     pub fn add_forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> usize {
-        let (terms, skipped) = self.terms(positions);
+        let (terms, skipped, _) = self.terms::<false>(positions);
         super::kernel::for_each_mass(forces, |i, force| self.gather(i, &terms, force));
         skipped
     }
 
-    /// Every hinge's force terms (computed in parallel chunks, each on its own) and the count
-    /// of hinges skipped for a collapsed edge. With g_a = k·sin φ·∂θ/∂x_a and g_c likewise,
-    /// the terms are −g_a, g_a + g_c and −g_c: adding −g_a is subtracting g_a, bit for bit, so
-    /// a mass that adds its terms gets the numbers of the hinge-by-hinge scatter.
-    pub fn terms(
+    /// Every hinge's force terms (computed in parallel chunks, each on its own), the count
+    /// of hinges skipped for a collapsed edge, and with `ENERGY` the hinges' energy (`energy`'s
+    /// number), else 0. With g_a = k·sin φ·∂θ/∂x_a and g_c likewise, the terms are −g_a,
+    /// g_a + g_c and −g_c: adding −g_a is subtracting g_a, bit for bit, so a mass that adds its
+    /// terms gets the numbers of the hinge-by-hinge scatter.
+    pub fn terms<const ENERGY: bool>(
         &self,
         positions: &[[f64; 3]],
-    ) -> (std::sync::MutexGuard<'_, Vec<HingeTerms>>, usize) {
+    ) -> (std::sync::MutexGuard<'_, Vec<HingeTerms>>, usize, f64) {
         let mut scratch = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         scratch.resize(self.len(), [[0.0; 2]; 3]);
         let fill = |(chunk, out): (usize, &mut [HingeTerms])| {
+            let mut energy = 0.0;
             #[cfg(target_arch = "x86_64")]
             if self.avx2 {
                 // SAFETY: the only obligation of a `#[target_feature]` call: the processor has
                 // AVX2 (`HingeKernel::new` checked it at run time).
-                return unsafe { self.terms_avx2(chunk * CHUNK, positions, out) };
+                let skipped = unsafe {
+                    self.terms_avx2::<ENERGY>(chunk * CHUNK, positions, out, &mut energy)
+                };
+                return (skipped, energy);
             }
-            self.terms_of(chunk * CHUNK, positions, out)
+            let skipped = self.terms_of::<ENERGY>(chunk * CHUNK, positions, out, &mut energy);
+            (skipped, energy)
         };
-        let skipped: usize = if self.len() < PARALLEL_HINGES {
-            scratch.chunks_mut(CHUNK).enumerate().map(fill).sum()
+        let parts: Vec<(usize, f64)> = if self.len() < PARALLEL_HINGES {
+            scratch.chunks_mut(CHUNK).enumerate().map(fill).collect()
         } else {
-            scratch.par_chunks_mut(CHUNK).enumerate().map(fill).sum()
+            scratch
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .map(fill)
+                .collect()
         };
-        (scratch, skipped)
+        let (mut skipped, mut energy) = (0, 0.0);
+        for (chunk_skipped, chunk_energy) in parts {
+            skipped += chunk_skipped;
+            energy += chunk_energy;
+        }
+        (scratch, skipped, energy)
     }
 
-    /// The terms of hinges `first..first + out.len()`, one at a time; returns the hinges
-    /// skipped for a collapsed edge.
-    fn terms_of(&self, first: usize, positions: &[[f64; 3]], out: &mut [HingeTerms]) -> usize {
+    /// The terms of hinges `first..first + out.len()`, one at a time, adding their energies
+    /// to `energy` in order with `ENERGY`; returns the hinges skipped for a collapsed edge.
+    fn terms_of<const ENERGY: bool>(
+        &self,
+        first: usize,
+        positions: &[[f64; 3]],
+        out: &mut [HingeTerms],
+        energy: &mut f64,
+    ) -> usize {
         let mut skipped = 0;
         for (h, o) in (first..).zip(out) {
             *o = match self.state(h, positions) {
                 Some(s) => {
+                    if ENERGY {
+                        *energy += self.k[h] * one_minus_cos(s.sin, s.cos);
+                    }
                     let t = self.k[h] * s.sin;
                     let ga = [t * s.grad_a[0], t * s.grad_a[1]];
                     let gc = [t * s.grad_c[0], t * s.grad_c[1]];
@@ -189,7 +215,13 @@ impl HingeKernel {
     /// run four to an instruction.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn terms_avx2(&self, first: usize, positions: &[[f64; 3]], out: &mut [HingeTerms]) -> usize {
+    fn terms_avx2<const ENERGY: bool>(
+        &self,
+        first: usize,
+        positions: &[[f64; 3]],
+        out: &mut [HingeTerms],
+        energy: &mut f64,
+    ) -> usize {
         use std::arch::x86_64::*;
         const LANES: usize = 4;
         let tiny2 = _mm256_set1_pd(self.tiny * self.tiny);
@@ -233,6 +265,20 @@ impl HingeKernel {
             let k = &self.k[h..h + LANES];
             let k = _mm256_set_pd(k[3], k[2], k[1], k[0]);
             let sin = _mm256_sub_pd(_mm256_mul_pd(sin_t, c0), _mm256_mul_pd(cos_t, s0));
+            if ENERGY {
+                // `one_minus_cos` in both of its branches, then the one it takes.
+                let cos = _mm256_add_pd(_mm256_mul_pd(cos_t, c0), _mm256_mul_pd(sin_t, s0));
+                let one = _mm256_set1_pd(1.0);
+                let bent = _mm256_div_pd(_mm256_mul_pd(sin, sin), _mm256_add_pd(one, cos));
+                let folded = _mm256_sub_pd(one, cos);
+                let positive = _mm256_cmp_pd::<_CMP_GT_OQ>(cos, _mm256_setzero_pd());
+                let one_minus_cos = _mm256_blendv_pd(folded, bent, positive);
+                let energies: [f64; LANES] =
+                    bytemuck::cast(_mm256_and_pd(valid, _mm256_mul_pd(k, one_minus_cos)));
+                for e in energies {
+                    *energy += e;
+                }
+            }
             let t = _mm256_mul_pd(k, sin);
             // Flipping the sign bit is the scalar code's negation, signed zeros included.
             let sign = _mm256_set1_pd(-0.0);
@@ -261,7 +307,7 @@ impl HingeKernel {
             }
             skipped += LANES - (_mm256_movemask_pd(valid) as u32).count_ones() as usize;
         }
-        skipped + self.terms_of(first + full, positions, &mut out[full..])
+        skipped + self.terms_of::<ENERGY>(first + full, positions, &mut out[full..], energy)
     }
 
     /// Adds mass `i`'s hinges' `terms` to its force, in hinge order: the same additions in
@@ -336,6 +382,17 @@ impl HingeKernel {
                 bound[m as usize] += scale;
             }
         }
+    }
+}
+
+/// 1 − cos φ from sin φ and cos φ, as sin²φ/(1 + cos φ) where cos φ > 0 so that a nearly
+/// straight hinge's energy keeps its digits.
+#[inline(always)]
+fn one_minus_cos(sin: f64, cos: f64) -> f64 {
+    if cos > 0.0 {
+        sin * sin / (1.0 + cos)
+    } else {
+        1.0 - cos
     }
 }
 
@@ -450,22 +507,36 @@ mod tests {
         }
         let [a, b, _] = kernel.masses[5];
         positions[b as usize] = positions[a as usize];
+        // A hinge folded past a right angle, so that the energy's other branch is taken.
+        let [a, b, c] = kernel.masses[9].map(|m| m as usize);
+        positions[c] = [
+            positions[a][0] + 0.3 * (positions[b][0] - positions[a][0]),
+            positions[a][1] + 0.3 * (positions[b][1] - positions[a][1]) + 0.05,
+            positions[c][2],
+        ];
+        assert!(kernel.state(9, &positions).is_some_and(|s| s.cos < 0.0));
         if kernel.len().is_multiple_of(4) {
             kernel.masses.pop();
         }
         let bits = |kernel: &HingeKernel| {
-            let (terms, skipped) = kernel.terms(&positions);
+            let (terms, skipped, energy) = kernel.terms::<true>(&positions);
             let mut bits: Vec<u64> = terms
                 .as_flattened()
                 .as_flattened()
                 .iter()
                 .map(|v| v.to_bits())
                 .collect();
+            bits.push(energy.to_bits());
             bits.push(skipped as u64);
             bits
         };
         let vector = bits(&kernel);
         assert!(vector.last().is_some_and(|&skipped| skipped >= 1));
+        // The energy of the terms' pass is `energy`'s, which sums `energy_of` one by one.
+        assert_eq!(
+            vector[vector.len() - 2],
+            kernel.energy(&positions).to_bits()
+        );
         kernel.avx2 = false;
         assert_eq!(vector, bits(&kernel));
     }

@@ -12,12 +12,9 @@ use crate::model::{Model, Springs};
 
 mod tensions;
 
-/// Above this many masses the sums over masses (energy, dot products) run on rayon's threads,
-/// in fixed chunks of `CHUNK`. The threshold and the chunks decide how a sum is rounded, so
-/// they stay as they are.
+/// Above this many masses the dot products run on rayon's threads. Their sums (and the
+/// energy's) are taken in fixed chunks, so the split does not change a number.
 pub const PARALLEL_THRESHOLD: usize = 20_000;
-/// Masses per parallel task: large enough that scheduling is noise.
-const CHUNK: usize = 4096;
 /// Above this many masses the per-mass loops (forces, time steps) run on
 /// rayon's threads, in tasks of `MAP_CHUNK` masses. Each mass's result is computed the same
 /// way wherever it runs, so these may be chosen for speed alone (docs/performance.md, "Force
@@ -175,24 +172,26 @@ impl<'m> Kernel<'m> {
         out: &mut [T],
         then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
     ) -> ForceReport {
-        self.forces_adjusted_then(positions, forces, |_, _| {}, out, then)
+        self.forces_adjusted_then::<false, T>(positions, forces, |_, _| {}, out, then)
+            .0
     }
 
     /// `forces_then` with `adjust(i, &mut F_i)` applied to each mass's spring force before it
     /// is counted and handed to `then`: the other forces of a mass (its hinges, the planar
-    /// projection) join in the same pass over the masses.
-    pub(crate) fn forces_adjusted_then<T: Send>(
+    /// projection) join in the same pass over the masses. With `ENERGY` it also returns the
+    /// springs' energy at `positions` (`Kernel::energy`'s number), else 0.
+    pub(crate) fn forces_adjusted_then<const ENERGY: bool, T: Send>(
         &self,
         positions: &[[f64; 3]],
         forces: &mut [[f64; 3]],
         adjust: impl Fn(usize, &mut [f64; 3]) + Sync,
         out: &mut [T],
         then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
-    ) -> ForceReport {
+    ) -> (ForceReport, f64) {
         let n = self.masses();
         assert!(out.is_empty() || out.len() == n, "one output per mass");
         let merge = ForceReport::merge;
-        let measured = self.measure(positions);
+        let measured = self.measure::<ENERGY>(positions);
         let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
             let report = self.sum_tensions_in(&measured, start, positions, forces, &adjust);
             for (k, o) in out.iter_mut().enumerate() {
@@ -219,37 +218,13 @@ impl<'m> Kernel<'m> {
         // The masses were compared by |F|² (see `ForceReport::note`).
         report.max_force = report.max_force.sqrt();
         report.zero_length = measured.skipped;
-        report
+        (report, measured.energy)
     }
 
-    /// Elastic energy Σ ½·k·(|d| − L)², each spring counted once.
+    /// Elastic energy Σ ½·k·(|d| − L)², each spring counted once, summed by the forces' first
+    /// pass (so the same number a force evaluation with energy reports).
     pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
-        let per_mass = |i: usize| {
-            let x = positions[i];
-            self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize]
-                .iter()
-                .filter(|e| (e.other as usize) > i)
-                .map(|e| {
-                    let y = positions[e.other as usize];
-                    let length =
-                        ((y[0] - x[0]).powi(2) + (y[1] - x[1]).powi(2) + (y[2] - x[2]).powi(2))
-                            .sqrt();
-                    let kind = self.kind(e);
-                    0.5 * kind.k * (length - kind.rest).powi(2)
-                })
-                .sum::<f64>()
-        };
-        let n = self.masses();
-        if n < PARALLEL_THRESHOLD {
-            (0..n).map(per_mass).sum()
-        } else {
-            // Fixed chunks summed in order: the same total on any number of threads.
-            let partial: Vec<f64> = (0..n.div_ceil(CHUNK))
-                .into_par_iter()
-                .map(|c| (c * CHUNK..((c + 1) * CHUNK).min(n)).map(per_mass).sum())
-                .collect();
-            partial.iter().sum()
-        }
+        self.measure::<true>(positions).energy
     }
 
     /// The largest relative move of the two ends of any spring under the displacement `step`
@@ -400,6 +375,11 @@ mod tests {
                 .unwrap();
             let mut forces = vec![[0.0; 3]; positions.len()];
             let report = pool.install(|| kernel.forces(&positions, &mut forces));
+            let energy = pool.install(|| kernel.energy(&positions));
+            assert_eq!(
+                energy.to_bits(),
+                chunked_energy(&model, &positions).to_bits()
+            );
             let short = assert_lane_sums(&kernel, &positions, &forces);
             // Both ends of the last spring, and of any other between the same two masses.
             assert!(short >= 2);
@@ -436,6 +416,52 @@ mod tests {
             forces.iter().map(magnitude).fold(0.0, f64::max)
         );
         assert_eq!(magnitude(&forces[report.worst_mass]), report.max_force);
+    }
+
+    /// Σ ½·k·(l − L)² spring by spring, in chunks of the first pass's size added in order:
+    /// what `Kernel::energy` must give on any thread count.
+    fn chunked_energy(model: &Model, positions: &[[f64; 3]]) -> f64 {
+        let springs = &model.springs;
+        let mut total = 0.0;
+        for chunk in (0..springs.k.len()).step_by(tensions::SPRING_CHUNK) {
+            let mut sum = 0.0;
+            for s in chunk..(chunk + tensions::SPRING_CHUNK).min(springs.k.len()) {
+                let (x, y) = (
+                    positions[springs.a[s] as usize],
+                    positions[springs.b[s] as usize],
+                );
+                let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+                let stretch = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - springs.rest[s];
+                sum += (0.5 * springs.k[s]) * (stretch * stretch);
+            }
+            total += sum;
+        }
+        total
+    }
+
+    /// A force evaluation with energy gives the forces of one without, and `energy`'s number.
+    #[test]
+    fn the_forces_pass_sums_the_energy_of_the_springs() {
+        let (model, positions) = case();
+        let kernel = Kernel::new(&model);
+        let mut plain = vec![[0.0; 3]; positions.len()];
+        let report = kernel.forces(&positions, &mut plain);
+        let mut with_energy = vec![[0.0; 3]; positions.len()];
+        let (report_with, energy) = kernel.forces_adjusted_then::<true, ()>(
+            &positions,
+            &mut with_energy,
+            |_, _| {},
+            &mut [],
+            |_, _, _| {},
+        );
+        assert_eq!(report, report_with);
+        assert_eq!(plain, with_energy);
+        assert_eq!(energy.to_bits(), kernel.energy(&positions).to_bits());
+        assert_eq!(
+            energy.to_bits(),
+            chunked_energy(&model, &positions).to_bits()
+        );
+        assert!(energy > 0.0);
     }
 
     /// What each kernel computes on this processor, as bits.

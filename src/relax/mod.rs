@@ -490,12 +490,19 @@ impl<'a> Run<'a> {
 
     /// The energy of the springs and hinges at `positions`.
     pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
-        let springs = self.kernel.energy(positions);
-        if self.hinges.is_empty() {
-            springs
-        } else {
-            springs + self.hinges.energy(positions)
-        }
+        self.field.energy(positions)
+    }
+
+    /// Makes `trial` the forces' state without moving to it: the forces at `trial` (and the
+    /// residual and collapsed hinges) replace the current ones, and its energy is returned
+    /// from the same passes. The caller then either moves to `trial` or, refusing it,
+    /// evaluates another state before using the forces again.
+    pub fn evaluate_trial(&mut self, trial: &[[f64; 3]]) -> f64 {
+        self.force_evaluations += 1;
+        let (report, energy) = self.field.forces_and_energy(trial, &mut self.forces);
+        self.report = report.springs;
+        self.collapsed_hinges = report.collapsed_hinges;
+        energy
     }
 
     pub fn residual(&self) -> f64 {

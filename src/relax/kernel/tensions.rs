@@ -4,6 +4,9 @@
 //! length is the same number seen from either end (the squares of d and −d are equal), so this
 //! gives the same bits as gathering each end's tension on its own, with half the square roots
 //! and divisions (measured in docs/performance.md). The tensions take 8 bytes per spring.
+//! The first pass can also sum the springs' energy from the lengths it takes anyway: the
+//! descent and Newton's line search need the energy of every state whose forces they then use,
+//! and one pass instead of two saves a sweep over the springs and their masses.
 
 use std::sync::{MutexGuard, TryLockError};
 
@@ -19,6 +22,10 @@ pub(super) struct Measured<'a> {
     scale: Scale<'a>,
     /// Spring ends skipped for being shorter than `tiny` (both ends of a short spring).
     pub skipped: usize,
+    /// Σ ½·k·(l − L)² over the springs when the pass was asked for it, else 0: each chunk of
+    /// `SPRING_CHUNK` springs summed in spring order, the chunks' sums then added in order, so
+    /// the same number on any thread count.
+    pub energy: f64,
 }
 
 /// Where the tensions are written: the kernel's own buffer, or, while another evaluation
@@ -49,9 +56,10 @@ impl std::ops::DerefMut for Scale<'_> {
 }
 
 impl Kernel<'_> {
-    /// The first pass: every spring's k·(l − L)/l at `positions` (0 where l < `tiny`). A
-    /// poisoned buffer serves as well: this pass writes every number before any is read.
-    pub(super) fn measure(&self, positions: &[[f64; 3]]) -> Measured<'_> {
+    /// The first pass: every spring's k·(l − L)/l at `positions` (0 where l < `tiny`), and with
+    /// `ENERGY` the springs' energy. A poisoned buffer serves as well: this pass writes every
+    /// number before any is read.
+    pub(super) fn measure<const ENERGY: bool>(&self, positions: &[[f64; 3]]) -> Measured<'_> {
         let mut scale = match self.scale.try_lock() {
             Ok(guard) => Scale::Shared(guard),
             Err(TryLockError::Poisoned(poisoned)) => Scale::Shared(poisoned.into_inner()),
@@ -59,33 +67,52 @@ impl Kernel<'_> {
         };
         let measure = |(first, scale): (usize, &mut [f64])| {
             let first = first * SPRING_CHUNK;
+            let mut energy = 0.0;
             #[cfg(target_arch = "x86_64")]
             if self.avx2 {
                 // SAFETY: the only obligation of a `#[target_feature]` call: the processor has
                 // AVX2 (`Kernel::new` checked it at run time).
-                return unsafe { self.measure_avx2(first, positions, scale) };
+                let skipped =
+                    unsafe { self.measure_avx2::<ENERGY>(first, positions, scale, &mut energy) };
+                return (skipped, energy);
             }
-            self.measure_springs(first, positions, scale)
+            let skipped = self.measure_springs::<ENERGY>(first, positions, scale, &mut energy);
+            (skipped, energy)
         };
-        let skipped = if self.masses() < MAP_PARALLEL_THRESHOLD {
+        let parts: Vec<(usize, f64)> = if self.masses() < MAP_PARALLEL_THRESHOLD {
             scale
                 .chunks_mut(SPRING_CHUNK)
                 .enumerate()
                 .map(measure)
-                .sum()
+                .collect()
         } else {
             scale
                 .par_chunks_mut(SPRING_CHUNK)
                 .enumerate()
                 .map(measure)
-                .sum()
+                .collect()
         };
-        Measured { scale, skipped }
+        let mut measured = Measured {
+            scale,
+            skipped: 0,
+            energy: 0.0,
+        };
+        for (skipped, energy) in parts {
+            measured.skipped += skipped;
+            measured.energy += energy;
+        }
+        measured
     }
 
-    /// The first pass for springs `first..first + scale.len()`, one at a time; returns the
-    /// ends skipped.
-    fn measure_springs(&self, first: usize, positions: &[[f64; 3]], scale: &mut [f64]) -> usize {
+    /// The first pass for springs `first..first + scale.len()`, one at a time, adding their
+    /// energies to `energy` in order with `ENERGY`; returns the ends skipped.
+    fn measure_springs<const ENERGY: bool>(
+        &self,
+        first: usize,
+        positions: &[[f64; 3]],
+        scale: &mut [f64],
+        energy: &mut f64,
+    ) -> usize {
         let springs = self.springs;
         let mut skipped = 0;
         for (s, out) in (first..).zip(scale) {
@@ -93,23 +120,35 @@ impl Kernel<'_> {
             let y = positions[springs.b[s] as usize];
             let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
             let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            let tension = springs.k[s] * (length - springs.rest[s]) / length;
+            let stretch = length - springs.rest[s];
+            let tension = springs.k[s] * stretch / length;
             let short = length < self.tiny;
             *out = if short { 0.0 } else { tension };
             skipped += 2 * usize::from(short);
+            if ENERGY {
+                *energy += (0.5 * springs.k[s]) * (stretch * stretch);
+            }
         }
         skipped
     }
 
-    /// `measure_springs` four springs at a time in AVX2 registers, with the same numbers. Safe
-    /// code throughout: the intrinsics are safe inside an AVX2 function, and the registers are
-    /// filled from and written to arrays by value.
+    /// `measure_springs` four springs at a time in AVX2 registers, with the same numbers (the
+    /// four energies added to `energy` one by one, in spring order). Safe code throughout: the
+    /// intrinsics are safe inside an AVX2 function, and the registers are filled from and
+    /// written to arrays by value.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn measure_avx2(&self, first: usize, positions: &[[f64; 3]], scale: &mut [f64]) -> usize {
+    fn measure_avx2<const ENERGY: bool>(
+        &self,
+        first: usize,
+        positions: &[[f64; 3]],
+        scale: &mut [f64],
+        energy: &mut f64,
+    ) -> usize {
         use std::arch::x86_64::*;
         let springs = self.springs;
         let tiny = _mm256_set1_pd(self.tiny);
+        let half = _mm256_set1_pd(0.5);
         let mut skipped = 0;
         let full = scale.len() - scale.len() % LANES;
         for (group, out) in scale[..full].chunks_exact_mut(LANES).enumerate() {
@@ -151,13 +190,24 @@ impl Kernel<'_> {
                 _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
                 _mm256_mul_pd(d[2], d[2]),
             ));
-            let tension = _mm256_div_pd(_mm256_mul_pd(k, _mm256_sub_pd(length, rest)), length);
+            let stretch = _mm256_sub_pd(length, rest);
+            let tension = _mm256_div_pd(_mm256_mul_pd(k, stretch), length);
             let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
             skipped += 2 * (_mm256_movemask_pd(short) as u32).count_ones() as usize;
             let lanes: [f64; LANES] = bytemuck::cast(_mm256_andnot_pd(short, tension));
             out.copy_from_slice(&lanes);
+            if ENERGY {
+                let energies: [f64; LANES] = bytemuck::cast(_mm256_mul_pd(
+                    _mm256_mul_pd(half, k),
+                    _mm256_mul_pd(stretch, stretch),
+                ));
+                for e in energies {
+                    *energy += e;
+                }
+            }
         }
-        skipped + self.measure_springs(first + full, positions, &mut scale[full..])
+        skipped
+            + self.measure_springs::<ENERGY>(first + full, positions, &mut scale[full..], energy)
     }
 
     /// The second pass for masses `start..start + out.len()`, each mass's sum passed through
