@@ -89,15 +89,17 @@ impl HingeKernel {
         if !(l1 >= tiny2 && l2 >= tiny2) {
             return None;
         }
-        let norm = (l1 * l2).sqrt();
+        // Three reciprocals instead of six divisions (the divider bounds the hinges' terms).
+        let (r1, r2) = (1.0 / l1, 1.0 / l2);
+        let inverse_norm = (r1 * r2).sqrt();
         let (cos_t, sin_t) = (
-            (e1[0] * e2[0] + e1[1] * e2[1]) / norm,
-            (e1[0] * e2[1] - e1[1] * e2[0]) / norm,
+            (e1[0] * e2[0] + e1[1] * e2[1]) * inverse_norm,
+            (e1[0] * e2[1] - e1[1] * e2[0]) * inverse_norm,
         );
         let [c0, s0] = self.rest[h];
         Some(HingeState {
-            grad_a: [-e1[1] / l1, e1[0] / l1],
-            grad_c: [-e2[1] / l2, e2[0] / l2],
+            grad_a: [-e1[1] * r1, e1[0] * r1],
+            grad_c: [-e2[1] * r2, e2[0] * r2],
             sin: sin_t * c0 - cos_t * s0,
             cos: cos_t * c0 + sin_t * s0,
             e1,
@@ -211,8 +213,8 @@ impl HingeKernel {
     }
 
     /// `terms_of` four hinges at a time in AVX2 registers: the same operations in the same
-    /// order (no fused multiply-add), so the same numbers; the divisions, the costly part,
-    /// run four to an instruction.
+    /// order (no fused multiply-add), so the same numbers; the reciprocals and the square
+    /// root, the costly part, run four to an instruction.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn terms_avx2<const ENERGY: bool>(
@@ -250,14 +252,16 @@ impl HingeKernel {
                 _mm256_cmp_pd::<_CMP_GE_OQ>(l1, tiny2),
                 _mm256_cmp_pd::<_CMP_GE_OQ>(l2, tiny2),
             );
-            let norm = _mm256_sqrt_pd(_mm256_mul_pd(l1, l2));
-            let cos_t = _mm256_div_pd(
+            let one = _mm256_set1_pd(1.0);
+            let (r1, r2) = (_mm256_div_pd(one, l1), _mm256_div_pd(one, l2));
+            let inverse_norm = _mm256_sqrt_pd(_mm256_mul_pd(r1, r2));
+            let cos_t = _mm256_mul_pd(
                 _mm256_add_pd(_mm256_mul_pd(e1x, e2x), _mm256_mul_pd(e1y, e2y)),
-                norm,
+                inverse_norm,
             );
-            let sin_t = _mm256_div_pd(
+            let sin_t = _mm256_mul_pd(
                 _mm256_sub_pd(_mm256_mul_pd(e1x, e2y), _mm256_mul_pd(e1y, e2x)),
-                norm,
+                inverse_norm,
             );
             let rest = &self.rest[h..h + LANES];
             let c0 = _mm256_set_pd(rest[3][0], rest[2][0], rest[1][0], rest[0][0]);
@@ -268,7 +272,6 @@ impl HingeKernel {
             if ENERGY {
                 // `one_minus_cos` in both of its branches, then the one it takes.
                 let cos = _mm256_add_pd(_mm256_mul_pd(cos_t, c0), _mm256_mul_pd(sin_t, s0));
-                let one = _mm256_set1_pd(1.0);
                 let bent = _mm256_div_pd(_mm256_mul_pd(sin, sin), _mm256_add_pd(one, cos));
                 let folded = _mm256_sub_pd(one, cos);
                 let positive = _mm256_cmp_pd::<_CMP_GT_OQ>(cos, _mm256_setzero_pd());
@@ -283,12 +286,12 @@ impl HingeKernel {
             // Flipping the sign bit is the scalar code's negation, signed zeros included.
             let sign = _mm256_set1_pd(-0.0);
             let ga = [
-                _mm256_mul_pd(t, _mm256_div_pd(_mm256_xor_pd(e1y, sign), l1)),
-                _mm256_mul_pd(t, _mm256_div_pd(e1x, l1)),
+                _mm256_mul_pd(t, _mm256_mul_pd(_mm256_xor_pd(e1y, sign), r1)),
+                _mm256_mul_pd(t, _mm256_mul_pd(e1x, r1)),
             ];
             let gc = [
-                _mm256_mul_pd(t, _mm256_div_pd(_mm256_xor_pd(e2y, sign), l2)),
-                _mm256_mul_pd(t, _mm256_div_pd(e2x, l2)),
+                _mm256_mul_pd(t, _mm256_mul_pd(_mm256_xor_pd(e2y, sign), r2)),
+                _mm256_mul_pd(t, _mm256_mul_pd(e2x, r2)),
             ];
             let terms: [[f64; LANES]; 6] = [
                 bytemuck::cast(_mm256_and_pd(valid, _mm256_xor_pd(ga[0], sign))),
