@@ -115,19 +115,21 @@ class Fabric:
 
     def hinge_terms(self, x):
         """Per hinge: the in-plane edges, whether both are long enough, and sin φ, cos φ of
-        φ = θ - θ₀ (θ from the edges' cross and dot products)."""
+        φ = θ - θ₀ (θ from the edges' cross and dot products), and 1/|e₁|², 1/|e₂|²."""
         e1 = x[self.hb, :2] - x[self.ha, :2]
         e2 = x[self.hc, :2] - x[self.hb, :2]
         l1 = e1[:, 0] * e1[:, 0] + e1[:, 1] * e1[:, 1]
         l2 = e2[:, 0] * e2[:, 0] + e2[:, 1] * e2[:, 1]
         ok = (l1 >= self.tiny * self.tiny) & (l2 >= self.tiny * self.tiny)
         with np.errstate(divide="ignore", invalid="ignore"):
-            norm = np.sqrt(l1 * l2)
-            cos_t = (e1[:, 0] * e2[:, 0] + e1[:, 1] * e2[:, 1]) / norm
-            sin_t = (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) / norm
+            r1 = 1.0 / l1
+            r2 = 1.0 / l2
+            inverse_norm = np.sqrt(r1 * r2)
+            cos_t = (e1[:, 0] * e2[:, 0] + e1[:, 1] * e2[:, 1]) * inverse_norm
+            sin_t = (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]) * inverse_norm
         sin = sin_t * self.rest_cos - cos_t * self.rest_sin
         cos = cos_t * self.rest_cos + sin_t * self.rest_sin
-        return e1, e2, l1, l2, ok, sin, cos
+        return e1, e2, r1, r2, ok, sin, cos
 
     def forces(self, x, with_energy=False):
         """Net force on every mass (springs, then hinges: minus the gradient of k(1 - cos φ),
@@ -136,11 +138,11 @@ class Fabric:
         self.evaluations += 1
         out, energy = self.spring_forces(x, with_energy)
         if len(self.kh):
-            e1, e2, l1, l2, ok, sin, cos = self.hinge_terms(x)
+            e1, e2, r1, r2, ok, sin, cos = self.hinge_terms(x)
             t = self.kh * sin
-            with np.errstate(divide="ignore", invalid="ignore"):
-                on_a = np.stack([t * (-e1[:, 1] / l1), t * (e1[:, 0] / l1)], axis=1)
-                on_c = np.stack([t * (-e2[:, 1] / l2), t * (e2[:, 0] / l2)], axis=1)
+            with np.errstate(invalid="ignore"):
+                on_a = np.stack([t * (-e1[:, 1] * r1), t * (e1[:, 0] * r1)], axis=1)
+                on_c = np.stack([t * (-e2[:, 1] * r2), t * (e2[:, 0] * r2)], axis=1)
             on_a[~ok] = 0.0
             on_c[~ok] = 0.0
             # The shares on a, b, c: -t ∂θ/∂x_a, -t ∂θ/∂x_b, -t ∂θ/∂x_c.

@@ -1,5 +1,5 @@
-//! The force kernel: every spring end packed in adjacency order (other mass, index of its
-//! stiffness and rest length), so the gather for one mass reads one contiguous run. Forces are
+//! The force kernel, on the model's adjacency (each mass's spring ends in one contiguous run:
+//! the other mass and the spring), so the gather for one mass reads one run. Forces are
 //! summed per mass, so each mass's sum has a fixed order and the result is the same on any
 //! number of threads; they are made in two passes (`tensions`: each spring's tension once,
 //! then each mass's sum). The first pass takes four springs at a time, in AVX2 registers where
@@ -37,28 +37,13 @@ pub(crate) fn for_each_mass<T: Send>(out: &mut [T], update: impl Fn(usize, &mut 
     }
 }
 
-/// One spring seen from one of its masses: the other mass, and the spring's stiffness and
-/// rest length as an index into the kernel's table of distinct pairs. A fabric has only a
-/// handful of spring kinds, so an end takes 8 bytes instead of 24 and the gathers, which are
-/// memory-bound above 10⁴ masses, stream a third of the bytes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct End {
-    other: u32,
-    kind: u32,
-}
-
-/// A spring's stiffness and rest length.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Kind {
-    k: f64,
-    rest: f64,
-}
-
 pub struct Kernel<'m> {
-    /// The model's adjacency: where each mass's ends start.
+    /// The model's adjacency, read in place: where each mass's ends start, and each end's
+    /// other mass and spring (8 bytes per end; the spring's stiffness and rest length are
+    /// read only by the first pass, once per spring).
     offsets: &'m [u32],
-    ends: Vec<End>,
-    kinds: Vec<Kind>,
+    other: &'m [u32],
+    end_spring: &'m [u32],
     /// Springs shorter than this exert no force (MODEL.md §4: 1e-12·p).
     tiny: f64,
     /// One unit of yarn tension, k_y·p, the residual's scale.
@@ -66,10 +51,8 @@ pub struct Kernel<'m> {
     /// Whether the processor has AVX2, for the forces' first pass and the Hessian product.
     #[cfg(target_arch = "x86_64")]
     avx2: bool,
-    /// The model's springs and each end's spring, for the forces' two passes
-    /// (`tensions`).
+    /// The model's springs, for the forces' first pass (`tensions`).
     springs: &'m Springs,
-    end_spring: &'m [u32],
     /// Every spring's tension at the positions being evaluated (see `tensions`).
     scale: std::sync::Mutex<Vec<f64>>,
 }
@@ -92,33 +75,15 @@ pub struct ForceReport {
 impl<'m> Kernel<'m> {
     pub fn new(model: &'m Model) -> Kernel<'m> {
         let adjacency = &model.adjacency;
-        let mut kinds = Vec::new();
-        let mut index = std::collections::HashMap::new();
-        let ends = adjacency
-            .other
-            .iter()
-            .zip(&adjacency.spring)
-            .map(|(&other, &s)| {
-                let (k, rest) = (model.springs.k[s as usize], model.springs.rest[s as usize]);
-                let kind = *index
-                    .entry((k.to_bits(), rest.to_bits()))
-                    .or_insert_with(|| {
-                        kinds.push(Kind { k, rest });
-                        kinds.len() as u32 - 1
-                    });
-                End { other, kind }
-            })
-            .collect();
         Kernel {
             offsets: &adjacency.offsets,
-            ends,
-            kinds,
+            other: &adjacency.other,
+            end_spring: &adjacency.spring,
             tiny: 1e-12 * model.params.wale_pitch,
             unit_force: model.params.k_yarn * model.params.wale_pitch,
             #[cfg(target_arch = "x86_64")]
             avx2: std::is_x86_feature_detected!("avx2"),
             springs: &model.springs,
-            end_spring: &adjacency.spring,
             scale: std::sync::Mutex::new(vec![0.0; model.springs.k.len()]),
         }
     }
@@ -129,7 +94,7 @@ impl<'m> Kernel<'m> {
 
     /// Spring ends (twice the springs).
     pub fn ends(&self) -> usize {
-        self.ends.len()
+        self.other.len()
     }
 
     /// ρ for a largest force: relative to one unit of yarn tension.
@@ -148,9 +113,8 @@ impl<'m> Kernel<'m> {
     pub fn stiffness_rows(&self) -> Vec<f64> {
         (0..self.masses())
             .map(|i| {
-                self.ends[self.offsets[i] as usize..self.offsets[i + 1] as usize]
-                    .iter()
-                    .map(|e| 2.0 * self.kind(e).k)
+                self.end_range(i)
+                    .map(|e| 2.0 * self.end_stiffness(e))
                     .sum::<f64>()
             })
             .collect()
@@ -235,7 +199,7 @@ impl<'m> Kernel<'m> {
             for i in range {
                 let a = step[i];
                 for e in self.end_range(i) {
-                    let b = step[self.ends[e].other as usize];
+                    let b = step[self.other[e] as usize];
                     let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
                     largest = largest.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                 }
@@ -255,11 +219,6 @@ impl<'m> Kernel<'m> {
         squared.sqrt()
     }
 
-    #[inline]
-    fn kind(&self, end: &End) -> Kind {
-        self.kinds[end.kind as usize]
-    }
-
     /// The spring ends of mass `i`, as indices for `end_other` and `end_stiffness`.
     pub fn end_range(&self, i: usize) -> std::ops::Range<usize> {
         self.offsets[i] as usize..self.offsets[i + 1] as usize
@@ -267,12 +226,12 @@ impl<'m> Kernel<'m> {
 
     /// The stiffness of the spring of end `e`.
     pub fn end_stiffness(&self, e: usize) -> f64 {
-        self.kind(&self.ends[e]).k
+        self.springs.k[self.end_spring[e] as usize]
     }
 
     /// The mass at the other end of spring end `e`.
     pub fn end_other(&self, e: usize) -> u32 {
-        self.ends[e].other
+        self.other[e]
     }
 }
 
@@ -336,8 +295,9 @@ mod tests {
                 let y = positions[kernel.end_other(e) as usize];
                 let d = [0, 1, 2].map(|c| y[c] - x[c]);
                 let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-                let kind = kernel.kind(&kernel.ends[e]);
-                let tension = kind.k * (length - kind.rest) / length;
+                let spring = kernel.end_spring[e] as usize;
+                let (k, rest) = (kernel.springs.k[spring], kernel.springs.rest[spring]);
+                let tension = k * (length - rest) / length;
                 let scale = if length < kernel.tiny { 0.0 } else { tension };
                 short += usize::from(length < kernel.tiny);
                 for c in 0..3 {

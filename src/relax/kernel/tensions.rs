@@ -12,7 +12,7 @@ use std::sync::{MutexGuard, TryLockError};
 
 use rayon::prelude::*;
 
-use super::{End, ForceReport, Kernel, LANES, MAP_PARALLEL_THRESHOLD};
+use super::{ForceReport, Kernel, LANES, MAP_PARALLEL_THRESHOLD};
 
 /// Springs per parallel task of the first pass.
 pub(super) const SPRING_CHUNK: usize = 4096;
@@ -238,10 +238,10 @@ impl Kernel<'_> {
     fn sum_on(&self, measured: &Measured, i: usize, positions: &[[f64; 3]]) -> [f64; 3] {
         let x = positions[i];
         let range = self.end_range(i);
-        let (ends, springs) = (&self.ends[range.clone()], &self.end_spring[range]);
+        let (others, springs) = (&self.other[range.clone()], &self.end_spring[range]);
         let mut sums = [[0.0; 3]; LANES];
-        let term = |end: &End, spring: u32, sum: &mut [f64; 3]| {
-            let y = positions[end.other as usize];
+        let term = |other: u32, spring: u32, sum: &mut [f64; 3]| {
+            let y = positions[other as usize];
             let scale = measured.scale[spring as usize];
             for c in 0..3 {
                 sum[c] += scale * (y[c] - x[c]);
@@ -249,15 +249,15 @@ impl Kernel<'_> {
         };
         // Whole groups of four, then the rest: the lanes' sums stay in registers (a loop
         // indexing the lanes by n % 4 ran the two passes at 128–137 M ends/s against 172).
-        let groups = ends.chunks_exact(LANES).zip(springs.chunks_exact(LANES));
+        let groups = others.chunks_exact(LANES).zip(springs.chunks_exact(LANES));
         for (group, group_springs) in groups {
             for lane in 0..LANES {
-                term(&group[lane], group_springs[lane], &mut sums[lane]);
+                term(group[lane], group_springs[lane], &mut sums[lane]);
             }
         }
-        let rest = ends.len() - ends.len() % LANES;
-        for (lane, (end, &spring)) in ends[rest..].iter().zip(&springs[rest..]).enumerate() {
-            term(end, spring, &mut sums[lane]);
+        let rest = others.len() - others.len() % LANES;
+        for (lane, (&other, &spring)) in others[rest..].iter().zip(&springs[rest..]).enumerate() {
+            term(other, spring, &mut sums[lane]);
         }
         [0, 1, 2].map(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]))
     }
