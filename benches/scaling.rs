@@ -75,7 +75,7 @@ fn main() {
     println!(
         "| masses | solver | converged | steps | force evals | factorizations | time | µs per mass | model B/mass | relax peak B/mass | total B/mass |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     let mut rows = Vec::new();
     for side in sizes {
         let model = tuck_pattern(side, side);

@@ -121,7 +121,7 @@ fn descend_in<const D: usize>(
             .take()
             .and_then(|(last_plain, last_step)| mixer.push(&plain, &step, last_plain, last_step));
         // The forces are taken at each trial state with its energy, in the same passes: an
-        // accepted state (nearly every one) then has its forces already.
+        // accepted state then has its forces already (a refused mix costs one evaluation).
         let mixed = mixer.mix(&plain, &run.positions, &mut trial) && {
             let mixed_energy = run.evaluate_trial(&trial);
             if no_higher(mixed_energy, energy) {
