@@ -1,15 +1,15 @@
-//! Newton's method on the exact Hessian of the version 2 energy (springs and hinges), from
-//! the run's state (the initial one, or where `auto`'s descent stopped): each step solves (H + μ·I)·δ = F by sparse Cholesky and is shortened by
-//! a backtracking line search on the energy. μ starts at a floor that only pins the rigid
-//! motions (H is singular along them) and is raised tenfold while H + μ·I is not positive
-//! definite, so every step goes downhill; it falls back towards the floor after every full
-//! step. Version 2 has one equilibrium, so the shortest route to it is the right one, and
-//! near it the steps converge quadratically, which bounds the displacement error. After a
-//! full step the factor is kept: the next step solves the new state's system by conjugate
-//! gradients preconditioned with it, because near the equilibrium the Hessian barely changes
-//! between steps, a few triangular solves cost less than a factorization, and the
-//! factorization is what a step costs. When that does not converge in a few iterations (or
-//! meets negative curvature) the Hessian is factored anew.
+//! Newton's method on the exact Hessian of the version 2 energy (springs and hinges), from the
+//! run's state (the initial one, or where `auto`'s descent stopped): each step solves
+//! (H + μ·I)·δ = F by sparse Cholesky and is shortened by a backtracking line search on the energy.
+//! μ starts at a floor that only pins the rigid motions (H is singular along them) and is raised
+//! tenfold while H + μ·I is not positive definite, so every step goes downhill; it falls back
+//! towards the floor after every full step. Version 2 has one equilibrium, so the shortest route to
+//! it is the right one, and near it the steps converge quadratically, which bounds the displacement
+//! error. After a full step the factor is kept: the next step solves the new state's system by
+//! conjugate gradients preconditioned with it, because near the equilibrium the Hessian barely
+//! changes between steps, a few triangular solves cost less than a factorization, and the
+//! factorization is what a step costs. When that does not converge in a few iterations (or meets
+//! negative curvature) the Hessian is factored anew.
 
 use super::direct::is_flat;
 use super::hessian::ExactHessian;

@@ -67,12 +67,7 @@ impl<'m> ForceField<'m> {
 
     /// The energy of the springs and hinges at `positions`.
     pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
-        let springs = self.springs.energy(positions);
-        if self.hinges.is_empty() {
-            springs
-        } else {
-            springs + self.hinges.energy(positions)
-        }
+        self.springs.energy(positions) + self.hinges.energy(positions)
     }
 
     /// `forces`, and `then(i, F_i, &mut out[i])` for every mass in the same pass (Verlet's
@@ -128,29 +123,22 @@ impl<'m> ForceField<'m> {
             springs,
             collapsed_hinges,
         };
-        let energy = if self.hinges.is_empty() {
-            spring_energy
-        } else {
-            spring_energy + hinge_energy
-        };
-        (report, energy)
+        (report, spring_energy + hinge_energy)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::relax::test_support::bent_case;
+    use crate::relax::test_support::{bent_case, perturbed, wide_tucks};
 
     /// The forces that come with the energy are the forces alone, bit for bit, and the energy
     /// is `energy`'s, on one and two threads (above the hinges' parallel threshold).
     #[test]
     fn forces_with_energy_are_the_forces_and_the_energy() {
-        let text = "wales 96\nyarn a\nyarn b\nrepeat 24 {\n  row a front \"K\" * 96\n  row b front \"KKKT\" * 24\n}\n";
-        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
-        let large = crate::model::build(&diagram).model.unwrap();
+        let large = wide_tucks();
         let (small, small_positions) = bent_case();
-        let large_positions = crate::relax::test_support::perturbed(&large);
+        let large_positions = perturbed(&large);
         for (model, positions) in [(&small, &small_positions), (&large, &large_positions)] {
             let field = ForceField::new(model);
             assert!(!field.springs_only());

@@ -548,9 +548,7 @@ mod tests {
     /// terms to its three masses in hinge order: the forces are those bits, on 1 and 2 threads.
     #[test]
     fn the_gather_is_the_scatter_in_hinge_order() {
-        let text = "wales 96\nyarn a\nyarn b\nrepeat 24 {\n  row a front \"K\" * 96\n  row b front \"KKKT\" * 24\n}\n";
-        let diagram = crate::compile("t.knit", text.as_bytes()).diagram.unwrap();
-        let model = crate::model::build(&diagram).model.unwrap();
+        let model = test_support::wide_tucks();
         let kernel = HingeKernel::new(&model);
         assert!(
             kernel.len() >= PARALLEL_HINGES,

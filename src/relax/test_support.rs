@@ -40,4 +40,15 @@ pub(crate) fn bent_case() -> (Model, Vec<[f64; 3]>) {
     (model, positions)
 }
 
+/// A version 2 model of a tucked fabric with more hinges than `PARALLEL_HINGES` (and masses
+/// than `MAP_PARALLEL_THRESHOLD`), so that the parallel paths are taken.
+pub(crate) fn wide_tucks() -> Model {
+    let diagram = crate::compile("t.knit", WIDE_TUCKS.as_bytes())
+        .diagram
+        .unwrap();
+    crate::model::build(&diagram).model.unwrap()
+}
+
+const WIDE_TUCKS: &str = "wales 96\nyarn a\nyarn b\nrepeat 24 {\n  row a front \"K\" * 96\n  row b front \"KKKT\" * 24\n}\n";
+
 const TUCKS: &str = "wales 8\nyarn a\nyarn b\nrepeat 3 {\n  row a front \"KKKKKKKK\"\n  row a front \"KTKKKTKK\"\n  row b front \"KKKKKKKK\"\n}\nrow a front \"KKKKKKKK\"\n";
