@@ -74,7 +74,7 @@ impl clap::ValueEnum for Solver {
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
 pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u8 {
-    let compiled = match compile_input(&args.file, output) {
+    let mut compiled = match compile_input(&args.file, output) {
         Ok(compiled) => compiled,
         Err(code) => return code,
     };
@@ -82,6 +82,10 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
         Ok(model) => model,
         Err(code) => return code,
     };
+    // The model has what the rest needs; the diagram and syntax tree would only hold memory
+    // through the relaxation (20–35 bytes per mass).
+    compiled.diagram = None;
+    compiled.syntax = Default::default();
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let options = args.options();
     let relaxed = relax_with_progress(&model, &options);

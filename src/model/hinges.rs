@@ -144,7 +144,16 @@ impl<'p> HingeBuilder<'p> {
         h.chain.push(chain);
     }
 
-    pub fn finish(self) -> Hinges {
+    /// The hinges, their columns cut to their length: grown by doubling, they would keep up
+    /// to as much again unused for as long as the model lives.
+    pub fn finish(mut self) -> Hinges {
+        let h = &mut self.hinges;
+        h.a.shrink_to_fit();
+        h.b.shrink_to_fit();
+        h.c.shrink_to_fit();
+        h.angle.shrink_to_fit();
+        h.k.shrink_to_fit();
+        h.chain.shrink_to_fit();
         self.hinges
     }
 }

@@ -10,7 +10,7 @@ use crate::model::Model;
 
 pub struct ForceField<'m> {
     springs: Kernel<'m>,
-    hinges: HingeKernel,
+    hinges: HingeKernel<'m>,
     planar: bool,
 }
 
@@ -36,7 +36,7 @@ impl<'m> ForceField<'m> {
         &self.springs
     }
 
-    pub(crate) fn hinges(&self) -> &HingeKernel {
+    pub(crate) fn hinges(&self) -> &HingeKernel<'m> {
         &self.hinges
     }
 

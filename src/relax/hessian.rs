@@ -4,13 +4,18 @@
 //!
 //! A planar model has two coordinates per mass (its z never moves), any other three. The
 //! pattern joins every pair of masses that share a spring or a hinge; its symbolic analysis
-//! is made once per run and every factorization only refills the numbers.
+//! is made once per run and every factorization only refills the numbers. The fill-reducing
+//! ordering is found on the masses' graph and each mass's coordinates kept together: the
+//! coordinate graph is that graph with every node repeated d times, so minimum degree on it
+//! orders the same blocks, at a quarter (planar) of the work.
 
-use faer::dyn_stack::MemBuffer;
-use faer::sparse::SymbolicSparseColMat;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::perm::PermRef;
+use faer::sparse::linalg::amd;
 use faer::sparse::linalg::cholesky::{
-    CholeskySymbolicParams, SymbolicCholesky, factorize_symbolic_cholesky,
+    CholeskySymbolicParams, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
 };
+use faer::sparse::{SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Par, Side};
 
 use super::direct::{factor_llt, solve_llt};
@@ -44,7 +49,7 @@ impl ExactHessian {
         for (&a, &b) in model.springs.a.iter().zip(&model.springs.b) {
             pair(a, b);
         }
-        for &[a, b, c] in &hinges.masses {
+        for [a, b, c] in (0..hinges.len()).map(|h| hinges.masses(h)) {
             pair(a, b);
             pair(b, c);
             pair(a, c);
@@ -77,10 +82,11 @@ impl ExactHessian {
             }
         }
         let pattern = SymbolicSparseColMat::new_checked(size, size, column_pointers, None, rows);
+        let (forward, inverse) = block_ordering(&upper_start, &upper, dims)?;
         let symbolic = factorize_symbolic_cholesky(
             pattern.as_ref(),
             Side::Lower,
-            Default::default(),
+            SymmetricOrdering::Custom(PermRef::new_checked(&forward, &inverse, size)),
             CholeskySymbolicParams::default(),
         )
         .ok()?;
@@ -179,7 +185,7 @@ impl ExactHessian {
             let Some(blocks) = hinges.hessian(h, positions) else {
                 continue;
             };
-            let [a, b, c] = hinges.masses[h].map(|m| m as usize);
+            let [a, b, c] = hinges.masses(h).map(|m| m as usize);
             let order = [(a, a), (a, b), (a, c), (b, b), (b, c), (c, c)];
             for ((p, q), block) in order.into_iter().zip(&blocks) {
                 let mut wide = [[0.0; 3]; 3];
@@ -267,4 +273,32 @@ impl ExactHessian {
             })
             .collect()
     }
+}
+
+/// The approximate minimum degree ordering of the masses' graph (each mass's neighbours above
+/// it, `upper[upper_start[i]..upper_start[i + 1]]`), each mass expanded to its `dims`
+/// coordinates in order: the forward and inverse permutations of the coordinates.
+fn block_ordering(upper_start: &[u32], upper: &[u32], dims: usize) -> Option<(Vec<u32>, Vec<u32>)> {
+    let n = upper_start.len() - 1;
+    let graph = SymbolicSparseColMatRef::new_checked(n, n, upper_start, None, upper);
+    let (mut masses, mut masses_inverse) = (vec![0u32; n], vec![0u32; n]);
+    let mut buffer = MemBuffer::try_new(amd::order_scratch::<u32>(n, upper.len())).ok()?;
+    amd::order(
+        &mut masses,
+        &mut masses_inverse,
+        graph,
+        amd::Control::default(),
+        MemStack::new(&mut buffer),
+    )
+    .ok()?;
+    let d = dims as u32;
+    let forward: Vec<u32> = masses
+        .iter()
+        .flat_map(|&m| (0..d).map(move |alpha| d * m + alpha))
+        .collect();
+    let mut inverse = vec![0u32; forward.len()];
+    for (k, &c) in forward.iter().enumerate() {
+        inverse[c as usize] = k as u32;
+    }
+    Some((forward, inverse))
 }

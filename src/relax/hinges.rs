@@ -33,9 +33,11 @@ pub(crate) struct HingeState {
     pub e2: [f64; 2],
 }
 
-pub(crate) struct HingeKernel {
-    pub(crate) masses: Vec<[u32; 3]>,
-    k: Vec<f64>,
+pub(crate) struct HingeKernel<'m> {
+    /// The model's hinges, read in place: each hinge's masses a, b, c (one column per role)
+    /// and stiffness.
+    roles: [&'m [u32]; 3],
+    k: &'m [f64],
     /// cos θ₀ and sin θ₀.
     rest: Vec<[f64; 2]>,
     /// Edges shorter than this leave the hinge without force (MODEL.md §4: 1e-12·p).
@@ -51,14 +53,14 @@ pub(crate) struct HingeKernel {
     avx2: bool,
 }
 
-impl HingeKernel {
-    pub fn new(model: &Model) -> HingeKernel {
+impl<'m> HingeKernel<'m> {
+    pub fn new(model: &'m Model) -> HingeKernel<'m> {
         let h = &model.hinges;
-        let masses: Vec<[u32; 3]> = (0..h.len()).map(|i| [h.a[i], h.b[i], h.c[i]]).collect();
-        let (incident_start, incident) = incidences(&masses, model.masses.len());
+        let roles = [&h.a[..], &h.b[..], &h.c[..]];
+        let (incident_start, incident) = incidences(roles, model.masses.len());
         HingeKernel {
-            masses,
-            k: h.k.clone(),
+            roles,
+            k: &h.k,
             rest: h.angle.iter().map(|&t| [t.cos(), t.sin()]).collect(),
             tiny: 1e-12 * model.params.wale_pitch,
             incident_start,
@@ -70,17 +72,22 @@ impl HingeKernel {
     }
 
     pub fn len(&self) -> usize {
-        self.masses.len()
+        self.k.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.masses.is_empty()
+        self.k.is_empty()
+    }
+
+    /// Hinge `h`'s masses a, b, c.
+    pub fn masses(&self, h: usize) -> [u32; 3] {
+        self.roles.map(|role| role[h])
     }
 
     /// Hinge `h`'s state at `positions`; None when an edge is shorter than 1e-12·p (the
     /// angle is undefined: no force, no stiffness that step).
     pub fn state(&self, h: usize, positions: &[[f64; 3]]) -> Option<HingeState> {
-        let [a, b, c] = self.masses[h].map(|m| positions[m as usize]);
+        let [a, b, c] = self.masses(h).map(|m| positions[m as usize]);
         let e1 = [b[0] - a[0], b[1] - a[1]];
         let e2 = [c[0] - b[0], c[1] - b[1]];
         let l1 = e1[0] * e1[0] + e1[1] * e1[1];
@@ -233,11 +240,10 @@ impl HingeKernel {
             let h = first + group * LANES;
             // Closures here would be compiled without AVX2 (and ran slower than scalar code):
             // the registers are filled straight from arrays.
-            let m = &self.masses[h..h + LANES];
-            let (p0, p1, p2, p3) = (m[0], m[1], m[2], m[3]);
-            let a = [p0[0], p1[0], p2[0], p3[0]].map(|i| positions[i as usize]);
-            let b = [p0[1], p1[1], p2[1], p3[1]].map(|i| positions[i as usize]);
-            let c = [p0[2], p1[2], p2[2], p3[2]].map(|i| positions[i as usize]);
+            let [a, b, c] = self.roles.map(|role| {
+                let m = &role[h..h + LANES];
+                [m[0], m[1], m[2], m[3]].map(|i| positions[i as usize])
+            });
             let ax = _mm256_set_pd(a[3][0], a[2][0], a[1][0], a[0][0]);
             let ay = _mm256_set_pd(a[3][1], a[2][1], a[1][1], a[0][1]);
             let bx = _mm256_set_pd(b[3][0], b[2][0], b[1][0], b[0][0]);
@@ -375,13 +381,13 @@ impl HingeKernel {
     /// edges had shortened to a quarter of their initial length (16×; MODEL.md §4), and
     /// twice, as the springs' 2·k.
     pub fn add_stiffness_bound(&self, positions: &[[f64; 3]], bound: &mut [f64]) {
-        for (h, masses) in self.masses.iter().enumerate() {
+        for h in 0..self.len() {
             let Some(s) = self.state(h, positions) else {
                 continue;
             };
             let inverse = s.e1[0].hypot(s.e1[1]).recip() + s.e2[0].hypot(s.e2[1]).recip();
             let scale = 2.0 * 16.0 * self.k[h] * inverse * inverse;
-            for &m in masses {
+            for m in self.masses(h) {
                 bound[m as usize] += scale;
             }
         }
@@ -400,10 +406,10 @@ fn one_minus_cos(sin: f64, cos: f64) -> f64 {
 }
 
 /// Every mass's (hinge, role) codes in hinge order, as start offsets and one list.
-fn incidences(masses: &[[u32; 3]], mass_count: usize) -> (Vec<u32>, Vec<u32>) {
+fn incidences(roles: [&[u32]; 3], mass_count: usize) -> (Vec<u32>, Vec<u32>) {
     let mut start = vec![0u32; mass_count + 1];
-    for hinge in masses {
-        for &m in hinge {
+    for role in roles {
+        for &m in role {
             start[m as usize + 1] += 1;
         }
     }
@@ -412,8 +418,8 @@ fn incidences(masses: &[[u32; 3]], mass_count: usize) -> (Vec<u32>, Vec<u32>) {
     }
     let mut next = start.clone();
     let mut incident = vec![0u32; start[mass_count] as usize];
-    for (h, hinge) in masses.iter().enumerate() {
-        for (role, &m) in hinge.iter().enumerate() {
+    for h in 0..roles[0].len() {
+        for (role, m) in roles.map(|r| r[h]).into_iter().enumerate() {
             incident[next[m as usize] as usize] = (3 * h + role) as u32;
             next[m as usize] += 1;
         }
@@ -436,7 +442,7 @@ mod tests {
         let step = 1e-6;
         for h in (0..kernel.len()).step_by(7) {
             let blocks = kernel.hessian(h, &positions).unwrap();
-            let masses = kernel.masses[h];
+            let masses = kernel.masses(h);
             for (col, &m) in masses.iter().enumerate() {
                 for d in 0..2 {
                     let mut plus = positions.clone();
@@ -448,10 +454,11 @@ mod tests {
                     let mut fp = vec![[0.0; 3]; 3];
                     let mut fm = vec![[0.0; 3]; 3];
                     let local = |p: &[[f64; 3]]| masses.map(|x| p[x as usize]).to_vec();
-                    let (incident_start, incident) = incidences(&[[0, 1, 2]], 3);
+                    let roles = [&[0][..], &[1][..], &[2][..]];
+                    let (incident_start, incident) = incidences(roles, 3);
                     let single = HingeKernel {
-                        masses: vec![[0, 1, 2]],
-                        k: vec![kernel.k[h]],
+                        roles,
+                        k: &kernel.k[h..=h],
                         rest: vec![kernel.rest[h]],
                         tiny: kernel.tiny,
                         incident_start,
@@ -508,10 +515,10 @@ mod tests {
             eprintln!("no AVX2 here: only the portable terms ran");
             return;
         }
-        let [a, b, _] = kernel.masses[5];
+        let [a, b, _] = kernel.masses(5);
         positions[b as usize] = positions[a as usize];
         // A hinge folded past a right angle, so that the energy's other branch is taken.
-        let [a, b, c] = kernel.masses[9].map(|m| m as usize);
+        let [a, b, c] = kernel.masses(9).map(|m| m as usize);
         positions[c] = [
             positions[a][0] + 0.3 * (positions[b][0] - positions[a][0]),
             positions[a][1] + 0.3 * (positions[b][1] - positions[a][1]) + 0.05,
@@ -519,7 +526,9 @@ mod tests {
         ];
         assert!(kernel.state(9, &positions).is_some_and(|s| s.cos < 0.0));
         if kernel.len().is_multiple_of(4) {
-            kernel.masses.pop();
+            let last = kernel.len() - 1;
+            kernel.roles = kernel.roles.map(|role| &role[..last]);
+            kernel.k = &kernel.k[..last];
         }
         let bits = |kernel: &HingeKernel| {
             let (terms, skipped, energy) = kernel.terms::<true>(&positions);
@@ -556,7 +565,7 @@ mod tests {
         );
         let positions = test_support::perturbed(&model);
         let mut scattered = vec![[0.5; 3]; positions.len()];
-        for (h, &[a, b, c]) in kernel.masses.iter().enumerate() {
+        for (h, [a, b, c]) in (0..kernel.len()).map(|h| (h, kernel.masses(h))) {
             let Some(s) = kernel.state(h, &positions) else {
                 continue;
             };

@@ -368,7 +368,7 @@ pub(crate) struct Run<'a> {
     pub model: &'a Model,
     field: &'a ForceField<'a>,
     pub kernel: &'a Kernel<'a>,
-    pub hinges: &'a HingeKernel,
+    pub hinges: &'a HingeKernel<'a>,
     /// Every mass keeps its layer's z (MODEL.md §4: the forces' z is dropped).
     pub planar: bool,
     /// Hinges skipped in the last evaluation for a collapsed edge.
