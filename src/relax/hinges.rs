@@ -80,8 +80,9 @@ impl<'m> HingeKernel<'m> {
     }
 
     /// Hinge `h`'s masses a, b, c.
+    #[inline]
     pub fn masses(&self, h: usize) -> [u32; 3] {
-        self.roles.map(|role| role[h])
+        [self.roles[0][h], self.roles[1][h], self.roles[2][h]]
     }
 
     /// Hinge `h`'s state at `positions`; None when an edge is shorter than 1e-12·p (the
@@ -240,10 +241,14 @@ impl<'m> HingeKernel<'m> {
             let h = first + group * LANES;
             // Closures here would be compiled without AVX2 (and ran slower than scalar code):
             // the registers are filled straight from arrays.
-            let [a, b, c] = self.roles.map(|role| {
-                let m = &role[h..h + LANES];
-                [m[0], m[1], m[2], m[3]].map(|i| positions[i as usize])
-            });
+            let [ia, ib, ic] = [
+                &self.roles[0][h..h + LANES],
+                &self.roles[1][h..h + LANES],
+                &self.roles[2][h..h + LANES],
+            ];
+            let a = [ia[0], ia[1], ia[2], ia[3]].map(|i| positions[i as usize]);
+            let b = [ib[0], ib[1], ib[2], ib[3]].map(|i| positions[i as usize]);
+            let c = [ic[0], ic[1], ic[2], ic[3]].map(|i| positions[i as usize]);
             let ax = _mm256_set_pd(a[3][0], a[2][0], a[1][0], a[0][0]);
             let ay = _mm256_set_pd(a[3][1], a[2][1], a[1][1], a[0][1]);
             let bx = _mm256_set_pd(b[3][0], b[2][0], b[1][0], b[0][0]);
