@@ -22,7 +22,7 @@ fn kernel(c: &mut Criterion) {
     for side in [108, 340, 1076] {
         let model = tuck_pattern(side, side);
         let kernel = Kernel::new(&model);
-        let mut forces = vec![[0.0; 3]; model.masses.len()];
+        let mut forces = vec![[0.0; 2]; model.masses.len()];
         // Each spring is evaluated once from each end by the per-mass gather.
         group.throughput(Throughput::Elements(kernel.ends() as u64));
         on_one_and_two_threads(&mut group, &model, |positions| {
@@ -41,7 +41,7 @@ fn field(c: &mut Criterion) {
     for side in [108, 340, 1076] {
         let model = tuck_pattern(side, side);
         let field = ForceField::new(&model);
-        let mut forces = vec![[0.0; 3]; model.masses.len()];
+        let mut forces = vec![[0.0; 2]; model.masses.len()];
         group.throughput(Throughput::Elements(field.springs().ends() as u64));
         eprintln!(
             "{} masses, {} spring ends, {} hinges",
@@ -56,20 +56,21 @@ fn field(c: &mut Criterion) {
     group.finish();
 }
 
-/// Benchmarks `evaluate` at the model's initial positions in a pool of 1 and of 2 threads,
-/// named `N_threads/MASSES`.
+/// Benchmarks `evaluate` at the model's initial positions, x and y as a run holds those of a
+/// planar fabric in one layer, in a pool of 1 and of 2 threads, named `N_threads/MASSES`.
 fn on_one_and_two_threads(
     group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
     model: &knitc::model::Model,
-    mut evaluate: impl FnMut(&[[f64; 3]]) + Send,
+    mut evaluate: impl FnMut(&[[f64; 2]]) + Send,
 ) {
+    let positions: Vec<[f64; 2]> = model.positions.iter().map(|p| [p[0], p[1]]).collect();
     for threads in [1, 2] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap();
         let id = BenchmarkId::new(format!("{threads}_threads"), model.masses.len());
-        group.bench_with_input(id, &model.positions, |b, positions| {
+        group.bench_with_input(id, &positions, |b, positions| {
             pool.install(|| b.iter(|| evaluate(positions)))
         });
     }

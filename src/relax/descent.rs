@@ -43,8 +43,8 @@ pub(crate) enum Outcome {
 /// `params.stall` steps in a row have not halved the least residual yet seen: Anderson
 /// mixing creeps where the fabric buckles slowly (the Laplacian knows nothing of a spring's
 /// lack of transverse stiffness).
-pub(crate) fn run(
-    run: &mut Run,
+pub(crate) fn run<const P: usize>(
+    run: &mut Run<'_, P>,
     params: &DescentParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
@@ -55,9 +55,9 @@ pub(crate) fn run(
     run.factorizations += 1;
     // A flat fabric's forces lie in its plane: its z coordinates never move.
     if is_flat(&run.positions) {
-        descend_in::<2>(run, &mut laplacian, params, progress)
+        descend_in::<P, 2>(run, &mut laplacian, params, progress)
     } else {
-        descend_in::<3>(run, &mut laplacian, params, progress)
+        descend_in::<P, P>(run, &mut laplacian, params, progress)
     }
 }
 
@@ -73,8 +73,8 @@ fn spring_laplacian(kernel: &Kernel, wale_pitch: f64, params: &DescentParams) ->
 /// over memory (forces, energy, the mixing's dot products and combinations: at 10⁶ masses
 /// 0.24 s of a 0.53 s step before they were fused), so the mixing's are fused into one pass
 /// each and its vectors are reused from step to step.
-fn descend_in<const D: usize>(
-    run: &mut Run,
+fn descend_in<const P: usize, const D: usize>(
+    run: &mut Run<'_, P>,
     laplacian: &mut Laplacian,
     params: &DescentParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
@@ -111,7 +111,7 @@ fn descend_in<const D: usize>(
         {
             return Outcome::Stopped;
         }
-        laplacian.solve_into::<D>(&run.forces, &mut step);
+        laplacian.solve_into(&run.forces, &mut step);
         for ((g, x), f) in plain.iter_mut().zip(&run.positions).zip(&step) {
             for c in 0..D {
                 g[c] = x[c] + f[c];
@@ -149,7 +149,11 @@ fn descend_in<const D: usize>(
 }
 
 /// Positions with their first `D` coordinates from `first`, the rest from `positions`.
-fn place<const D: usize>(first: &[[f64; D]], positions: &[[f64; 3]], out: &mut [[f64; 3]]) {
+fn place<const D: usize, const P: usize>(
+    first: &[[f64; D]],
+    positions: &[[f64; P]],
+    out: &mut [[f64; P]],
+) {
     for ((o, g), x) in out.iter_mut().zip(first).zip(positions) {
         *o = *x;
         o[..D].copy_from_slice(g);
@@ -237,7 +241,12 @@ impl<const D: usize> Mixer<D> {
     /// The Anderson mix of the plain step g = x + f into `out` (the other coordinates from
     /// `positions`): g − ΔG·γ with γ minimizing |f − ΔF·γ| (from the dots `push` took);
     /// false without history or when the small least-squares system is singular.
-    fn mix(&mut self, plain: &[[f64; D]], positions: &[[f64; 3]], out: &mut [[f64; 3]]) -> bool {
+    fn mix<const P: usize>(
+        &mut self,
+        plain: &[[f64; D]],
+        positions: &[[f64; P]],
+        out: &mut [[f64; P]],
+    ) -> bool {
         let m = self.history.len();
         if m == 0 {
             return false;

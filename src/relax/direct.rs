@@ -25,9 +25,9 @@ use super::triangular::{self, Factor, Layout, Split};
 pub const MAX_DIRECT_MASSES: usize = 300_000;
 
 /// A fabric lying in one plane z = const (a single-bed fabric): every spring force lies in
-/// that plane, so it stays flat.
-pub(crate) fn is_flat(positions: &[[f64; 3]]) -> bool {
-    positions.iter().all(|p| p[2] == positions[0][2])
+/// that plane, so it stays flat. Positions held as x, y alone are of such a fabric.
+pub(crate) fn is_flat<const D: usize>(positions: &[[f64; D]]) -> bool {
+    D < 3 || positions.iter().all(|p| p[D - 1] == positions[0][D - 1])
 }
 
 /// The spring Laplacian's lower triangle, column by column: column i holds its diagonal, then
@@ -342,8 +342,12 @@ impl Laplacian {
     }
 
     /// Solves (L + shift·I)·x = rhs for the first `D` coordinates of every mass, into `out`.
-    pub fn solve_into<const D: usize>(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; D]]) {
-        self.solve_permuted::<D>(rhs);
+    pub fn solve_into<const D: usize, const P: usize>(
+        &mut self,
+        rhs: &[[f64; P]],
+        out: &mut [[f64; D]],
+    ) {
+        self.solve_permuted::<D, P>(rhs);
         for (o, &row) in out.iter_mut().zip(&self.place) {
             o.copy_from_slice(&self.permuted[row as usize][..D]);
         }
@@ -353,10 +357,12 @@ impl Laplacian {
     /// the supernodal factor is read once per sweep for all of them. The solve is bound by
     /// reading the factor (at 10⁶ masses 66 numbers per mass), so this is faster than one
     /// coordinate per thread, each reading all of it (measured in docs/performance.md).
-    fn solve_permuted<const C: usize>(&mut self, rhs: &[[f64; 3]]) {
+    fn solve_permuted<const C: usize, const P: usize>(&mut self, rhs: &[[f64; P]]) {
         self.permuted.clear();
-        self.permuted
-            .extend(self.order.iter().map(|&mass| rhs[mass as usize]));
+        self.permuted.extend(self.order.iter().map(|&mass| {
+            let r = &rhs[mass as usize];
+            std::array::from_fn(|c| if c < P { r[c] } else { 0.0 })
+        }));
         let (split, permuted, deltas) = (self.split.as_ref(), &mut self.permuted, &mut self.deltas);
         match &self.numbers {
             Numbers::Wide(values) => {
@@ -406,12 +412,12 @@ impl LaplacianSolves {
     pub fn own(&mut self, rhs: &[[f64; 3]], out: &mut [[f64; 3]], coordinates: usize) {
         if coordinates == 2 {
             self.two.resize(rhs.len(), [0.0; 2]);
-            self.own.solve_into::<2>(rhs, &mut self.two);
+            self.own.solve_into::<2, 3>(rhs, &mut self.two);
             for ((o, t), r) in out.iter_mut().zip(&self.two).zip(rhs) {
                 *o = [t[0], t[1], r[2]];
             }
         } else {
-            self.own.solve_into::<3>(rhs, out);
+            self.own.solve_into::<3, 3>(rhs, out);
         }
     }
 
@@ -475,7 +481,7 @@ mod tests {
                     .map(|i| [(i as f64).sin(), (i as f64).cos(), 0.5 - (i % 3) as f64])
                     .collect();
                 let mut x = vec![[0.0; 3]; n];
-                laplacian.solve_into::<3>(&rhs, &mut x);
+                laplacian.solve_into::<3, 3>(&rhs, &mut x);
                 let mut worst: f64 = 0.0;
                 for i in 0..n {
                     // (L·x)_i = Σ over i's spring ends of k·(x_i − x_j).
@@ -497,7 +503,7 @@ mod tests {
                 }
                 // Two coordinates are the first two of three.
                 let mut into = vec![[0.0; 2]; n];
-                laplacian.solve_into::<2>(&rhs, &mut into);
+                laplacian.solve_into::<2, 3>(&rhs, &mut into);
                 assert!(into.iter().zip(&x).all(|(a, b)| a[..] == b[..2]));
                 // The same numbers on one thread.
                 let mut z = vec![[0.0; 3]; n];
@@ -505,7 +511,7 @@ mod tests {
                     .num_threads(1)
                     .build()
                     .unwrap()
-                    .install(|| laplacian.solve_into::<3>(&rhs, &mut z));
+                    .install(|| laplacian.solve_into::<3, 3>(&rhs, &mut z));
                 assert_eq!(z, x);
             }
         }

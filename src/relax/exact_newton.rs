@@ -26,7 +26,7 @@ pub(crate) enum Outcome {
 }
 
 /// The number of coordinates the Hessian has per mass.
-fn dims(run: &Run) -> usize {
+fn dims<const P: usize>(run: &Run<'_, P>) -> usize {
     // A flat fabric's forces lie in its plane, so its z never moves either (version 1's
     // single-bed fabrics); factoring z there would only add directions without stiffness.
     if run.planar || is_flat(&run.positions) {
@@ -37,17 +37,17 @@ fn dims(run: &Run) -> usize {
 }
 
 /// Largest |step_i| in wale pitches.
-fn largest(step: &[[f64; 3]], wale_pitch: f64) -> f64 {
+fn largest<const P: usize>(step: &[[f64; P]], wale_pitch: f64) -> f64 {
     step.iter()
-        .map(|s| (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt())
+        .map(|s| s.iter().map(|c| c * c).sum::<f64>().sqrt())
         .fold(0.0, f64::max)
         / wale_pitch
 }
 
 /// Factors H + μ·I at the run's state, raising μ from `shift` until it is positive definite;
 /// the μ that worked, or None past the ceiling.
-fn factor(
-    run: &mut Run,
+fn factor<const P: usize>(
+    run: &mut Run<'_, P>,
     hessian: &mut ExactHessian,
     shift: f64,
     params: &NewtonParams,
@@ -72,12 +72,12 @@ fn factor(
 /// when it meets a direction without positive curvature or has not reduced the residual to
 /// `preconditioned_tolerance` of |F| in `preconditioned_iterations` (the matrix is then
 /// factored anew). The sums run in a fixed order, so the step is the same on any thread count.
-fn preconditioned_step(
-    run: &mut Run,
+fn preconditioned_step<const P: usize>(
+    run: &mut Run<'_, P>,
     hessian: &mut ExactHessian,
     floor: f64,
     params: &NewtonParams,
-) -> Option<Vec<[f64; 3]>> {
+) -> Option<Vec<[f64; P]>> {
     let d = hessian.dims();
     hessian.assemble(run.model, run.hinges, &run.positions, floor);
     let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
@@ -125,8 +125,8 @@ fn preconditioned_step(
 /// Runs Newton from the run's state until ρ is below the tolerance and the last step
 /// moved no mass more than the displacement tolerance (an exact step wherever the Hessian is
 /// positive definite there).
-pub(crate) fn run(
-    run: &mut Run,
+pub(crate) fn run<const P: usize>(
+    run: &mut Run<'_, P>,
     params: &NewtonParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
@@ -186,14 +186,14 @@ pub(crate) fn run(
             .forces
             .iter()
             .zip(&step)
-            .map(|(f, s)| f[0] * s[0] + f[1] * s[1] + f[2] * s[2])
+            .map(|(f, s)| f.iter().zip(s).map(|(f, s)| f * s).sum::<f64>())
             .sum();
         let mut t = 1.0;
         let accepted = loop {
-            let trial: Vec<[f64; 3]> = if t == 1.0 {
+            let trial: Vec<[f64; P]> = if t == 1.0 {
                 moved(&run.positions, &step)
             } else {
-                let scaled: Vec<[f64; 3]> = step.iter().map(|s| s.map(|v| v * t)).collect();
+                let scaled: Vec<[f64; P]> = step.iter().map(|s| s.map(|v| v * t)).collect();
                 moved(&run.positions, &scaled)
             };
             // The forces at the trial state come with its energy, in the same passes.
@@ -231,7 +231,7 @@ pub(crate) fn run(
 
 /// The displacement error estimate at the run's state: the largest move of one Newton step
 /// on the exact Hessian (pitches), and whether that Hessian was positive definite there.
-pub(crate) fn estimate(run: &mut Run, params: &NewtonParams) -> (f64, bool) {
+pub(crate) fn estimate<const P: usize>(run: &mut Run<'_, P>, params: &NewtonParams) -> (f64, bool) {
     let Some(mut hessian) = ExactHessian::new(run.model, run.hinges, dims(run)) else {
         return (f64::NAN, false);
     };

@@ -50,47 +50,51 @@ impl<'m> ForceField<'m> {
     }
 
     /// Net force on every mass, written into `forces`.
-    pub fn forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> FieldReport {
+    pub fn forces<const D: usize>(
+        &self,
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
+    ) -> FieldReport {
         self.forces_then(positions, forces, &mut [], |_, _, _: &mut ()| {})
     }
 
     /// `forces`, and the energy of the springs and hinges at the same positions from the
     /// same passes (`energy`'s number): a solver that decides on a trial state by its energy
     /// and then steps on from it with its forces needs both.
-    pub fn forces_and_energy(
+    pub fn forces_and_energy<const D: usize>(
         &self,
-        positions: &[[f64; 3]],
-        forces: &mut [[f64; 3]],
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
     ) -> (FieldReport, f64) {
-        self.evaluate::<true, ()>(positions, forces, &mut [], |_, _, _| {})
+        self.evaluate::<true, (), D>(positions, forces, &mut [], |_, _, _| {})
     }
 
     /// The energy of the springs and hinges at `positions`.
-    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+    pub fn energy<const D: usize>(&self, positions: &[[f64; D]]) -> f64 {
         self.springs.energy(positions) + self.hinges.energy(positions)
     }
 
     /// `forces`, and `then(i, F_i, &mut out[i])` for every mass in the same pass (Verlet's
     /// update; see `Kernel::forces_then`).
-    pub fn forces_then<T: Send>(
+    pub fn forces_then<T: Send, const D: usize>(
         &self,
-        positions: &[[f64; 3]],
-        forces: &mut [[f64; 3]],
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
         out: &mut [T],
-        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+        then: impl Fn(usize, &[f64; D], &mut T) + Sync,
     ) -> FieldReport {
-        self.evaluate::<false, T>(positions, forces, out, then).0
+        self.evaluate::<false, T, D>(positions, forces, out, then).0
     }
 
-    fn evaluate<const ENERGY: bool, T: Send>(
+    fn evaluate<const ENERGY: bool, T: Send, const D: usize>(
         &self,
-        positions: &[[f64; 3]],
-        forces: &mut [[f64; 3]],
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
         out: &mut [T],
-        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+        then: impl Fn(usize, &[f64; D], &mut T) + Sync,
     ) -> (FieldReport, f64) {
         if self.springs_only() {
-            let (springs, energy) = self.springs.forces_adjusted_then::<ENERGY, T>(
+            let (springs, energy) = self.springs.forces_adjusted_then::<ENERGY, T, D>(
                 positions,
                 forces,
                 |_, _| {},
@@ -105,15 +109,15 @@ impl<'m> ForceField<'m> {
         }
         // The hinges' terms first; then one pass over the masses: each sums its springs, adds
         // its hinges' terms, drops z on a planar model and counts in the largest force.
-        let (terms, collapsed_hinges, hinge_energy) = self.hinges.terms::<ENERGY>(positions);
+        let (terms, collapsed_hinges, hinge_energy) = self.hinges.terms::<ENERGY, D>(positions);
         let planar = self.planar;
-        let (springs, spring_energy) = self.springs.forces_adjusted_then::<ENERGY, T>(
+        let (springs, spring_energy) = self.springs.forces_adjusted_then::<ENERGY, T, D>(
             positions,
             forces,
             |i, force| {
                 self.hinges.gather(i, &terms, force);
-                if planar {
-                    force[2] = 0.0;
+                if planar && D == 3 {
+                    force[D - 1] = 0.0;
                 }
             },
             out,
@@ -162,6 +166,46 @@ mod tests {
             let springs_and_hinges =
                 field.springs().energy(positions) + field.hinges().energy(positions);
             assert_eq!(energies[0], springs_and_hinges.to_bits());
+        }
+    }
+
+    /// A planar fabric in one layer held as x, y alone (what its runs hold) gets the x, y of
+    /// its forces in 3D, the same report and the same energy, bit for bit, on one and two
+    /// threads.
+    #[test]
+    fn a_one_layer_fabric_on_x_y_gets_its_forces_in_3d() {
+        let large = wide_tucks();
+        let (small, small_positions) = bent_case();
+        let mut large_positions = perturbed(&large);
+        for (p, q) in large_positions.iter_mut().zip(&large.positions) {
+            p[2] = q[2];
+        }
+        for (model, positions) in [(&small, &small_positions), (&large, &large_positions)] {
+            assert!(model.params.planar && crate::relax::direct::is_flat(positions));
+            let field = ForceField::new(model);
+            let flat: Vec<[f64; 2]> = positions.iter().map(|p| [p[0], p[1]]).collect();
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                let mut in_3d = vec![[0.0; 3]; positions.len()];
+                let (report_3d, energy_3d) =
+                    pool.install(|| field.forces_and_energy(positions, &mut in_3d));
+                let mut in_2d = vec![[0.0; 2]; positions.len()];
+                let (report_2d, energy_2d) =
+                    pool.install(|| field.forces_and_energy(&flat, &mut in_2d));
+                assert_eq!(report_3d, report_2d);
+                assert_eq!(energy_3d.to_bits(), energy_2d.to_bits());
+                assert!(in_3d.iter().all(|f| f[2] == 0.0));
+                let bits = |f: &[f64]| f[..2].iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                let x_y: Vec<_> = in_3d.iter().map(|f| bits(f)).collect();
+                assert_eq!(x_y, in_2d.iter().map(|f| bits(f)).collect::<Vec<_>>());
+                assert!(
+                    in_2d.iter().flatten().any(|&f| f != 0.0),
+                    "{threads} threads"
+                );
+            }
         }
     }
 }

@@ -148,11 +148,11 @@ impl ExactHessian {
     }
 
     /// Assembles H(x) + shift·I, the exact Hessian of the springs and hinges at `positions`.
-    pub fn assemble(
+    pub fn assemble<const P: usize>(
         &mut self,
         model: &Model,
         hinges: &HingeKernel,
-        positions: &[[f64; 3]],
+        positions: &[[f64; P]],
         shift: f64,
     ) {
         self.values.iter_mut().for_each(|v| *v = 0.0);
@@ -162,7 +162,9 @@ impl ExactHessian {
         for i in 0..s.len() {
             let (a, b) = (s.a[i] as usize, s.b[i] as usize);
             let (pa, pb) = (positions[a], positions[b]);
-            let delta = [pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]];
+            // A point held as x, y is of a flat fabric: its z differences are 0.
+            let z = |p: &[f64; P]| if P == 3 { p[P - 1] } else { 0.0 };
+            let delta = [pb[0] - pa[0], pb[1] - pa[1], z(&pb) - z(&pa)];
             let length = (delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]).sqrt();
             if length < tiny {
                 continue;
@@ -247,7 +249,7 @@ impl ExactHessian {
 
     /// Solves the last factored system for `rhs` (forces), returning the step; z stays 0 on a
     /// planar model.
-    pub fn solve(&mut self, rhs: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    pub fn solve<const P: usize>(&mut self, rhs: &[[f64; P]]) -> Vec<[f64; P]> {
         let d = self.dims;
         for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs) {
             chunk.copy_from_slice(&r[..d]);
@@ -263,11 +265,11 @@ impl ExactHessian {
 
     /// A flat vector of this matrix's coordinates as one [x, y, z] per mass (z = 0 when the
     /// matrix has two coordinates per mass).
-    pub fn per_mass(&self, flat: &[f64]) -> Vec<[f64; 3]> {
+    pub fn per_mass<const P: usize>(&self, flat: &[f64]) -> Vec<[f64; P]> {
         let d = self.dims;
         flat.chunks_exact(d)
             .map(|c| {
-                let mut v = [0.0; 3];
+                let mut v = [0.0; P];
                 v[..d].copy_from_slice(c);
                 v
             })

@@ -87,7 +87,7 @@ impl<'m> HingeKernel<'m> {
 
     /// Hinge `h`'s state at `positions`; None when an edge is shorter than 1e-12·p (the
     /// angle is undefined: no force, no stiffness that step).
-    pub fn state(&self, h: usize, positions: &[[f64; 3]]) -> Option<HingeState> {
+    pub fn state<const D: usize>(&self, h: usize, positions: &[[f64; D]]) -> Option<HingeState> {
         let [a, b, c] = self.masses(h).map(|m| positions[m as usize]);
         let e1 = [b[0] - a[0], b[1] - a[1]];
         let e2 = [c[0] - b[0], c[1] - b[1]];
@@ -116,14 +116,14 @@ impl<'m> HingeKernel<'m> {
     }
 
     /// k·(1 − cos φ) (0 for a collapsed hinge).
-    fn energy_of(&self, h: usize, positions: &[[f64; 3]]) -> f64 {
+    fn energy_of<const D: usize>(&self, h: usize, positions: &[[f64; D]]) -> f64 {
         self.state(h, positions)
             .map_or(0.0, |s| self.k[h] * one_minus_cos(s.sin, s.cos))
     }
 
     /// The hinges' energy: each chunk of `CHUNK` hinges summed in hinge order, the chunks'
     /// sums then added in order, as `terms` sums it.
-    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+    pub fn energy<const D: usize>(&self, positions: &[[f64; D]]) -> f64 {
         let mut total = 0.0;
         for chunk in (0..self.len()).step_by(CHUNK) {
             let mut sum = 0.0;
@@ -139,7 +139,7 @@ impl<'m> HingeKernel<'m> {
     /// collapsed edge. (`ForceField::forces` does the same inside its one pass over the masses.)
     #[cfg(test)]
     pub fn add_forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> usize {
-        let (terms, skipped, _) = self.terms::<false>(positions);
+        let (terms, skipped, _) = self.terms::<false, 3>(positions);
         super::kernel::for_each_mass(forces, |i, force| self.gather(i, &terms, force));
         skipped
     }
@@ -149,9 +149,9 @@ impl<'m> HingeKernel<'m> {
     /// number), else 0. With g_a = k·sin φ·∂θ/∂x_a and g_c likewise, the terms are −g_a,
     /// g_a + g_c and −g_c: adding −g_a is subtracting g_a, bit for bit, so a mass that adds its
     /// terms gets the numbers of the hinge-by-hinge scatter.
-    pub fn terms<const ENERGY: bool>(
+    pub fn terms<const ENERGY: bool, const D: usize>(
         &self,
-        positions: &[[f64; 3]],
+        positions: &[[f64; D]],
     ) -> (std::sync::MutexGuard<'_, Vec<HingeTerms>>, usize, f64) {
         let mut scratch = self.scratch.lock().unwrap_or_else(|e| e.into_inner());
         scratch.resize(self.len(), [[0.0; 2]; 3]);
@@ -162,11 +162,11 @@ impl<'m> HingeKernel<'m> {
                 // SAFETY: the only obligation of a `#[target_feature]` call: the processor has
                 // AVX2 (`HingeKernel::new` checked it at run time).
                 let skipped = unsafe {
-                    self.terms_avx2::<ENERGY>(chunk * CHUNK, positions, out, &mut energy)
+                    self.terms_avx2::<ENERGY, D>(chunk * CHUNK, positions, out, &mut energy)
                 };
                 return (skipped, energy);
             }
-            let skipped = self.terms_of::<ENERGY>(chunk * CHUNK, positions, out, &mut energy);
+            let skipped = self.terms_of::<ENERGY, D>(chunk * CHUNK, positions, out, &mut energy);
             (skipped, energy)
         };
         let parts: Vec<(usize, f64)> = if self.len() < PARALLEL_HINGES {
@@ -188,10 +188,10 @@ impl<'m> HingeKernel<'m> {
 
     /// The terms of hinges `first..first + out.len()`, one at a time, adding their energies
     /// to `energy` in order with `ENERGY`; returns the hinges skipped for a collapsed edge.
-    fn terms_of<const ENERGY: bool>(
+    fn terms_of<const ENERGY: bool, const D: usize>(
         &self,
         first: usize,
-        positions: &[[f64; 3]],
+        positions: &[[f64; D]],
         out: &mut [HingeTerms],
         energy: &mut f64,
     ) -> usize {
@@ -225,10 +225,10 @@ impl<'m> HingeKernel<'m> {
     /// root, the costly part, run four to an instruction.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn terms_avx2<const ENERGY: bool>(
+    fn terms_avx2<const ENERGY: bool, const D: usize>(
         &self,
         first: usize,
-        positions: &[[f64; 3]],
+        positions: &[[f64; D]],
         out: &mut [HingeTerms],
         energy: &mut f64,
     ) -> usize {
@@ -321,14 +321,14 @@ impl<'m> HingeKernel<'m> {
             }
             skipped += LANES - (_mm256_movemask_pd(valid) as u32).count_ones() as usize;
         }
-        skipped + self.terms_of::<ENERGY>(first + full, positions, &mut out[full..], energy)
+        skipped + self.terms_of::<ENERGY, D>(first + full, positions, &mut out[full..], energy)
     }
 
     /// Adds mass `i`'s hinges' `terms` to its force, in hinge order: the same additions in
     /// the same order as adding each hinge's terms to its three masses hinge after hinge, so
     /// the per-mass pass parallelises without a scatter and without changing a bit.
     #[inline]
-    pub fn gather(&self, i: usize, terms: &[HingeTerms], force: &mut [f64; 3]) {
+    pub fn gather<const D: usize>(&self, i: usize, terms: &[HingeTerms], force: &mut [f64; D]) {
         let range = self.incident_start[i] as usize..self.incident_start[i + 1] as usize;
         let terms = terms.as_flattened();
         for &index in &self.incident[range] {
@@ -340,7 +340,11 @@ impl<'m> HingeKernel<'m> {
 
     /// Hinge `h`'s Hessian as 2 × 2 blocks [aa, ab, ac, bb, bc, cc] (row mass first); None
     /// for a collapsed edge.
-    pub fn hessian(&self, h: usize, positions: &[[f64; 3]]) -> Option<[[[f64; 2]; 2]; 6]> {
+    pub fn hessian<const D: usize>(
+        &self,
+        h: usize,
+        positions: &[[f64; D]],
+    ) -> Option<[[[f64; 2]; 2]; 6]> {
         let s = self.state(h, positions)?;
         let k = self.k[h];
         let ga = s.grad_a;
@@ -385,7 +389,7 @@ impl<'m> HingeKernel<'m> {
     /// the stable Δt: each hinge's Hessian scale k·(1/|e₁| + 1/|e₂|)², counted as if both
     /// edges had shortened to a quarter of their initial length (16×; MODEL.md §4), and
     /// twice, as the springs' 2·k.
-    pub fn add_stiffness_bound(&self, positions: &[[f64; 3]], bound: &mut [f64]) {
+    pub fn add_stiffness_bound<const D: usize>(&self, positions: &[[f64; D]], bound: &mut [f64]) {
         for h in 0..self.len() {
             let Some(s) = self.state(h, positions) else {
                 continue;
@@ -536,7 +540,7 @@ mod tests {
             kernel.k = &kernel.k[..last];
         }
         let bits = |kernel: &HingeKernel| {
-            let (terms, skipped, energy) = kernel.terms::<true>(&positions);
+            let (terms, skipped, energy) = kernel.terms::<true, 3>(&positions);
             let mut bits: Vec<u64> = terms
                 .as_flattened()
                 .as_flattened()

@@ -121,7 +121,11 @@ impl<'m> Kernel<'m> {
     }
 
     /// Net spring force on every mass, written into `forces`.
-    pub fn forces(&self, positions: &[[f64; 3]], forces: &mut [[f64; 3]]) -> ForceReport {
+    pub fn forces<const D: usize>(
+        &self,
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
+    ) -> ForceReport {
         self.forces_then(positions, forces, &mut [], |_, _, _: &mut ()| {})
     }
 
@@ -129,14 +133,14 @@ impl<'m> Kernel<'m> {
     /// chunk's forces (unless `out` is empty): Verlet's update of a mass needs only its own
     /// force, and one pass instead of two saves a sweep over memory and a round of rayon's
     /// threads every step.
-    pub fn forces_then<T: Send>(
+    pub fn forces_then<T: Send, const D: usize>(
         &self,
-        positions: &[[f64; 3]],
-        forces: &mut [[f64; 3]],
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
         out: &mut [T],
-        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+        then: impl Fn(usize, &[f64; D], &mut T) + Sync,
     ) -> ForceReport {
-        self.forces_adjusted_then::<false, T>(positions, forces, |_, _| {}, out, then)
+        self.forces_adjusted_then::<false, T, D>(positions, forces, |_, _| {}, out, then)
             .0
     }
 
@@ -144,19 +148,19 @@ impl<'m> Kernel<'m> {
     /// is counted and handed to `then`: the other forces of a mass (its hinges, the planar
     /// projection) join in the same pass over the masses. With `ENERGY` it also returns the
     /// springs' energy at `positions` (`Kernel::energy`'s number), else 0.
-    pub(crate) fn forces_adjusted_then<const ENERGY: bool, T: Send>(
+    pub(crate) fn forces_adjusted_then<const ENERGY: bool, T: Send, const D: usize>(
         &self,
-        positions: &[[f64; 3]],
-        forces: &mut [[f64; 3]],
-        adjust: impl Fn(usize, &mut [f64; 3]) + Sync,
+        positions: &[[f64; D]],
+        forces: &mut [[f64; D]],
+        adjust: impl Fn(usize, &mut [f64; D]) + Sync,
         out: &mut [T],
-        then: impl Fn(usize, &[f64; 3], &mut T) + Sync,
+        then: impl Fn(usize, &[f64; D], &mut T) + Sync,
     ) -> (ForceReport, f64) {
         let n = self.masses();
         assert!(out.is_empty() || out.len() == n, "one output per mass");
         let merge = ForceReport::merge;
-        let measured = self.measure::<ENERGY>(positions);
-        let chunk = |start: usize, forces: &mut [[f64; 3]], out: &mut [T]| {
+        let measured = self.measure::<ENERGY, D>(positions);
+        let chunk = |start: usize, forces: &mut [[f64; D]], out: &mut [T]| {
             let report = self.sum_tensions_in(&measured, start, positions, forces, &adjust);
             for (k, o) in out.iter_mut().enumerate() {
                 then(start + k, &forces[k], o);
@@ -187,21 +191,21 @@ impl<'m> Kernel<'m> {
 
     /// Elastic energy Σ ½·k·(|d| − L)², each spring counted once, summed by the forces' first
     /// pass (so the same number a force evaluation with energy reports).
-    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
-        self.measure::<true>(positions).energy
+    pub fn energy<const D: usize>(&self, positions: &[[f64; D]]) -> f64 {
+        self.measure::<true, D>(positions).energy
     }
 
     /// The largest relative move of the two ends of any spring under the displacement `step`
     /// (what can fold a fabric; a rigid translation moves no spring).
-    pub fn largest_relative_move(&self, step: &[[f64; 3]]) -> f64 {
+    pub fn largest_relative_move<const D: usize>(&self, step: &[[f64; D]]) -> f64 {
         let part = |range: std::ops::Range<usize>| -> f64 {
             let mut largest = 0.0f64;
             for i in range {
                 let a = step[i];
                 for e in self.end_range(i) {
                     let b = step[self.other[e] as usize];
-                    let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                    largest = largest.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                    let squared: f64 = (0..D).map(|c| (b[c] - a[c]) * (b[c] - a[c])).sum();
+                    largest = largest.max(squared);
                 }
             }
             largest
@@ -252,8 +256,9 @@ impl ForceReport {
     /// decreases, so the largest force is the same number either way; of two masses whose |F|
     /// round to the same number, the one with the larger |F|² is the worst.
     #[inline(always)]
-    fn note(&mut self, i: usize, value: [f64; 3]) {
-        let squared = value[0] * value[0] + value[1] * value[1] + value[2] * value[2];
+    fn note<const D: usize>(&mut self, i: usize, value: [f64; D]) {
+        let z = tensions::z(&value);
+        let squared = value[0] * value[0] + value[1] * value[1] + z * z;
         if worse(squared, self.max_force) {
             self.max_force = squared;
             self.worst_mass = i;
@@ -407,7 +412,7 @@ mod tests {
         let mut plain = vec![[0.0; 3]; positions.len()];
         let report = kernel.forces(&positions, &mut plain);
         let mut with_energy = vec![[0.0; 3]; positions.len()];
-        let (report_with, energy) = kernel.forces_adjusted_then::<true, ()>(
+        let (report_with, energy) = kernel.forces_adjusted_then::<true, (), 3>(
             &positions,
             &mut with_energy,
             |_, _| {},

@@ -23,6 +23,8 @@ mod hinges;
 mod kernel;
 #[cfg(test)]
 mod test_support;
+#[cfg(test)]
+mod tests;
 mod triangular;
 mod verlet;
 mod warm;
@@ -274,9 +276,24 @@ pub fn relax_from(
     start: &[[f64; 3]],
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Relaxed {
+    // A planar fabric in one layer never moves or feels z: its runs hold x and y alone.
+    if model.params.planar && direct::is_flat(&model.positions) {
+        relax_in::<2>(model, options, start, progress)
+    } else {
+        relax_in::<3>(model, options, start, progress)
+    }
+}
+
+/// `relax_from` on `D` coordinates per mass.
+fn relax_in<const D: usize>(
+    model: &Model,
+    options: &RelaxOptions,
+    start: &[[f64; 3]],
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Relaxed {
     let clock = Instant::now();
     let field = ForceField::new(model);
-    let mut run = Run::new(model, &field, options, start);
+    let mut run = Run::<D>::new(model, &field, options, start);
     let mut diagnostics = Vec::new();
     let dt = run.time_step(options, &mut diagnostics);
     if let Some(dt) = dt {
@@ -290,8 +307,8 @@ pub fn relax_from(
 /// after the descent, `newton_after_descent`), and Verlet from where it stopped if it
 /// stalls; on a version 1 model, whose equilibrium depends on the path
 /// (docs/model.md), the paper's Verlet, so that `auto` returns the paper's result.
-fn route(
-    run: &mut Run,
+fn route<const D: usize>(
+    run: &mut Run<'_, D>,
     dt: f64,
     options: &RelaxOptions,
     progress: &mut dyn FnMut(&Progress) -> bool,
@@ -325,8 +342,8 @@ fn route(
 /// takes over where the descent stalls. Where Newton finds the Hessian there not positive
 /// definite (the descent stopped at a saddle, or in another minimum's valley), Newton runs
 /// again from the start, as on a small fabric.
-fn newton_after_descent(
-    run: &mut Run,
+fn newton_after_descent<const D: usize>(
+    run: &mut Run<'_, D>,
     options: &RelaxOptions,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> exact_newton::Outcome {
@@ -348,8 +365,8 @@ fn newton_after_descent(
 
 /// The Anderson descent; if it stalls (a fabric that buckles slowly, every version 1
 /// double-bed example) or meets what it does not assume, Verlet finishes from rest.
-fn descent_then_verlet(
-    run: &mut Run,
+fn descent_then_verlet<const D: usize>(
+    run: &mut Run<'_, D>,
     dt: f64,
     params: &DescentParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
@@ -364,7 +381,8 @@ fn descent_then_verlet(
     }
 }
 
-pub(crate) struct Run<'a> {
+/// A relaxation's state, `D` coordinates per mass (2 for a planar fabric in one layer).
+pub(crate) struct Run<'a, const D: usize> {
     pub model: &'a Model,
     field: &'a ForceField<'a>,
     pub kernel: &'a Kernel<'a>,
@@ -373,8 +391,8 @@ pub(crate) struct Run<'a> {
     pub planar: bool,
     /// Hinges skipped in the last evaluation for a collapsed edge.
     pub collapsed_hinges: usize,
-    pub positions: Vec<[f64; 3]>,
-    pub forces: Vec<[f64; 3]>,
+    pub positions: Vec<[f64; D]>,
+    pub forces: Vec<[f64; D]>,
     pub report: ForceReport,
     pub tolerance: f64,
     pub max_steps: u64,
@@ -393,25 +411,30 @@ pub(crate) struct Run<'a> {
     pub error_estimate: Option<(f64, bool)>,
 }
 
-impl<'a> Run<'a> {
+impl<'a, const D: usize> Run<'a, D> {
     fn new(
         model: &'a Model,
         field: &'a ForceField<'a>,
         options: &RelaxOptions,
         start: &[[f64; 3]],
-    ) -> Run<'a> {
+    ) -> Run<'a, D> {
         let p = &model.params;
-        let mut positions = start.to_vec();
-        if positions.len() != model.masses.len()
-            || positions.iter().flatten().any(|c| !c.is_finite())
+        let start = if start.len() != model.masses.len()
+            || start.iter().flatten().any(|c| !c.is_finite())
         {
-            positions = model.positions.clone();
-        }
-        if p.planar {
-            for (x, initial) in positions.iter_mut().zip(&model.positions) {
-                x[2] = initial[2];
-            }
-        }
+            &model.positions
+        } else {
+            start
+        };
+        let positions: Vec<[f64; D]> = start
+            .iter()
+            .zip(&model.positions)
+            .map(|(x, initial)| {
+                // A planar mass keeps its layer's z.
+                let z = if p.planar { initial[2] } else { x[2] };
+                std::array::from_fn(|c| if c < 2 { x[c] } else { z })
+            })
+            .collect();
         let mut run = Run {
             model,
             field,
@@ -419,7 +442,7 @@ impl<'a> Run<'a> {
             planar: p.planar,
             collapsed_hinges: 0,
             kernel: field.springs(),
-            forces: vec![[0.0; 3]; positions.len()],
+            forces: vec![[0.0; D]; positions.len()],
             positions,
             report: ForceReport::default(),
             tolerance: options.tolerance.unwrap_or(p.tolerance),
@@ -475,7 +498,7 @@ impl<'a> Run<'a> {
     pub fn evaluate_then<T: Send>(
         &mut self,
         out: &mut [T],
-        then: impl Fn(usize, &[f64; 3], &[f64; 3], &mut T) + Sync,
+        then: impl Fn(usize, &[f64; D], &[f64; D], &mut T) + Sync,
     ) {
         let positions = &self.positions;
         self.force_evaluations += 1;
@@ -489,7 +512,7 @@ impl<'a> Run<'a> {
     }
 
     /// The energy of the springs and hinges at `positions`.
-    pub fn energy(&self, positions: &[[f64; 3]]) -> f64 {
+    pub fn energy(&self, positions: &[[f64; D]]) -> f64 {
         self.field.energy(positions)
     }
 
@@ -497,7 +520,7 @@ impl<'a> Run<'a> {
     /// residual and collapsed hinges) replace the current ones, and its energy is returned
     /// from the same passes. The caller then either moves to `trial` or, refusing it,
     /// evaluates another state before using the forces again.
-    pub fn evaluate_trial(&mut self, trial: &[[f64; 3]]) -> f64 {
+    pub fn evaluate_trial(&mut self, trial: &[[f64; D]]) -> f64 {
         self.force_evaluations += 1;
         let (report, energy) = self.field.forces_and_energy(trial, &mut self.forces);
         self.report = report.springs;
@@ -567,7 +590,11 @@ impl<'a> Run<'a> {
             if self.failure.is_none() {
                 self.fail("a position became non-finite");
             }
-            self.positions.clone_from(&model.positions);
+            self.positions = model
+                .positions
+                .iter()
+                .map(|x| std::array::from_fn(|c| x[c]))
+                .collect();
             self.evaluate();
         }
         if let Some((step, mass, what)) = self.failure.take() {
@@ -624,12 +651,18 @@ impl<'a> Run<'a> {
                 .with_help("raise max_steps, or use the default solver (auto)"),
             );
         }
+        // Back in 3D, each mass of a run on x, y given its layer's z.
+        let mut positions: Vec<[f64; 3]> = self
+            .positions
+            .iter()
+            .zip(&model.positions)
+            .map(|(x, initial)| std::array::from_fn(|c| if c < D { x[c] } else { initial[c] }))
+            .collect();
         if self.planar {
-            compare::place_in_plane(&mut self.positions, &model.positions);
+            compare::place_in_plane(&mut positions, &model.positions);
         }
         let p = self.wale_pitch;
-        let displacement = self
-            .positions
+        let displacement = positions
             .iter()
             .zip(&model.positions)
             .map(|(a, b)| {
@@ -638,8 +671,9 @@ impl<'a> Run<'a> {
             .fold((0.0f64, f64::INFINITY), |(hi, lo), d| {
                 (hi.max(d), lo.min(d))
             });
-        let energy = self.energy(&self.positions);
-        let folds = fold_metrics(model, &self.positions);
+        // In 3D the z differences of a one-layer fabric are 0, which changes no bit.
+        let energy = self.field.energy(&positions);
+        let folds = fold_metrics(model, &positions);
         if model.version() == 2 && converged && !folds.unfolded() {
             // Version 2 is built to have one unfolded equilibrium; a folded one means this
             // pattern has several (MODEL.md §4), and the one returned should be named.
@@ -681,18 +715,18 @@ impl<'a> Run<'a> {
                 collapsed_hinges: self.collapsed_hinges,
                 folds,
             },
-            positions: self.positions,
+            positions,
             diagnostics,
         }
     }
 }
 
 /// The positions moved by `step`: a trial state of Newton or the descent.
-pub(crate) fn moved(positions: &[[f64; 3]], step: &[[f64; 3]]) -> Vec<[f64; 3]> {
+pub(crate) fn moved<const D: usize>(positions: &[[f64; D]], step: &[[f64; D]]) -> Vec<[f64; D]> {
     positions
         .iter()
         .zip(step)
-        .map(|(x, d)| [x[0] + d[0], x[1] + d[1], x[2] + d[2]])
+        .map(|(x, d)| std::array::from_fn(|c| x[c] + d[c]))
         .collect()
 }
 

@@ -10,7 +10,11 @@ const ENERGY_GROWTH: f64 = 1e3;
 
 /// Damped position Verlet (MODEL.md §4):
 /// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest.
-pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
+pub(crate) fn run<const D: usize>(
+    run: &mut Run<'_, D>,
+    dt: f64,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
     let n = run.positions.len();
     let mut previous = run.positions.clone();
     let previous = &mut previous;
@@ -19,9 +23,9 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
     let start_energy = run.energy(&run.positions);
     // The next positions: from the run's forces for the first step, then from the pass that
     // computes each step's forces.
-    let mut next = vec![[0.0; 3]; n];
-    let step = |x: &[f64; 3], p: &[f64; 3], f: &[f64; 3], out: &mut [f64; 3]| {
-        for c in 0..3 {
+    let mut next = vec![[0.0; D]; n];
+    let step = |x: &[f64; D], p: &[f64; D], f: &[f64; D], out: &mut [f64; D]| {
+        for c in 0..D {
             out[c] = x[c] + keep * (x[c] - p[c]) + push * f[c];
         }
     };
@@ -58,7 +62,7 @@ pub(crate) fn run(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) ->
 
 /// The checks before every time step: a non-finite force stops the run as diverged and puts
 /// back `last_finite`; the residual criterion and the step budget stop it too.
-fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
+fn must_stop<const D: usize>(run: &mut Run<'_, D>, last_finite: &[[f64; D]]) -> bool {
     let residual = run.residual();
     if !residual.is_finite() {
         run.fail("a force became non-finite");
@@ -76,9 +80,13 @@ fn must_stop(run: &mut Run, last_finite: &[[f64; 3]]) -> bool {
 /// FIRE (fast inertial relaxation engine, Bitzek et al. 2006, with the 2020 "FIRE 2.0"
 /// half-step correction): dynamics whose velocity is steered along the force and reset when it
 /// points uphill, with an adaptive time step.
-pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -> bool) {
+pub(crate) fn fire<const D: usize>(
+    run: &mut Run<'_, D>,
+    dt: f64,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) {
     let n = run.positions.len();
-    let mut velocity = vec![[0.0f64; 3]; n];
+    let mut velocity = vec![[0.0f64; D]; n];
     let (dt_max, dt_min) = (4.0 * dt, 0.02 * dt);
     let mut step_dt = dt;
     let mut alpha = 0.1;
@@ -98,7 +106,7 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
             .forces
             .iter()
             .zip(&velocity)
-            .map(|(f, v)| f[0] * v[0] + f[1] * v[1] + f[2] * v[2])
+            .map(|(f, v)| (0..D).map(|c| f[c] * v[c]).sum::<f64>())
             .sum();
         if power > 0.0 {
             downhill += 1;
@@ -111,15 +119,15 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
             step_dt = (step_dt * 0.5).max(dt_min);
             alpha = 0.1;
             for (x, v) in run.positions.iter_mut().zip(velocity.iter_mut()) {
-                for c in 0..3 {
+                for c in 0..D {
                     x[c] -= 0.5 * step_dt * v[c];
                     v[c] = 0.0;
                 }
             }
         }
-        let norm = |s: &[[f64; 3]]| s.iter().flatten().map(|c| c * c).sum::<f64>().sqrt();
+        let norm = |s: &[[f64; D]]| s.iter().flatten().map(|c| c * c).sum::<f64>().sqrt();
         for (v, f) in velocity.iter_mut().zip(&run.forces) {
-            for c in 0..3 {
+            for c in 0..D {
                 v[c] += step_dt * f[c] / run.mass;
             }
         }
@@ -127,14 +135,14 @@ pub(crate) fn fire(run: &mut Run, dt: f64, progress: &mut dyn FnMut(&Progress) -
             let (v_norm, f_norm) = (norm(&velocity), norm(&run.forces));
             if f_norm > 0.0 {
                 for (v, f) in velocity.iter_mut().zip(&run.forces) {
-                    for c in 0..3 {
+                    for c in 0..D {
                         v[c] = (1.0 - alpha) * v[c] + alpha * v_norm * f[c] / f_norm;
                     }
                 }
             }
         }
         for (x, v) in run.positions.iter_mut().zip(&velocity) {
-            for c in 0..3 {
+            for c in 0..D {
                 x[c] += step_dt * v[c];
             }
         }

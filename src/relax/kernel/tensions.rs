@@ -59,7 +59,10 @@ impl Kernel<'_> {
     /// The first pass: every spring's k·(l − L)/l at `positions` (0 where l < `tiny`), and with
     /// `ENERGY` the springs' energy. A poisoned buffer serves as well: this pass writes every
     /// number before any is read.
-    pub(super) fn measure<const ENERGY: bool>(&self, positions: &[[f64; 3]]) -> Measured<'_> {
+    pub(super) fn measure<const ENERGY: bool, const D: usize>(
+        &self,
+        positions: &[[f64; D]],
+    ) -> Measured<'_> {
         let mut scale = match self.scale.try_lock() {
             Ok(guard) => Scale::Shared(guard),
             Err(TryLockError::Poisoned(poisoned)) => Scale::Shared(poisoned.into_inner()),
@@ -73,10 +76,10 @@ impl Kernel<'_> {
                 // SAFETY: the only obligation of a `#[target_feature]` call: the processor has
                 // AVX2 (`Kernel::new` checked it at run time).
                 let skipped =
-                    unsafe { self.measure_avx2::<ENERGY>(first, positions, scale, &mut energy) };
+                    unsafe { self.measure_avx2::<ENERGY, D>(first, positions, scale, &mut energy) };
                 return (skipped, energy);
             }
-            let skipped = self.measure_springs::<ENERGY>(first, positions, scale, &mut energy);
+            let skipped = self.measure_springs::<ENERGY, D>(first, positions, scale, &mut energy);
             (skipped, energy)
         };
         let parts: Vec<(usize, f64)> = if self.masses() < MAP_PARALLEL_THRESHOLD {
@@ -106,10 +109,10 @@ impl Kernel<'_> {
 
     /// The first pass for springs `first..first + scale.len()`, one at a time, adding their
     /// energies to `energy` in order with `ENERGY`; returns the ends skipped.
-    fn measure_springs<const ENERGY: bool>(
+    fn measure_springs<const ENERGY: bool, const D: usize>(
         &self,
         first: usize,
-        positions: &[[f64; 3]],
+        positions: &[[f64; D]],
         scale: &mut [f64],
         energy: &mut f64,
     ) -> usize {
@@ -118,7 +121,7 @@ impl Kernel<'_> {
         for (s, out) in (first..).zip(scale) {
             let x = positions[springs.a[s] as usize];
             let y = positions[springs.b[s] as usize];
-            let d = [y[0] - x[0], y[1] - x[1], y[2] - x[2]];
+            let d = [y[0] - x[0], y[1] - x[1], z(&y) - z(&x)];
             let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             let stretch = length - springs.rest[s];
             let tension = springs.k[s] * stretch / length;
@@ -138,10 +141,10 @@ impl Kernel<'_> {
     /// written to arrays by value.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn measure_avx2<const ENERGY: bool>(
+    fn measure_avx2<const ENERGY: bool, const D: usize>(
         &self,
         first: usize,
-        positions: &[[f64; 3]],
+        positions: &[[f64; D]],
         scale: &mut [f64],
         energy: &mut f64,
     ) -> usize {
@@ -179,17 +182,20 @@ impl Kernel<'_> {
                     _mm256_set_pd(a[3][1], a[2][1], a[1][1], a[0][1]),
                 ),
                 _mm256_sub_pd(
-                    _mm256_set_pd(b[3][2], b[2][2], b[1][2], b[0][2]),
-                    _mm256_set_pd(a[3][2], a[2][2], a[1][2], a[0][2]),
+                    _mm256_set_pd(z(&b[3]), z(&b[2]), z(&b[1]), z(&b[0])),
+                    _mm256_set_pd(z(&a[3]), z(&a[2]), z(&a[1]), z(&a[0])),
                 ),
             ];
             let (k, rest) = (&springs.k[s..s + LANES], &springs.rest[s..s + LANES]);
             let k = _mm256_set_pd(k[3], k[2], k[1], k[0]);
             let rest = _mm256_set_pd(rest[3], rest[2], rest[1], rest[0]);
-            let length = _mm256_sqrt_pd(_mm256_add_pd(
-                _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1])),
-                _mm256_mul_pd(d[2], d[2]),
-            ));
+            let in_plane = _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1]));
+            // A flat fabric's z differences are 0, and adding 0 changes no bit.
+            let length = if D == 3 {
+                _mm256_sqrt_pd(_mm256_add_pd(in_plane, _mm256_mul_pd(d[2], d[2])))
+            } else {
+                _mm256_sqrt_pd(in_plane)
+            };
             let stretch = _mm256_sub_pd(length, rest);
             let tension = _mm256_div_pd(_mm256_mul_pd(k, stretch), length);
             let short = _mm256_cmp_pd::<_CMP_LT_OQ>(length, tiny);
@@ -207,18 +213,18 @@ impl Kernel<'_> {
             }
         }
         skipped
-            + self.measure_springs::<ENERGY>(first + full, positions, &mut scale[full..], energy)
+            + self.measure_springs::<ENERGY, D>(first + full, positions, &mut scale[full..], energy)
     }
 
     /// The second pass for masses `start..start + out.len()`, each mass's sum passed through
     /// `adjust` before it is counted (its report counts no skipped ends: the first pass does).
-    pub(super) fn sum_tensions_in(
+    pub(super) fn sum_tensions_in<const D: usize>(
         &self,
         measured: &Measured,
         start: usize,
-        positions: &[[f64; 3]],
-        out: &mut [[f64; 3]],
-        adjust: &impl Fn(usize, &mut [f64; 3]),
+        positions: &[[f64; D]],
+        out: &mut [[f64; D]],
+        adjust: &impl Fn(usize, &mut [f64; D]),
     ) -> ForceReport {
         let mut report = ForceReport::default();
         for (offset, f) in out.iter_mut().enumerate() {
@@ -235,15 +241,20 @@ impl Kernel<'_> {
     /// (Scalar code: in AVX2 registers, assembling the four ends' coordinates cost more than
     /// the arithmetic it saved.)
     #[inline(always)]
-    fn sum_on(&self, measured: &Measured, i: usize, positions: &[[f64; 3]]) -> [f64; 3] {
+    fn sum_on<const D: usize>(
+        &self,
+        measured: &Measured,
+        i: usize,
+        positions: &[[f64; D]],
+    ) -> [f64; D] {
         let x = positions[i];
         let range = self.end_range(i);
         let (others, springs) = (&self.other[range.clone()], &self.end_spring[range]);
-        let mut sums = [[0.0; 3]; LANES];
-        let term = |other: u32, spring: u32, sum: &mut [f64; 3]| {
+        let mut sums = [[0.0; D]; LANES];
+        let term = |other: u32, spring: u32, sum: &mut [f64; D]| {
             let y = positions[other as usize];
             let scale = measured.scale[spring as usize];
-            for c in 0..3 {
+            for c in 0..D {
                 sum[c] += scale * (y[c] - x[c]);
             }
         };
@@ -259,6 +270,12 @@ impl Kernel<'_> {
         for (lane, (&other, &spring)) in others[rest..].iter().zip(&springs[rest..]).enumerate() {
             term(other, spring, &mut sums[lane]);
         }
-        [0, 1, 2].map(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]))
+        std::array::from_fn(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]))
     }
+}
+
+/// A point's z: its third coordinate, or 0 for a point of a flat fabric held as x, y.
+#[inline(always)]
+pub(super) fn z<const D: usize>(point: &[f64; D]) -> f64 {
+    if D == 3 { point[D - 1] } else { 0.0 }
 }
