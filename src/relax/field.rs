@@ -134,7 +134,7 @@ impl<'m> ForceField<'m> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::relax::test_support::{bent_case, perturbed, wide_tucks};
+    use crate::relax::test_support::{bent_case, half_milano, perturbed, wide_tucks};
 
     /// The forces that come with the energy are the forces alone, bit for bit, and the energy
     /// is `energy`'s, on one and two threads (above the hinges' parallel threshold).
@@ -169,19 +169,29 @@ mod tests {
         }
     }
 
-    /// A planar fabric in one layer held as x, y alone (what its runs hold) gets the x, y of
-    /// its forces in 3D, the same report and the same energy, bit for bit, on one and two
-    /// threads.
+    /// A planar fabric held as x, y alone (what its runs hold) gets the x, y of its forces in
+    /// 3D, the same report and the same energy, bit for bit, on one and two threads: in one
+    /// layer, and in two (whose springs between the beds take their length across the gap).
     #[test]
-    fn a_one_layer_fabric_on_x_y_gets_its_forces_in_3d() {
-        let large = wide_tucks();
+    fn a_planar_fabric_on_x_y_gets_its_forces_in_3d() {
+        let (large, rib) = (wide_tucks(), half_milano());
         let (small, small_positions) = bent_case();
-        let mut large_positions = perturbed(&large);
-        for (p, q) in large_positions.iter_mut().zip(&large.positions) {
-            p[2] = q[2];
-        }
-        for (model, positions) in [(&small, &small_positions), (&large, &large_positions)] {
-            assert!(model.params.planar && crate::relax::direct::is_flat(positions));
+        let in_plane = |model: &Model| {
+            let mut positions = perturbed(model);
+            for (p, q) in positions.iter_mut().zip(&model.positions) {
+                p[2] = q[2];
+            }
+            positions
+        };
+        let (large_positions, rib_positions) = (in_plane(&large), in_plane(&rib));
+        assert!(!crate::relax::direct::is_flat(&rib_positions));
+        let cases = [
+            (&small, &small_positions),
+            (&large, &large_positions),
+            (&rib, &rib_positions),
+        ];
+        for (model, positions) in cases {
+            assert!(model.params.planar);
             let field = ForceField::new(model);
             let flat: Vec<[f64; 2]> = positions.iter().map(|p| [p[0], p[1]]).collect();
             for threads in [1, 2] {

@@ -162,9 +162,15 @@ impl ExactHessian {
         for i in 0..s.len() {
             let (a, b) = (s.a[i] as usize, s.b[i] as usize);
             let (pa, pb) = (positions[a], positions[b]);
-            // A point held as x, y is of a flat fabric: its z differences are 0.
-            let z = |p: &[f64; P]| if P == 3 { p[P - 1] } else { 0.0 };
-            let delta = [pb[0] - pa[0], pb[1] - pa[1], z(&pb) - z(&pa)];
+            // A point held as x, y is of a planar fabric: its z is its layer's.
+            let z = |p: &[f64; P], m: usize| {
+                if P == 3 {
+                    p[P - 1]
+                } else {
+                    model.positions[m][2]
+                }
+            };
+            let delta = [pb[0] - pa[0], pb[1] - pa[1], z(&pb, b) - z(&pa, a)];
             let length = (delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]).sqrt();
             if length < tiny {
                 continue;

@@ -53,6 +53,9 @@ pub struct Kernel<'m> {
     avx2: bool,
     /// The model's springs, for the forces' first pass (`tensions`).
     springs: &'m Springs,
+    /// Every mass's z on a planar model in more than one layer, whose runs hold x, y while a
+    /// spring between the layers is longer by their gap; empty otherwise.
+    layer_z: Vec<f64>,
     /// Every spring's tension at the positions being evaluated (see `tensions`).
     scale: std::sync::Mutex<Vec<f64>>,
 }
@@ -84,6 +87,11 @@ impl<'m> Kernel<'m> {
             #[cfg(target_arch = "x86_64")]
             avx2: std::is_x86_feature_detected!("avx2"),
             springs: &model.springs,
+            layer_z: if model.params.planar && !super::direct::is_flat(&model.positions) {
+                model.positions.iter().map(|p| p[2]).collect()
+            } else {
+                Vec::new()
+            },
             scale: std::sync::Mutex::new(vec![0.0; model.springs.k.len()]),
         }
     }

@@ -276,8 +276,9 @@ pub fn relax_from(
     start: &[[f64; 3]],
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Relaxed {
-    // A planar fabric in one layer never moves or feels z: its runs hold x and y alone.
-    if model.params.planar && direct::is_flat(&model.positions) {
+    // A planar fabric never moves in z: its runs hold x and y alone (its layers' z, which the
+    // springs between layers need, stay with the model).
+    if model.params.planar {
         relax_in::<2>(model, options, start, progress)
     } else {
         relax_in::<3>(model, options, start, progress)

@@ -49,6 +49,17 @@ pub(crate) fn wide_tucks() -> Model {
     crate::model::build(&diagram).model.unwrap()
 }
 
+/// A version 2 model of a half milano rib: planar, in two layers joined by springs between the
+/// beds.
+pub(crate) fn half_milano() -> Model {
+    let diagram = crate::compile("t.knit", HALF_MILANO.as_bytes())
+        .diagram
+        .unwrap();
+    crate::model::build(&diagram).model.unwrap()
+}
+
+const HALF_MILANO: &str = "gating rib\nwales 8\nyarn a\nset bed_gap = 0.5\nrepeat 4 {\n  row a front \"K\" * 8 back \"K\" * 8\n  row a front \"K\" * 8\n}\n";
+
 const WIDE_TUCKS: &str = "wales 96\nyarn a\nyarn b\nrepeat 24 {\n  row a front \"K\" * 96\n  row b front \"KKKT\" * 24\n}\n";
 
 const TUCKS: &str = "wales 8\nyarn a\nyarn b\nrepeat 3 {\n  row a front \"KKKKKKKK\"\n  row a front \"KTKKKTKK\"\n  row b front \"KKKKKKKK\"\n}\nrow a front \"KKKKKKKK\"\n";

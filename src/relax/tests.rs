@@ -1,11 +1,11 @@
 //! Runs on x, y alone against the same runs in 3D.
 
-use super::test_support::wide_tucks;
+use super::test_support::{half_milano, wide_tucks};
 use super::{RelaxOptions, Relaxed, Solver, relax_in};
 
-/// A planar fabric in one layer relaxes on x, y alone: every solver's run there is its run in
-/// 3D (z held at the layer's), step for step and bit for bit, on the small fabric `auto`
-/// takes Newton alone on and on the wide one it descends first on.
+/// A planar fabric relaxes on x, y alone: every solver's run there is its run in 3D (z held at
+/// the layer's), step for step and bit for bit, on the small fabric `auto` takes Newton alone
+/// on, on the wide one it descends first on, and on a fabric in two layers.
 #[test]
 fn a_run_on_x_y_is_the_run_in_3d() {
     let small = crate::model::build(
@@ -18,7 +18,7 @@ fn a_run_on_x_y_is_the_run_in_3d() {
     )
     .model
     .unwrap();
-    let wide = wide_tucks();
+    let (wide, rib) = (wide_tucks(), half_milano());
     let bits = |r: &Relaxed| {
         let mut bits: Vec<u64> = r.positions.iter().flatten().map(|v| v.to_bits()).collect();
         let s = &r.stats;
@@ -33,6 +33,9 @@ fn a_run_on_x_y_is_the_run_in_3d() {
         (&small, Solver::Newton),
         (&small, Solver::Anderson),
         (&wide, Solver::Auto),
+        (&rib, Solver::Auto),
+        (&rib, Solver::Verlet),
+        (&rib, Solver::Anderson),
     ];
     for (model, solver) in runs {
         assert!(model.params.planar);

@@ -119,9 +119,13 @@ impl Kernel<'_> {
         let springs = self.springs;
         let mut skipped = 0;
         for (s, out) in (first..).zip(scale) {
-            let x = positions[springs.a[s] as usize];
-            let y = positions[springs.b[s] as usize];
-            let d = [y[0] - x[0], y[1] - x[1], z(&y) - z(&x)];
+            let (ia, ib) = (springs.a[s], springs.b[s]);
+            let (x, y) = (positions[ia as usize], positions[ib as usize]);
+            let d = [
+                y[0] - x[0],
+                y[1] - x[1],
+                self.z_of(&y, ib) - self.z_of(&x, ia),
+            ];
             let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             let stretch = length - springs.rest[s];
             let tension = springs.k[s] * stretch / length;
@@ -156,20 +160,20 @@ impl Kernel<'_> {
         let full = scale.len() - scale.len() % LANES;
         for (group, out) in scale[..full].chunks_exact_mut(LANES).enumerate() {
             let s = first + group * LANES;
-            let a = &springs.a[s..s + LANES];
-            let b = &springs.b[s..s + LANES];
+            let ia = &springs.a[s..s + LANES];
+            let ib = &springs.b[s..s + LANES];
             let (a, b) = (
                 [
-                    positions[a[0] as usize],
-                    positions[a[1] as usize],
-                    positions[a[2] as usize],
-                    positions[a[3] as usize],
+                    positions[ia[0] as usize],
+                    positions[ia[1] as usize],
+                    positions[ia[2] as usize],
+                    positions[ia[3] as usize],
                 ],
                 [
-                    positions[b[0] as usize],
-                    positions[b[1] as usize],
-                    positions[b[2] as usize],
-                    positions[b[3] as usize],
+                    positions[ib[0] as usize],
+                    positions[ib[1] as usize],
+                    positions[ib[2] as usize],
+                    positions[ib[3] as usize],
                 ],
             );
             let d = [
@@ -182,16 +186,27 @@ impl Kernel<'_> {
                     _mm256_set_pd(a[3][1], a[2][1], a[1][1], a[0][1]),
                 ),
                 _mm256_sub_pd(
-                    _mm256_set_pd(z(&b[3]), z(&b[2]), z(&b[1]), z(&b[0])),
-                    _mm256_set_pd(z(&a[3]), z(&a[2]), z(&a[1]), z(&a[0])),
+                    _mm256_set_pd(
+                        self.z_of(&b[3], ib[3]),
+                        self.z_of(&b[2], ib[2]),
+                        self.z_of(&b[1], ib[1]),
+                        self.z_of(&b[0], ib[0]),
+                    ),
+                    _mm256_set_pd(
+                        self.z_of(&a[3], ia[3]),
+                        self.z_of(&a[2], ia[2]),
+                        self.z_of(&a[1], ia[1]),
+                        self.z_of(&a[0], ia[0]),
+                    ),
                 ),
             ];
             let (k, rest) = (&springs.k[s..s + LANES], &springs.rest[s..s + LANES]);
             let k = _mm256_set_pd(k[3], k[2], k[1], k[0]);
             let rest = _mm256_set_pd(rest[3], rest[2], rest[1], rest[0]);
             let in_plane = _mm256_add_pd(_mm256_mul_pd(d[0], d[0]), _mm256_mul_pd(d[1], d[1]));
-            // A flat fabric's z differences are 0, and adding 0 changes no bit.
-            let length = if D == 3 {
+            // A fabric in one layer held as x, y has z differences of 0, and adding 0 changes
+            // no bit.
+            let length = if D == 3 || !self.layer_z.is_empty() {
                 _mm256_sqrt_pd(_mm256_add_pd(in_plane, _mm256_mul_pd(d[2], d[2])))
             } else {
                 _mm256_sqrt_pd(in_plane)
@@ -274,8 +289,23 @@ impl Kernel<'_> {
     }
 }
 
-/// A point's z: its third coordinate, or 0 for a point of a flat fabric held as x, y.
+/// A vector's z: its third coordinate, or 0 for one held as x, y.
 #[inline(always)]
-pub(super) fn z<const D: usize>(point: &[f64; D]) -> f64 {
-    if D == 3 { point[D - 1] } else { 0.0 }
+pub(super) fn z<const D: usize>(vector: &[f64; D]) -> f64 {
+    if D == 3 { vector[D - 1] } else { 0.0 }
+}
+
+impl Kernel<'_> {
+    /// Mass `m`'s z at `point`: its third coordinate, or for a point held as x, y its layer's
+    /// (0 on a fabric in one layer, whose z differences are 0 whatever its z).
+    #[inline(always)]
+    fn z_of<const D: usize>(&self, point: &[f64; D], m: u32) -> f64 {
+        if D == 3 {
+            point[D - 1]
+        } else if self.layer_z.is_empty() {
+            0.0
+        } else {
+            self.layer_z[m as usize]
+        }
+    }
 }
