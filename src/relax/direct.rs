@@ -24,8 +24,8 @@ use super::triangular::{self, Factor, Layout, Split};
 /// local–global descent.
 pub const MAX_DIRECT_MASSES: usize = 300_000;
 
-/// A fabric lying in one plane z = const (a single-bed fabric): every spring force lies in
-/// that plane, so it stays flat. Positions held as x, y alone are of such a fabric.
+/// A fabric whose z never moves: one lying in one plane z = const (a single-bed fabric: every
+/// spring force lies in that plane), or one whose run holds x, y alone (a planar model).
 pub(crate) fn is_flat<const D: usize>(positions: &[[f64; D]]) -> bool {
     D < 3 || positions.iter().all(|p| p[D - 1] == positions[0][D - 1])
 }

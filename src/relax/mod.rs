@@ -382,7 +382,7 @@ fn descent_then_verlet<const D: usize>(
     }
 }
 
-/// A relaxation's state, `D` coordinates per mass (2 for a planar fabric in one layer).
+/// A relaxation's state, `D` coordinates per mass (2 on a planar model, else 3).
 pub(crate) struct Run<'a, const D: usize> {
     pub model: &'a Model,
     field: &'a ForceField<'a>,
