@@ -1,6 +1,6 @@
 //! Relaxation benchmarks: force-kernel throughput at 10^4, 10^5 and 10^6 masses on 1 and 2
-//! threads, for the springs alone and for the whole version 2 field (springs, hinges, the
-//! planar projection), the energy on one thread, and time to a residual of 1e-6
+//! threads, for the springs alone and for the whole version 2 field (springs and hinges, on
+//! x, y as a run holds a planar model), the energy on one thread, and time to a residual of 1e-6
 //! for Verlet and auto on a 100 × 100 tuck pattern, and for auto on a 96 × 96 refolding
 //! ("KT") pattern.
 //! Results: docs/performance.md.
@@ -32,8 +32,8 @@ fn kernel(c: &mut Criterion) {
     group.finish();
 }
 
-/// The version 2 forces (springs, hinges, planar projection), counted in spring ends as the
-/// spring kernel is, so that the two throughputs compare.
+/// The version 2 forces (springs and hinges, on x, y), counted in spring ends as the spring
+/// kernel is, so that the two throughputs compare.
 fn field(c: &mut Criterion) {
     let mut group = c.benchmark_group("force_field");
     group.sample_size(20);

@@ -1,5 +1,6 @@
 //! The forces of the whole model in one call: the springs' (`Kernel`), then the hinges', then
-//! the planar projection (MODEL.md §4: a planar model drops the forces' z). Version 1 models
+//! the planar projection (MODEL.md §4: a planar model drops the forces' z; positions held as
+//! x, y, as the runs hold a planar model's, have no z to drop). Version 1 models
 //! have no hinges and are not planar, so there it is the spring kernel alone. Every mass's sum
 //! has a fixed order (springs in adjacency order, then its hinges in hinge order), so the
 //! forces are the same bits on any number of threads.
@@ -108,7 +109,8 @@ impl<'m> ForceField<'m> {
             return (report, energy);
         }
         // The hinges' terms first; then one pass over the masses: each sums its springs, adds
-        // its hinges' terms, drops z on a planar model and counts in the largest force.
+        // its hinges' terms, drops z on a planar model held in 3D (runs hold it as x, y) and
+        // counts in the largest force.
         let (terms, collapsed_hinges, hinge_energy) = self.hinges.terms::<ENERGY, D>(positions);
         let planar = self.planar;
         let (springs, spring_energy) = self.springs.forces_adjusted_then::<ENERGY, T, D>(

@@ -6,8 +6,8 @@
 //! pattern joins every pair of masses that share a spring or a hinge; its symbolic analysis
 //! is made once per run and every factorization only refills the numbers. The fill-reducing
 //! ordering is found on the masses' graph and each mass's coordinates kept together: the
-//! coordinate graph is that graph with every node repeated d times, so minimum degree on it
-//! orders the same blocks, at a quarter (planar) of the work.
+//! coordinate graph is that graph with every node repeated d times, so minimum degree on the
+//! masses' graph gives it a comparable fill, at a quarter (planar) of the ordering's work.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::perm::PermRef;
@@ -36,8 +36,8 @@ pub(crate) struct ExactHessian {
 }
 
 impl ExactHessian {
-    /// The pattern and its symbolic analysis; None if faer refuses (out of memory, or more
-    /// coordinates than u32 indexes).
+    /// The pattern and its symbolic analysis; None if faer refuses (out of memory, in the
+    /// ordering or the analysis, or more coordinates than u32 indexes).
     pub fn new(model: &Model, hinges: &HingeKernel, dims: usize) -> Option<ExactHessian> {
         let n = model.masses.len();
         let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(model.springs.len() + 3 * hinges.len());
@@ -253,10 +253,14 @@ impl ExactHessian {
         solve_llt(&self.symbolic, &self.factor, column, &mut self.buffer);
     }
 
-    /// Solves the last factored system for `rhs` (forces), returning the step; z stays 0 on a
-    /// planar model.
+    /// Solves the last factored system for `rhs` (forces, `P` ≥ the matrix's coordinates per
+    /// mass), returning the step (z 0 where the matrix has none for a run in 3D).
     pub fn solve<const P: usize>(&mut self, rhs: &[[f64; P]]) -> Vec<[f64; P]> {
         let d = self.dims;
+        debug_assert!(
+            P >= d,
+            "a run on x, y is planar, and a planar Hessian has x, y"
+        );
         for (chunk, r) in self.right_side.chunks_exact_mut(d).zip(rhs) {
             chunk.copy_from_slice(&r[..d]);
         }
@@ -269,8 +273,8 @@ impl ExactHessian {
         self.per_mass(&self.right_side)
     }
 
-    /// A flat vector of this matrix's coordinates as one [x, y, z] per mass (z = 0 when the
-    /// matrix has two coordinates per mass).
+    /// A flat vector of this matrix's coordinates as one `P`-vector per mass (z = 0 where the
+    /// matrix has two coordinates per mass and `P` is 3).
     pub fn per_mass<const P: usize>(&self, flat: &[f64]) -> Vec<[f64; P]> {
         let d = self.dims;
         flat.chunks_exact(d)

@@ -53,8 +53,9 @@ pub struct Kernel<'m> {
     avx2: bool,
     /// The model's springs, for the forces' first pass (`tensions`).
     springs: &'m Springs,
-    /// Every mass's z on a planar model in more than one layer, whose runs hold x, y while a
-    /// spring between the layers is longer by their gap; empty otherwise.
+    /// Every mass's z in the model where its masses do not share one (a fabric in two layers):
+    /// positions held as x, y are at these z, so a spring between the layers is longer by their
+    /// gap. Empty on a fabric in one layer, whose z differences are 0.
     layer_z: Vec<f64>,
     /// Every spring's tension at the positions being evaluated (see `tensions`).
     scale: std::sync::Mutex<Vec<f64>>,
@@ -87,7 +88,7 @@ impl<'m> Kernel<'m> {
             #[cfg(target_arch = "x86_64")]
             avx2: std::is_x86_feature_detected!("avx2"),
             springs: &model.springs,
-            layer_z: if model.params.planar && !super::direct::is_flat(&model.positions) {
+            layer_z: if !super::direct::is_flat(&model.positions) {
                 model.positions.iter().map(|p| p[2]).collect()
             } else {
                 Vec::new()
@@ -438,9 +439,9 @@ mod tests {
     }
 
     /// What each kernel computes on this processor, as bits.
-    fn numbers(kernel: &Kernel, positions: &[[f64; 3]]) -> Vec<u64> {
+    fn numbers<const D: usize>(kernel: &Kernel, positions: &[[f64; D]]) -> Vec<u64> {
         let n = positions.len();
-        let mut forces = vec![[0.0; 3]; n];
+        let mut forces = vec![[0.0; D]; n];
         let report = kernel.forces(positions, &mut forces);
         let mut numbers: Vec<f64> = forces.iter().flatten().copied().collect();
         numbers.push(report.max_force);
@@ -450,7 +451,8 @@ mod tests {
     }
 
     /// The AVX2 lanes against the portable ones (a processor without AVX2 has only the latter,
-    /// and the test says so).
+    /// and the test says so), in 3D and on x, y of a fabric in two layers (each mass at its
+    /// layer's z).
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn every_processor_gets_the_same_numbers() {
@@ -463,5 +465,15 @@ mod tests {
         let vector = numbers(&kernel, &positions);
         kernel.avx2 = false;
         assert_eq!(vector, numbers(&kernel, &positions));
+        let rib = crate::relax::test_support::half_milano();
+        let mut kernel = Kernel::new(&rib);
+        assert!(!kernel.layer_z.is_empty());
+        let on_x_y: Vec<[f64; 2]> = crate::relax::test_support::perturbed(&rib)
+            .iter()
+            .map(|p| [p[0], p[1]])
+            .collect();
+        let vector = numbers(&kernel, &on_x_y);
+        kernel.avx2 = false;
+        assert_eq!(vector, numbers(&kernel, &on_x_y));
     }
 }
