@@ -507,10 +507,7 @@ mod tests {
                 assert!(into.iter().zip(&x).all(|(a, b)| a[..] == b[..2]));
                 // The same numbers on one thread.
                 let mut z = vec![[0.0; 3]; n];
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(1)
-                    .build()
-                    .unwrap()
+                crate::relax::test_support::pool(1)
                     .install(|| laplacian.solve_into::<3, 3>(&rhs, &mut z));
                 assert_eq!(z, x);
             }

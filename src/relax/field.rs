@@ -136,7 +136,7 @@ impl<'m> ForceField<'m> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::relax::test_support::{bent_case, half_milano, perturbed, wide_tucks};
+    use crate::relax::test_support::{self, bent_case, half_milano, perturbed, wide_tucks};
 
     /// The forces that come with the energy are the forces alone, bit for bit, and the energy
     /// is `energy`'s, on one and two threads (above the hinges' parallel threshold).
@@ -150,10 +150,7 @@ mod tests {
             assert!(!field.springs_only());
             let mut energies = Vec::new();
             for threads in [1, 2] {
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .unwrap();
+                let pool = test_support::pool(threads);
                 let mut alone = vec![[0.0; 3]; positions.len()];
                 let report = pool.install(|| field.forces(positions, &mut alone));
                 let mut with = vec![[0.0; 3]; positions.len()];
@@ -197,10 +194,7 @@ mod tests {
             let field = ForceField::new(model);
             let flat: Vec<[f64; 2]> = positions.iter().map(|p| [p[0], p[1]]).collect();
             for threads in [1, 2] {
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(threads)
-                    .build()
-                    .unwrap();
+                let pool = test_support::pool(threads);
                 let mut in_3d = vec![[0.0; 3]; positions.len()];
                 let (report_3d, energy_3d) =
                     pool.install(|| field.forces_and_energy(positions, &mut in_3d));

@@ -588,10 +588,7 @@ mod tests {
             }
         }
         for threads in [1, 2] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
+            let pool = test_support::pool(threads);
             let mut gathered = vec![[0.5; 3]; positions.len()];
             pool.install(|| kernel.add_forces(&positions, &mut gathered));
             assert!(

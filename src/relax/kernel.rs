@@ -266,8 +266,7 @@ impl ForceReport {
     /// round to the same number, the one with the larger |F|² is the worst.
     #[inline(always)]
     fn note<const D: usize>(&mut self, i: usize, value: [f64; D]) {
-        let z = tensions::z(&value);
-        let squared = value[0] * value[0] + value[1] * value[1] + z * z;
+        let squared: f64 = value.iter().map(|v| v * v).sum();
         if worse(squared, self.max_force) {
             self.max_force = squared;
             self.worst_mass = i;
@@ -343,10 +342,7 @@ mod tests {
         let last = springs - 1;
         positions[model.springs.b[last] as usize] = positions[model.springs.a[last] as usize];
         for threads in [1, 2] {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .unwrap();
+            let pool = crate::relax::test_support::pool(threads);
             let mut forces = vec![[0.0; 3]; positions.len()];
             let report = pool.install(|| kernel.forces(&positions, &mut forces));
             let energy = pool.install(|| kernel.energy(&positions));

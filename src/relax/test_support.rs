@@ -11,6 +11,14 @@ pub(crate) fn model(text: &str) -> Model {
     crate::model::build(&diagram).model.unwrap()
 }
 
+/// A pool of `threads` threads, to show that a result does not depend on the thread count.
+pub(crate) fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+}
+
 /// Perturbed positions, so that every spring has a direction and a tension of its own.
 pub(crate) fn perturbed(model: &Model) -> Vec<[f64; 3]> {
     model

@@ -287,15 +287,7 @@ impl Kernel<'_> {
         }
         std::array::from_fn(|c| (sums[0][c] + sums[1][c]) + (sums[2][c] + sums[3][c]))
     }
-}
 
-/// A vector's z: its third coordinate, or 0 for one held as x, y.
-#[inline(always)]
-pub(super) fn z<const D: usize>(vector: &[f64; D]) -> f64 {
-    if D == 3 { vector[D - 1] } else { 0.0 }
-}
-
-impl Kernel<'_> {
     /// Mass `m`'s z at `point`: its third coordinate, or for a point held as x, y its layer's
     /// (0 on a fabric in one layer, whose z differences are 0 whatever its z).
     #[inline(always)]
