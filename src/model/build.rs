@@ -38,11 +38,54 @@ pub fn build_limited(diagram: &Diagram, max_springs: usize) -> Built {
             diagnostics,
         };
     }
+    diagnostics.extend(racked_crossings(diagram));
     let model = Builder::new(diagram).build();
     Built {
         model: Some(model),
         diagnostics,
     }
+}
+
+/// A warning for every racked row whose yarn, laid in the carriage's order at its racking,
+/// runs between two loops that stand the other way round at the gating's racking (a cast-on at
+/// rack -2 laying b3 left of f2, which stands right of it at rack 0): relaxed, such a piece of
+/// yarn can lie either way round, and where the loops are free to turn (at the row's ends) the
+/// fabric has an equilibrium for each (docs/model.md, "The hard cases").
+fn racked_crossings(diagram: &Diagram) -> Vec<Diagnostic> {
+    let gating = diagram.gating.row_racking();
+    let mut warnings = Vec::new();
+    for (r, row) in diagram.rows.iter().enumerate() {
+        let Some(rack) = row.rack else { continue };
+        let order = diagram.yarn_order(r);
+        let crossings = order
+            .windows(2)
+            .filter(|pair| {
+                let [u, v] = [pair[0], pair[1]].map(|i| diagram.loops[i].formed);
+                let laid = racked_position(v, rack) - racked_position(u, rack);
+                let standing = racked_position(v, gating) - racked_position(u, gating);
+                laid * standing < 0.0
+            })
+            .count();
+        if crossings == 0 {
+            continue;
+        }
+        warnings.push(
+            Diagnostic::warning(
+                "knit::racked_crossing",
+                format!(
+                    "at rack {rack} this row joins {crossings} pairs of its loops in the order opposite to where they stand at rack {gating}"
+                ),
+                row.span,
+            )
+            .with_label("its yarn doubles back across its loops")
+            .with_help(
+                "each such piece of yarn can relax either way round, so the fabric can have more \
+                 than one equilibrium; `knitc relax` returns the one its solver reaches (its \
+                 energy is in the summary; `--solver verlet` may reach another)",
+            ),
+        );
+    }
+    warnings
 }
 
 /// An upper bound on the springs, counted without building: every row joins its visited units

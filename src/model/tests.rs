@@ -2,15 +2,19 @@
 
 use super::*;
 
-fn model(text: &str) -> Model {
+fn built(text: &str) -> Built {
     let compiled = crate::compile("test.knit", text.as_bytes());
     assert!(
         !crate::diagnostics::has_errors(&compiled.diagnostics),
         "{:#?}",
         compiled.diagnostics
     );
-    let built = build(&compiled.diagram.unwrap());
-    assert!(built.diagnostics.is_empty());
+    build(&compiled.diagram.unwrap())
+}
+
+fn model(text: &str) -> Model {
+    let built = built(text);
+    assert!(built.diagnostics.is_empty(), "{:#?}", built.diagnostics);
     built.model.unwrap()
 }
 
@@ -284,13 +288,31 @@ fn a_loop_held_on_a_slider_is_placed_as_a_loop_moved_through_an_empty_needle() {
 }
 
 #[test]
+fn a_racked_row_whose_yarn_keeps_its_loops_order_is_not_warned_about() {
+    // At rack 1, b1 stands with f2 and b3 with f4: the yarn meets f2 b1 f4 b3, and no pair of
+    // them stands the other way round at rack 0 (b1 0, f2 1, b3 2, f4 3).
+    let text = "wales 4\nyarn a\n\
+                row a at rack 1 front \"-K-K\" back \"K-K-\"\n\
+                row a front \"-K-K\" back \"K-K-\"\n";
+    model(text);
+}
+
+#[test]
 fn a_racked_row_joins_its_needles_in_the_carriage_order_at_rest_lengths_of_its_racking() {
     // Half gauge: front on even wales, back on odd ones; at rack -2 b3 stands at 1, left of f2
     // (at 2), and b5 at 3: the yarn meets b3 f2 b5 f4 (column order is f2 b3 f4 b5).
     let text = "wales 5\nyarn a\nset bed_gap = 0.5\n\
                 row a at rack -2 front \"-K-K-\" back \"--K-K\"\n\
                 row a front \"-K-K-\" back \"--K-K\"\n";
-    let m = model(text);
+    let built = built(text);
+    // b3 -> f2 and b5 -> f4 run leftwards as laid, rightwards as the needles stand at rack 0.
+    let [warning] = &built.diagnostics[..] else {
+        panic!("{:#?}", built.diagnostics)
+    };
+    assert_eq!(warning.code, "knit::racked_crossing");
+    assert!(warning.message.contains(" 2 pairs "), "{}", warning.message);
+    assert!(text[warning.span.start as usize..].starts_with("row a at rack -2"));
+    let m = built.model.unwrap();
     // Masses in column order: f2 = 0, b3 = 1, f4 = 2, b5 = 3; then the next row 4..8.
     let yarn = springs(&m, SpringKind::Yarn);
     let g = 0.5f64;
@@ -341,10 +363,15 @@ fn a_row_at_the_gatings_own_racking_builds_the_plain_rows_model() {
         springs(&racked, SpringKind::Yarn)
     );
     // At -0.75 every back needle stands half a pitch left of its front one: b1 f1 b2 f2 b3 f3.
-    let left = model(&format!(
+    // Its yarn meets each pair the other way round than they stand at rack 0.25: warned.
+    let left = built(&format!(
         "{rib}{}",
         rows.replacen("row a", "row a at rack -0.75", 1)
     ));
+    let codes: Vec<_> = left.diagnostics.iter().map(|d| d.code).collect();
+    assert_eq!(codes, ["knit::racked_crossing"]);
+    assert!(left.diagnostics[0].message.contains(" 3 pairs "));
+    let left = left.model.unwrap();
     let g = 0.5f64;
     let half = (0.25 + g * g).sqrt();
     let yarn = springs(&left, SpringKind::Yarn);

@@ -15,7 +15,15 @@ fn build(name: &str, text: &[u8]) -> Model {
         .diagram
         .unwrap_or_else(|| panic!("{name}: {:#?}", compiled.diagnostics));
     let built = model::build(&diagram);
-    assert!(built.diagnostics.is_empty(), "{:#?}", built.diagnostics);
+    // The one warning an example draws: the half-gauge tube's crossed cast-on (docs/model.md).
+    let expected = |d: &knitc::diagnostics::Diagnostic| {
+        d.code == "knit::racked_crossing" && name.ends_with("halfgauge_tube.knit")
+    };
+    assert!(
+        built.diagnostics.iter().all(expected),
+        "{:#?}",
+        built.diagnostics
+    );
     built.model.unwrap()
 }
 

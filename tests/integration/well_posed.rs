@@ -362,6 +362,32 @@ fn the_three_by_three_cable_is_reported_as_one_of_several_equilibria() {
     assert!(rigid_distance(&verlet.positions, &auto.positions, 1.0) > 0.1);
 }
 
+/// The half-gauge tube's cast-on at rack -2 lays its yarn across six pairs of loops that
+/// stand the other way round at rack 0 (docs/model.md, "The hard cases"): the model says so
+/// where it is built, every route ends unfolded, and Verlet ends in another equilibrium, where
+/// the two end crossings lie as laid too (energy 1.248 against the default's 1.347).
+#[test]
+fn the_half_gauge_tubes_crossed_cast_on_is_reported_as_one_of_several_equilibria() {
+    let path = format!(
+        "{}/examples/halfgauge_tube.knit",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let compiled = knitc::compile("halfgauge_tube.knit", text.as_bytes());
+    let built = model::build(&compiled.diagram.unwrap());
+    let codes: Vec<_> = built.diagnostics.iter().map(|d| d.code).collect();
+    assert_eq!(codes, ["knit::racked_crossing"]);
+    assert!(built.diagnostics[0].message.contains(" 6 pairs "));
+    let [verlet, newton, auto] = three_routes(&built.model.unwrap());
+    for route in [&verlet, &newton, &auto] {
+        assert!(route.stats.converged, "{:?}", route.stats);
+        assert!(route.stats.folds.unfolded(), "{:?}", route.stats.folds);
+    }
+    assert!(rigid_distance(&newton.positions, &auto.positions, 1.0) < 1e-6);
+    assert!(verlet.stats.energy < 0.95 * auto.stats.energy);
+    assert!(rigid_distance(&verlet.positions, &auto.positions, 1.0) > 0.1);
+}
+
 /// The hinges' forces are summed in hinge order whatever the thread count: a fabric with
 /// more hinges than the kernel's parallel threshold relaxes to the same bits on one thread and
 /// on two (Verlet's first 40 steps, then the default).
