@@ -30,3 +30,5 @@ render half_milano 1-12,1-24 760
 render full_cardigan 1-12,1-33 760
 render eyelet_lace , 800
 render fully_fashioned , 800
+render slider_cable , 760
+render halfgauge_tube , 760

@@ -1,5 +1,5 @@
 //! The paper's effects, on the relaxed version 2 examples: each threshold is set from the
-//! measured value with a margin (docs/model.md gives the figures).
+//! measured value with a margin (each test's comment gives the figures).
 
 use knitc::diagram::Bed;
 use knitc::model::{Model, SpringKind};
