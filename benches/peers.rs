@@ -19,7 +19,7 @@ use serde_json::Value;
 
 #[path = "common/patterns.rs"]
 mod patterns;
-use patterns::tuck_pattern;
+use patterns::{tuck_every_fourth_row, tuck_pattern};
 
 fn build(name: &str, text: &[u8]) -> Model {
     let diagram = knitc::compile(name, text)
@@ -313,6 +313,10 @@ fn main() {
         ("tiny_cable", example(root, "tiny_cable")),
         ("birdseye_jacquard", example(root, "birdseye_jacquard")),
         ("tucks_100x100", tuck_pattern(100, 100)),
+        (
+            "tucks_100x100_every_fourth_row",
+            tuck_every_fourth_row(100, 100),
+        ),
     ];
     let default_solver = RelaxOptions::default().solver;
     let mut versions = String::new();

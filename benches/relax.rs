@@ -13,7 +13,7 @@ use knitc::relax::{ForceField, Kernel, RelaxOptions, Solver, relax};
 
 #[path = "common/patterns.rs"]
 mod patterns;
-use patterns::{rows_pattern, tuck_pattern};
+use patterns::{rows_pattern, tuck_every_fourth_row, tuck_pattern};
 
 fn kernel(c: &mut Criterion) {
     let mut group = c.benchmark_group("force_kernel");
@@ -102,26 +102,39 @@ fn time_to_tolerance(c: &mut Criterion) {
     let mut group = c.benchmark_group("relax_100x100_tucks");
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(10));
-    let model = tuck_pattern(100, 100);
+    for (name, model) in [
+        ("", tuck_pattern(100, 100)),
+        ("every_fourth_row/", tuck_every_fourth_row(100, 100)),
+    ] {
+        time_patterns_solvers(&mut group, name, &model);
+    }
+    group.finish();
+}
+
+/// Verlet and `auto` on one pattern, their ids prefixed by `name`.
+fn time_patterns_solvers(
+    group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    name: &str,
+    model: &knitc::model::Model,
+) {
     for solver in [Solver::Verlet, Solver::Auto] {
         let options = RelaxOptions {
             solver,
             ..RelaxOptions::default()
         };
-        let result = relax(&model, &options);
+        let result = relax(model, &options);
         eprintln!(
-            "{}: {} masses, {} steps, residual {:.2e}, estimated error {:.2e} pitches",
+            "{name}{}: {} masses, {} steps, residual {:.2e}, estimated error {:.2e} pitches",
             solver.name(),
             model.masses.len(),
             result.stats.steps,
             result.stats.residual,
             result.stats.error_estimate
         );
-        group.bench_function(solver.name(), |b| {
-            b.iter(|| black_box(relax(&model, &options)))
+        group.bench_function(format!("{name}{}", solver.name()), |b| {
+            b.iter(|| black_box(relax(model, &options)))
         });
     }
-    group.finish();
 }
 
 /// A fabric whose Verlet creeps: `auto` is Verlet with checks for most of the run.
