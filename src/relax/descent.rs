@@ -14,7 +14,7 @@
 
 use std::collections::VecDeque;
 
-use super::direct::{Laplacian, NARROW_LAPLACIAN_MASSES, is_flat};
+use super::direct::{Laplacian, is_flat};
 use super::dots::{DotPair, dots};
 use super::kernel::for_each_mass;
 use super::{DescentParams, Kernel, Progress, Run, Solver, no_higher};
@@ -40,7 +40,8 @@ pub(crate) enum Outcome {
 }
 
 /// Local–global descent from the run's state until ρ < tolerance, or until
-/// `params.stall` steps in a row have not halved the least residual yet seen: Anderson
+/// `params.stall` steps in a row have not brought the residual below
+/// `params.progress_fraction` of the least yet seen: Anderson
 /// mixing creeps where the fabric buckles slowly (the Laplacian knows nothing of a spring's
 /// lack of transverse stiffness).
 pub(crate) fn run<const P: usize>(
@@ -61,11 +62,12 @@ pub(crate) fn run<const P: usize>(
     }
 }
 
-/// The factored spring Laplacian of the descent (in f32 above `NARROW_LAPLACIAN_MASSES`); it
+/// The factored spring Laplacian of the descent (in f32 above
+/// `DescentParams::narrow_laplacian_above_masses`); it
 /// depends on the springs only, not on the positions.
 fn spring_laplacian(kernel: &Kernel, wale_pitch: f64, params: &DescentParams) -> Option<Laplacian> {
     let unit = kernel.k_yarn(wale_pitch);
-    let narrow = kernel.masses() > NARROW_LAPLACIAN_MASSES;
+    let narrow = kernel.masses() > params.narrow_laplacian_above_masses;
     Laplacian::new(kernel, params.laplacian_shift * unit, narrow)
 }
 
@@ -81,7 +83,7 @@ fn descend_in<const P: usize, const D: usize>(
 ) -> Outcome {
     let n = run.positions.len();
     let mut energy = run.energy(&run.positions);
-    let mut mixer = Mixer::<D>::new(params.history);
+    let mut mixer = Mixer::<D>::new(params.history, params.gram_regularization);
     // The plain step f = L⁻¹·F and positions g = x + f of this iteration and the last.
     let mut step = vec![[0.0; D]; n];
     let mut plain = vec![[0.0; D]; n];
@@ -94,7 +96,7 @@ fn descend_in<const P: usize, const D: usize>(
             run.fail("a force became non-finite");
             return Outcome::Failed;
         }
-        if residual < 0.5 * least {
+        if residual < params.progress_fraction * least {
             (least, least_at) = (residual, run.steps);
         }
         if run.steps - least_at >= params.stall {
@@ -165,6 +167,8 @@ fn place<const D: usize, const P: usize>(
 struct Mixer<const D: usize> {
     /// How many (Δg, Δf) it keeps.
     capacity: usize,
+    /// `DescentParams::gram_regularization`.
+    regularization: f64,
     /// (Δg, Δf), oldest first.
     history: VecDeque<Pair<D>>,
     /// ΔfₐᵀΔf_b, in the order of `history`.
@@ -174,9 +178,10 @@ struct Mixer<const D: usize> {
 }
 
 impl<const D: usize> Mixer<D> {
-    fn new(capacity: usize) -> Mixer<D> {
+    fn new(capacity: usize, regularization: f64) -> Mixer<D> {
         Mixer {
             capacity,
+            regularization,
             history: VecDeque::new(),
             gram: VecDeque::new(),
             right: Vec::new(),
@@ -255,7 +260,12 @@ impl<const D: usize> Mixer<D> {
         debug_assert_eq!(self.right.len(), m);
         let largest = (0..m).map(|a| self.gram[a][a]).fold(0.0, f64::max);
         let gram = nalgebra::DMatrix::from_fn(m, m, |a, b| {
-            self.gram[a][b] + if a == b { 1e-12 * largest } else { 0.0 }
+            self.gram[a][b]
+                + if a == b {
+                    self.regularization * largest
+                } else {
+                    0.0
+                }
         });
         let right = nalgebra::DVector::from_fn(m, |a, _| self.right[a]);
         self.right.clear();

@@ -19,11 +19,6 @@ use faer::{Conj, MatMut, Par, Side};
 use super::Kernel;
 use super::triangular::{self, Factor, Layout, Split};
 
-/// Largest model (masses) whose Hessian is factored; above it the factor would take gigabytes
-/// (about 1 KiB per mass at 10⁵ masses, growing as log n), and `auto` and `newton` take the
-/// local–global descent.
-pub const MAX_DIRECT_MASSES: usize = 300_000;
-
 /// A fabric whose z never moves: one lying in one plane z = const (a single-bed fabric: every
 /// spring force lies in that plane), or one whose run holds x, y alone (a planar model).
 pub(crate) fn is_flat<const D: usize>(positions: &[[f64; D]]) -> bool {
@@ -150,7 +145,7 @@ impl LaplacianMatrix {
 
     /// Factors the assembled values with faer's f32 arithmetic: the factor and the scratch
     /// take half the memory of an f64 factorization, which is the peak of a run above
-    /// `NARROW_LAPLACIAN_MASSES` masses (the f64 matrix stays, for the fallback). None if f32
+    /// `DescentParams::narrow_laplacian_above_masses` masses (the f64 matrix stays, for the fallback). None if f32
     /// does not keep it positive definite (then the caller factors in f64 and rounds).
     fn factor_values_in_f32(&mut self) -> Option<Numbers> {
         let values: Vec<f32> = self.values.iter().map(|&v| v as f32).collect();
@@ -234,11 +229,6 @@ fn scratch<T: ComplexField>(symbolic: &SymbolicCholesky<u32>) -> Option<MemBuffe
     let factorization = symbolic.factorize_numeric_llt_scratch::<T>(Par::Seq, Default::default());
     MemBuffer::try_new(factorization.or(one_column)).ok()
 }
-
-/// Above this many masses a Laplacian is factored in f32: there its factor is the descent's
-/// peak of memory and reading it most of the descent's time, and the descent's fixed point
-/// does not depend on it (figures in docs/decisions.md, "Sparse factors").
-pub const NARROW_LAPLACIAN_MASSES: usize = 20_000;
 
 /// The spring Laplacian L + shift·I, L = Σ k·(e_i − e_j)(e_i − e_j)ᵀ over springs,
 /// factored: it does not depend on the positions, so one factorization serves a whole

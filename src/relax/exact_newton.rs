@@ -203,7 +203,7 @@ pub(crate) fn run<const P: usize>(
             if sufficient || (t == 1.0 && no_higher(trial_energy, energy)) {
                 break Some((trial, trial_energy));
             }
-            t *= 0.5;
+            t *= params.backtracking;
             if t < params.smallest_fraction {
                 break None;
             }

@@ -386,16 +386,21 @@ impl<'m> HingeKernel<'m> {
     }
 
     /// Adds to `bound[m]` a bound on the hinges' share of row m of the stiffness matrix, for
-    /// the stable Δt: each hinge's Hessian scale k·(1/|e₁| + 1/|e₂|)², counted as if both
-    /// edges had shortened to a quarter of their initial length (16×; MODEL.md §4), and
-    /// twice, as the springs' 2·k.
-    pub fn add_stiffness_bound<const D: usize>(&self, positions: &[[f64; D]], bound: &mut [f64]) {
+    /// the stable Δt: each hinge's Hessian scale k·(1/|e₁| + 1/|e₂|)², counted `margin` times
+    /// for edges that shorten while relaxing (`VerletParams::hinge_margin`), and twice, as the
+    /// springs' 2·k.
+    pub fn add_stiffness_bound<const D: usize>(
+        &self,
+        positions: &[[f64; D]],
+        margin: f64,
+        bound: &mut [f64],
+    ) {
         for h in 0..self.len() {
             let Some(s) = self.state(h, positions) else {
                 continue;
             };
             let inverse = s.e1[0].hypot(s.e1[1]).recip() + s.e2[0].hypot(s.e2[1]).recip();
-            let scale = 2.0 * 16.0 * self.k[h] * inverse * inverse;
+            let scale = 2.0 * margin * self.k[h] * inverse * inverse;
             for m in self.masses(h) {
                 bound[m as usize] += scale;
             }

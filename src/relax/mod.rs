@@ -6,7 +6,7 @@
 //! spring Laplacian for the whole run). `auto`, the default, is the shortest route to the
 //! equilibrium: on a version 2 model (one equilibrium) Newton from the start (from where the
 //! descent stopped above `DescentParams::auto_above_masses`), Verlet from where it stopped if
-//! it stalls, and the descent alone above `MAX_DIRECT_MASSES`; on a version 1
+//! it stalls, and the descent alone above `NewtonParams::max_direct_masses`; on a version 1
 //! model, whose equilibrium depends on the path taken (docs/model.md), the paper's Verlet.
 //! Every converged run reports an estimate of its remaining displacement error: one Newton
 //! step from the final state.
@@ -77,10 +77,16 @@ impl Solver {
 /// How to relax; `None` fields fall back to the model's parameters (the file's `set` values).
 #[derive(Clone, Debug, PartialEq)]
 pub struct RelaxOptions {
+    /// The solver (`auto`: the shortest route to the equilibrium, the module's doc).
     pub solver: Solver,
+    /// The run converges when ρ = max |F| / (k_yarn·p) is below this (MODEL.md §4).
     pub tolerance: Option<f64>,
+    /// Verlet's and FIRE's time step; 0 or `None` chooses the stable one
+    /// (`VerletParams::stability_fraction` of the Gershgorin bound).
     pub dt: Option<f64>,
+    /// Verlet's damping c, in x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt².
     pub damping: Option<f64>,
+    /// The budget of time steps plus Newton iterations, over every solver of the route.
     pub max_steps: Option<u64>,
     /// Refuse a `dt` above the stability bound instead of clamping it.
     pub strict: bool,
@@ -92,8 +98,79 @@ pub struct RelaxOptions {
     pub estimate_error: bool,
     /// Newton on the exact Hessian, the version 2 default.
     pub newton: NewtonParams,
-    /// The local–global descent (`anderson`, and `auto` above `MAX_DIRECT_MASSES`).
+    /// The local–global descent (`anderson`, and `auto` above
+    /// `NewtonParams::max_direct_masses`).
     pub descent: DescentParams,
+    /// The paper's damped Verlet: its automatic Δt (FIRE's too) and divergence test.
+    pub verlet: VerletParams,
+    /// FIRE's adaptive step and mixing.
+    pub fire: FireParams,
+}
+
+/// The numbers of the paper's damped Verlet (`verlet.rs`) and of the Δt that Verlet and FIRE
+/// take when none is given.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VerletParams {
+    /// The automatic Δt is this fraction of 2·sqrt(m/λ̄), the Gershgorin bound beyond which
+    /// Verlet's undamped step grows (MODEL.md §4): a margin for the stiffness that grows as
+    /// springs stretch.
+    pub stability_fraction: f64,
+    /// The Δt bound counts each hinge's Hessian scale k·(1/|e₁| + 1/|e₂|)² this many times,
+    /// as if both edges had shortened to a quarter of their initial length (16×, MODEL.md
+    /// §4): hinges stiffen as their edges shorten, and with less Verlet diverged on the
+    /// independent implementation's examples.
+    pub hinge_margin: f64,
+    /// An energy above this multiple of the starting energy (plus one unit) is a
+    /// divergence: damped Verlet from rest never gains energy while stable, so such growth
+    /// is the instability, caught long before a number overflows.
+    pub energy_growth: f64,
+}
+
+impl Default for VerletParams {
+    fn default() -> VerletParams {
+        VerletParams {
+            stability_fraction: 0.9,
+            hinge_margin: 16.0,
+            energy_growth: 1e3,
+        }
+    }
+}
+
+/// The numbers of FIRE (`verlet::fire`): the values of Bitzek et al., "Structural relaxation
+/// made simple" (2006), with Δt bounded by multiples of the run's Δt.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FireParams {
+    /// The largest step, in units of the run's Δt: FIRE's inertia tolerates steps beyond
+    /// Verlet's stable one while it goes downhill, and an uphill step cuts it again.
+    pub dt_max: f64,
+    /// The smallest step, in units of the run's Δt (FIRE 2.0's floor): repeated cuts stop
+    /// there so the run keeps moving.
+    pub dt_min: f64,
+    /// The mixing α of the velocity towards the force after a reset (Bitzek's α_start).
+    pub alpha_start: f64,
+    /// Downhill steps in a row (power F·v > 0) before the step grows and α decays (N_min):
+    /// the dynamics first settles on a direction.
+    pub downhill_steps: u32,
+    /// The step's growth on each further downhill step (f_inc).
+    pub dt_growth: f64,
+    /// α's decay on each further downhill step (f_α): ever more inertia along a good path.
+    pub alpha_decay: f64,
+    /// The step's cut when the power turns uphill (f_dec), the velocity reset to 0.
+    pub dt_cut: f64,
+}
+
+impl Default for FireParams {
+    fn default() -> FireParams {
+        FireParams {
+            dt_max: 4.0,
+            dt_min: 0.02,
+            alpha_start: 0.1,
+            downhill_steps: 5,
+            dt_growth: 1.1,
+            alpha_decay: 0.99,
+            dt_cut: 0.5,
+        }
+    }
 }
 
 /// The numbers of the local–global descent with Anderson mixing (`descent.rs`).
@@ -107,11 +184,22 @@ pub struct DescentParams {
     /// (rigid translations), and the forces have no net part, so the shift changes nothing
     /// else.
     pub laplacian_shift: f64,
-    /// Steps in a row without halving the least residual yet seen after which the descent
-    /// gives up (Newton or Verlet finishes): it creeps where a fabric buckles slowly.
+    /// Steps in a row without progress (`progress_fraction`) after which the descent gives
+    /// up (Newton or Verlet finishes): it creeps where a fabric buckles slowly.
     pub stall: u64,
+    /// A residual below this fraction of the least yet seen is progress: a halving, so that
+    /// the small ups and downs of a creeping descent do not count.
+    pub progress_fraction: f64,
+    /// The Anderson mixing's Gram matrix gets this fraction of its largest diagonal entry
+    /// added to its diagonal (Tikhonov): two nearly parallel step differences make it
+    /// singular to rounding, and its Cholesky factor would then mix by huge weights.
+    pub gram_regularization: f64,
+    /// Above this many masses the Laplacian is factored in f32: there its factor is the
+    /// descent's peak of memory and reading it most of the descent's time, and the descent's
+    /// fixed point does not depend on it (figures in docs/decisions.md, "Sparse factors").
+    pub narrow_laplacian_above_masses: usize,
     /// Above this many masses `auto` descends first on a version 2 model, and Newton finishes
-    /// from there (within `MAX_DIRECT_MASSES`): the descent's steps cost a pass over the
+    /// from there (within `NewtonParams::max_direct_masses`): the descent's steps cost a pass over the
     /// masses and its one factorization a fraction of the Hessian's, where Newton's four or
     /// five factorizations grow as masses^1.5. On the generated tuck patterns the descent
     /// first is faster from 2 340 masses on; below, Newton alone is as fast and never meets
@@ -125,6 +213,9 @@ impl Default for DescentParams {
             history: 3,
             laplacian_shift: 1e-8,
             stall: 100,
+            progress_fraction: 0.5,
+            gram_regularization: 1e-12,
+            narrow_laplacian_above_masses: 20_000,
             auto_above_masses: 2_000,
         }
     }
@@ -153,7 +244,10 @@ pub struct NewtonParams {
     /// The line search's sufficient decrease: the energy must fall by this fraction of the
     /// step's predicted first-order decrease (Armijo).
     pub armijo: f64,
-    /// The line search halves the step down to this fraction of it before it raises the
+    /// Each refusal of the line search multiplies the step by this (backtracking): halving
+    /// reaches `smallest_fraction` in a few energy evaluations.
+    pub backtracking: f64,
+    /// The line search shortens the step down to this fraction of it before it raises the
     /// shift instead.
     pub smallest_fraction: f64,
     /// After a full step the next one is solved by conjugate gradients preconditioned with
@@ -164,6 +258,10 @@ pub struct NewtonParams {
     /// Those iterations stop when the residual of H·δ = F is this fraction of |F|: the step is
     /// then the Newton step to about that fraction, so it still bounds the displacement error.
     pub preconditioned_tolerance: f64,
+    /// The largest model (masses) whose Hessian is factored; above it the factor would take
+    /// gigabytes (about 1 KiB per mass at 10⁵ masses, growing as log n), and `auto` and
+    /// `newton` take the local–global descent, and no error is estimated.
+    pub max_direct_masses: usize,
 }
 
 impl Default for NewtonParams {
@@ -175,9 +273,11 @@ impl Default for NewtonParams {
             shift_ceiling: 1e8,
             longest_step: 0.5,
             armijo: 1e-4,
+            backtracking: 0.5,
             smallest_fraction: 1e-4,
             preconditioned_iterations: 4,
             preconditioned_tolerance: 1e-3,
+            max_direct_masses: 300_000,
         }
     }
 }
@@ -195,6 +295,8 @@ impl Default for RelaxOptions {
             estimate_error: true,
             newton: NewtonParams::default(),
             descent: DescentParams::default(),
+            verlet: VerletParams::default(),
+            fire: FireParams::default(),
         }
     }
 }
@@ -315,16 +417,18 @@ fn route<const D: usize>(
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let newton_route = match options.solver {
-        Solver::Verlet => return verlet::run(run, dt, progress),
-        Solver::Fire => return verlet::fire(run, dt, progress),
-        Solver::Anderson => return descent_then_verlet(run, dt, &options.descent, progress),
-        Solver::Auto if run.model.version() == 1 => return verlet::run(run, dt, progress),
+        Solver::Verlet => return verlet::run(run, dt, &options.verlet, progress),
+        Solver::Fire => return verlet::fire(run, dt, &options.fire, progress),
+        Solver::Anderson => return descent_then_verlet(run, dt, options, progress),
+        Solver::Auto if run.model.version() == 1 => {
+            return verlet::run(run, dt, &options.verlet, progress);
+        }
         Solver::Newton | Solver::Auto => options.solver,
     };
-    if run.positions.len() > direct::MAX_DIRECT_MASSES {
+    if run.positions.len() > options.newton.max_direct_masses {
         // Too large to factor the Hessian: the local–global descent (its spring Laplacian
         // factored once; the forces and energy with the hinges).
-        return descent_then_verlet(run, dt, &options.descent, progress);
+        return descent_then_verlet(run, dt, options, progress);
     }
     let outcome = if newton_route == Solver::Auto
         && run.positions.len() > options.descent.auto_above_masses
@@ -334,7 +438,7 @@ fn route<const D: usize>(
         exact_newton::run(run, &options.newton, progress)
     };
     if outcome == exact_newton::Outcome::Stalled && newton_route == Solver::Auto {
-        verlet::run(run, dt, progress);
+        verlet::run(run, dt, &options.verlet, progress);
     }
 }
 
@@ -369,16 +473,16 @@ fn newton_after_descent<const D: usize>(
 fn descent_then_verlet<const D: usize>(
     run: &mut Run<'_, D>,
     dt: f64,
-    params: &DescentParams,
+    options: &RelaxOptions,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
-    let outcome = descent::run(run, params, progress);
+    let outcome = descent::run(run, &options.descent, progress);
     if outcome != descent::Outcome::Converged
         && run.failure.is_none()
         && !run.cancelled
         && run.steps < run.max_steps
     {
-        verlet::run(run, dt, progress);
+        verlet::run(run, dt, &options.verlet, progress);
     }
 }
 
@@ -536,12 +640,15 @@ impl<'a, const D: usize> Run<'a, D> {
     /// Δt: automatic from the Gershgorin bound, or the user's, clamped (or refused).
     fn time_step(&self, options: &RelaxOptions, diagnostics: &mut Vec<Diagnostic>) -> Option<f64> {
         let mut rows = self.kernel.stiffness_rows();
-        self.hinges.add_stiffness_bound(&self.positions, &mut rows);
+        let params = &options.verlet;
+        self.hinges
+            .add_stiffness_bound(&self.positions, params.hinge_margin, &mut rows);
         let lambda = rows.into_iter().fold(0.0, f64::max);
         if lambda <= 0.0 {
             return Some(1.0); // no springs: nothing moves
         }
-        let bound = 0.9 * 2.0 * (self.mass / lambda).sqrt();
+        let fraction = params.stability_fraction;
+        let bound = fraction * 2.0 * (self.mass / lambda).sqrt();
         let asked = options.dt.unwrap_or(0.0);
         if asked <= 0.0 {
             return Some(bound);
@@ -550,7 +657,7 @@ impl<'a, const D: usize> Run<'a, D> {
             return Some(asked);
         }
         let message = format!(
-            "dt = {asked} is above the stability bound {bound:.6} (0.9·2·sqrt(m/λ̄), λ̄ = {lambda:.6})"
+            "dt = {asked} is above the stability bound {bound:.6} ({fraction}·2·sqrt(m/λ̄), λ̄ = {lambda:.6})"
         );
         if options.strict {
             diagnostics.push(
@@ -632,7 +739,7 @@ impl<'a, const D: usize> Run<'a, D> {
             // Estimated only for converged runs: far from equilibrium one Newton step says
             // little, and on a huge model it costs as much as many time steps.
             // Above the direct solver's limit the factor would not fit: not estimated.
-            self.error_estimate = (model.masses.len() <= direct::MAX_DIRECT_MASSES)
+            self.error_estimate = (model.masses.len() <= options.newton.max_direct_masses)
                 .then(|| exact_newton::estimate(&mut self, &options.newton));
         }
         let converged = self.residual() < self.tolerance && !self.cancelled;
@@ -731,7 +838,12 @@ pub(crate) fn moved<const D: usize>(positions: &[[f64; D]], step: &[[f64; D]]) -
         .collect()
 }
 
+/// The rounding of an energy summed over a model's springs and hinges, relative to its size
+/// (about 50 ulps): slack for comparing two sums, not a parameter of any method, which
+/// would let the energy rise.
+const ENERGY_ROUNDING: f64 = 1e-14;
+
 /// Whether `energy` is no higher than `before`, within the rounding of an energy sum.
 pub(crate) fn no_higher(energy: f64, before: f64) -> bool {
-    energy <= before + 1e-14 * before.abs().max(1.0)
+    energy <= before + ENERGY_ROUNDING * before.abs().max(1.0)
 }

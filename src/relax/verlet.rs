@@ -1,18 +1,17 @@
 //! Time-stepping solvers: the paper's damped position Verlet, and FIRE.
 
 use super::kernel::for_each_mass;
-use super::{Progress, Run, Solver};
+use super::{FireParams, Progress, Run, Solver, VerletParams};
 
 /// Steps between progress reports and energy checks.
 const REPORT_EVERY: u64 = 128;
-/// Energy above this multiple of the starting energy (plus one unit) means divergence.
-const ENERGY_GROWTH: f64 = 1e3;
 
 /// Damped position Verlet (MODEL.md §4):
 /// x_{t+1} = x_t + (1 − c·Δt/m)·(x_t − x_{t−1}) + (F/m)·Δt², from rest.
 pub(crate) fn run<const D: usize>(
     run: &mut Run<'_, D>,
     dt: f64,
+    params: &VerletParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let n = run.positions.len();
@@ -39,7 +38,7 @@ pub(crate) fn run<const D: usize>(
         }
         if run.steps.is_multiple_of(REPORT_EVERY) && run.steps > 0 {
             let energy = run.energy(&run.positions);
-            if !energy.is_finite() || energy > ENERGY_GROWTH * (start_energy + 1.0) {
+            if !energy.is_finite() || energy > params.energy_growth * (start_energy + 1.0) {
                 run.fail(format!(
                     "the energy grew from {start_energy:.3e} to {energy:.3e}"
                 ));
@@ -79,17 +78,18 @@ fn must_stop<const D: usize>(run: &mut Run<'_, D>, last_finite: &[[f64; D]]) -> 
 
 /// FIRE (fast inertial relaxation engine, Bitzek et al. 2006, with the 2020 "FIRE 2.0"
 /// half-step correction): dynamics whose velocity is steered along the force and reset when it
-/// points uphill, with an adaptive time step.
+/// points uphill, with an adaptive time step (`FireParams`).
 pub(crate) fn fire<const D: usize>(
     run: &mut Run<'_, D>,
     dt: f64,
+    params: &FireParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
     let n = run.positions.len();
     let mut velocity = vec![[0.0f64; D]; n];
-    let (dt_max, dt_min) = (4.0 * dt, 0.02 * dt);
+    let (dt_max, dt_min) = (params.dt_max * dt, params.dt_min * dt);
     let mut step_dt = dt;
-    let mut alpha = 0.1;
+    let mut alpha = params.alpha_start;
     let mut downhill = 0u32;
     let mut last_finite = run.positions.clone();
     loop {
@@ -110,16 +110,17 @@ pub(crate) fn fire<const D: usize>(
             .sum();
         if power > 0.0 {
             downhill += 1;
-            if downhill > 5 {
-                step_dt = (step_dt * 1.1).min(dt_max);
-                alpha *= 0.99;
+            if downhill > params.downhill_steps {
+                step_dt = (step_dt * params.dt_growth).min(dt_max);
+                alpha *= params.alpha_decay;
             }
         } else {
             downhill = 0;
-            step_dt = (step_dt * 0.5).max(dt_min);
-            alpha = 0.1;
+            step_dt = (step_dt * params.dt_cut).max(dt_min);
+            alpha = params.alpha_start;
             for (x, v) in run.positions.iter_mut().zip(velocity.iter_mut()) {
                 for c in 0..D {
+                    // FIRE 2.0's correction: back half a step from where it went uphill.
                     x[c] -= 0.5 * step_dt * v[c];
                     v[c] = 0.0;
                 }
