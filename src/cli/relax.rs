@@ -101,6 +101,7 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
             row_flips: relaxed.stats.folds.row_flips,
             layer_crossings: relaxed.stats.folds.layer_crossings,
             zigzag_degrees: relaxed.stats.folds.zigzag_degrees,
+            collapsed_hinges: relaxed.stats.collapsed_hinges,
         };
         let result = if path == "-" {
             model::json::write_json(&model, Some((&relaxed.positions, &stats)), &mut output.out)

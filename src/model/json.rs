@@ -22,6 +22,9 @@ pub struct RelaxStats {
     pub row_flips: usize,
     pub layer_crossings: usize,
     pub zigzag_degrees: f64,
+    /// Hinges left without force in the last evaluation for an edge shorter than 1e-12·p
+    /// (MODEL.md §4): a nonzero count says the equilibrium has coincident masses.
+    pub collapsed_hinges: usize,
 }
 
 /// Writes the model as JSON; `relaxed` adds the equilibrium positions and the run's stats.

@@ -311,7 +311,12 @@ fn relax_prints_a_summary_and_writes_relaxed_json() {
     assert_eq!(value["stats"]["converged"], true);
     assert!(value["stats"]["residual"].as_f64().unwrap() < 1e-9);
     assert_eq!(value["version"], 2);
-    for key in ["inverted_wales", "row_flips", "layer_crossings"] {
+    for key in [
+        "inverted_wales",
+        "row_flips",
+        "layer_crossings",
+        "collapsed_hinges",
+    ] {
         assert_eq!(value["stats"][key], 0, "{key}");
     }
     assert!(value["stats"]["zigzag_degrees"].as_f64().unwrap() < 5.0);

@@ -435,3 +435,35 @@ fn the_descent_first_route_ends_where_newton_alone_ends() {
     let route = relax::relax(&wide, &RelaxOptions::default()).stats;
     assert!(route.steps > 20 && route.factorizations <= 3, "{route:?}");
 }
+
+/// A hinge whose edge collapses (two masses of its chain at one point, the edge without a
+/// direction) is counted and left without force, never a NaN (issue #22): in one evaluation,
+/// in a run's statistics, and through a whole relaxation from there.
+#[test]
+fn a_collapsed_hinge_is_counted_and_every_number_stays_finite() {
+    let mut model = example("tiny_tuck.knit");
+    assert_eq!(model.version(), 2);
+    let (a, b) = (model.hinges.a[0] as usize, model.hinges.b[0] as usize);
+    model.positions[a] = model.positions[b];
+    let field = relax::ForceField::new(&model);
+    let mut forces = vec![[0.0; 3]; model.masses.len()];
+    let report = field.forces(&model.positions, &mut forces);
+    assert!(report.collapsed_hinges > 0);
+    assert!(forces.iter().flatten().all(|f| f.is_finite()));
+    assert!(field.energy(&model.positions).is_finite());
+    // With no step allowed, the run's last evaluation is at the collapsed start.
+    let stopped = relax::relax(
+        &model,
+        &RelaxOptions {
+            max_steps: Some(0),
+            estimate_error: false,
+            ..RelaxOptions::default()
+        },
+    );
+    assert!(stopped.stats.collapsed_hinges > 0, "{:?}", stopped.stats);
+    assert!(stopped.stats.residual.is_finite() && stopped.stats.energy.is_finite());
+    assert!(stopped.positions.iter().flatten().all(|c| c.is_finite()));
+    let relaxed = relax::relax(&model, &RelaxOptions::default());
+    assert!(relaxed.stats.residual.is_finite() && relaxed.stats.energy.is_finite());
+    assert!(relaxed.positions.iter().flatten().all(|c| c.is_finite()));
+}
