@@ -88,7 +88,8 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
     compiled.syntax = Default::default();
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let options = args.options();
-    let relaxed = relax_with_progress(&model, &options);
+    let mut relaxed = relax_with_progress(&model, &options);
+    relax::point_at_front_end_causes(&mut relaxed.diagnostics, &compiled.diagnostics);
     output.diagnostics(&compiled.source, &relaxed.diagnostics);
     if let Some(path) = &args.output {
         let stats = JsonStats {

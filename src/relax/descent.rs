@@ -49,6 +49,7 @@ pub(crate) fn run<const P: usize>(
     params: &DescentParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) -> Outcome {
+    run.ran.push(Solver::Anderson);
     let Some(mut laplacian) = spring_laplacian(run.kernel, run.wale_pitch, params) else {
         run.factorizations += 1;
         return Outcome::Failed;

@@ -124,8 +124,20 @@ fn preconditioned_step<const P: usize>(
 
 /// Runs Newton from the run's state until ρ is below the tolerance and the last step
 /// moved no mass more than the displacement tolerance (an exact step wherever the Hessian is
-/// positive definite there).
+/// positive definite there); a stall is recorded on the run, for its diagnostics.
 pub(crate) fn run<const P: usize>(
+    run: &mut Run<'_, P>,
+    params: &NewtonParams,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Outcome {
+    run.ran.push(Solver::Newton);
+    let outcome = iterate(run, params, progress);
+    run.newton_stalled |= outcome == Outcome::Stalled;
+    outcome
+}
+
+/// Newton's iterations (`run`).
+fn iterate<const P: usize>(
     run: &mut Run<'_, P>,
     params: &NewtonParams,
     progress: &mut dyn FnMut(&Progress) -> bool,

@@ -11,6 +11,7 @@
 //! Every converged run reports an estimate of its remaining displacement error: one Newton
 //! step from the final state.
 
+mod advice;
 mod compare;
 mod descent;
 mod direct;
@@ -33,6 +34,7 @@ use std::time::Instant;
 
 use crate::diagnostics::{Diagnostic, Setting, Span};
 use crate::model::Model;
+pub use advice::point_at_front_end_causes;
 #[doc(hidden)]
 pub use compare::{
     VERLET_REFERENCE_TOLERANCE, place_in_plane, rigid_distance, verlet_reference_options,
@@ -514,6 +516,10 @@ pub(crate) struct Run<'a, const D: usize> {
     pub failure: Option<(u64, usize, String)>,
     /// Pitches, and whether the Newton step solved the exact Hessian (`RelaxStats`).
     pub error_estimate: Option<(f64, bool)>,
+    /// The solvers that ran, in order: the diagnostics' help names only the others.
+    pub ran: Vec<Solver>,
+    /// Newton found no downhill step even at its largest shift.
+    pub newton_stalled: bool,
 }
 
 impl<'a, const D: usize> Run<'a, D> {
@@ -563,6 +569,8 @@ impl<'a, const D: usize> Run<'a, D> {
             cancelled: false,
             failure: None,
             error_estimate: None,
+            ran: Vec::new(),
+            newton_stalled: false,
         };
         run.evaluate();
         run
@@ -705,6 +713,7 @@ impl<'a, const D: usize> Run<'a, D> {
                 .collect();
             self.evaluate();
         }
+        let out_of_steps = self.steps >= self.max_steps;
         if let Some((step, mass, what)) = self.failure.take() {
             let m = &model.masses;
             let place = if mass < m.len() {
@@ -717,19 +726,23 @@ impl<'a, const D: usize> Run<'a, D> {
             } else {
                 String::new()
             };
-            diagnostics.push(
-                Diagnostic::error(
-                    "knit::diverged",
-                    format!("relaxation diverged at step {step}{place}: {what}"),
-                    Span::new(0, 0),
-                )
-                .with_label("stopped; the last finite state is kept")
-                .with_help("lower dt (0 chooses the stable step) or raise damping")
-                .with_setting(Setting::Try {
-                    name: "solver",
-                    value: "newton",
-                }),
-            );
+            let (help, setting) = advice::Ending {
+                model,
+                options,
+                ran: &self.ran,
+                newton_stalled: self.newton_stalled,
+                out_of_steps,
+            }
+            .diverged();
+            let mut diverged = Diagnostic::error(
+                "knit::diverged",
+                format!("relaxation diverged at step {step}{place}: {what}"),
+                Span::new(0, 0),
+            )
+            .with_label("stopped; the last finite state is kept");
+            diverged.help = help;
+            diverged.setting = setting;
+            diagnostics.push(diverged);
         } else if self.error_estimate.is_none()
             && options.estimate_error
             && !self.cancelled
@@ -744,20 +757,27 @@ impl<'a, const D: usize> Run<'a, D> {
         }
         let converged = self.residual() < self.tolerance && !self.cancelled;
         if !converged && !self.cancelled && !crate::diagnostics::has_errors(&diagnostics) {
-            diagnostics.push(
-                Diagnostic::warning(
-                    "knit::not_converged",
-                    format!(
-                        "relaxation stopped after {} steps with residual {:.3e} (tolerance {:.1e})",
-                        self.steps,
-                        self.residual(),
-                        self.tolerance
-                    ),
-                    Span::new(0, 0),
-                )
-                .with_label("not converged")
-                .with_help("raise max_steps, or use the default solver (auto)"),
-            );
+            let how = if out_of_steps { "stopped" } else { "stalled" };
+            let mut not_converged = Diagnostic::warning(
+                "knit::not_converged",
+                format!(
+                    "relaxation {how} after {} steps with residual {:.3e} (tolerance {:.1e})",
+                    self.steps,
+                    self.residual(),
+                    self.tolerance
+                ),
+                Span::new(0, 0),
+            )
+            .with_label("not converged");
+            not_converged.help = advice::Ending {
+                model,
+                options,
+                ran: &self.ran,
+                newton_stalled: self.newton_stalled,
+                out_of_steps,
+            }
+            .not_converged();
+            diagnostics.push(not_converged);
         }
         // Back in 3D, each mass of a run on x, y given its layer's z.
         let mut positions: Vec<[f64; 3]> = self
@@ -795,9 +815,7 @@ impl<'a, const D: usize> Run<'a, D> {
                     Span::new(0, 0),
                 )
                 .with_label("one of several equilibria")
-                .with_help(
-                    "loops carried three or more needles from their knitters (a 3 × 3 cable) can settle on either side of each other; the paper's Verlet may end in another of the equilibria",
-                ),
+                .with_help(advice::folded_help(model, options.solver)),
             );
         }
         Relaxed {

@@ -14,6 +14,7 @@ pub(crate) fn run<const D: usize>(
     params: &VerletParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
+    run.ran.push(Solver::Verlet);
     let n = run.positions.len();
     let mut previous = run.positions.clone();
     let previous = &mut previous;
@@ -85,6 +86,7 @@ pub(crate) fn fire<const D: usize>(
     params: &FireParams,
     progress: &mut dyn FnMut(&Progress) -> bool,
 ) {
+    run.ran.push(Solver::Fire);
     let n = run.positions.len();
     let mut velocity = vec![[0.0f64; D]; n];
     let (dt_max, dt_min) = (params.dt_max * dt, params.dt_min * dt);
