@@ -88,7 +88,8 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
     compiled.syntax = Default::default();
     let _ = ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst));
     let options = args.options();
-    let relaxed = relax_with_progress(&model, &options);
+    let mut relaxed = relax_with_progress(&model, &options);
+    relax::point_at_front_end_causes(&mut relaxed.diagnostics, &compiled.diagnostics);
     output.diagnostics(&compiled.source, &relaxed.diagnostics);
     if let Some(path) = &args.output {
         let stats = JsonStats {
@@ -101,6 +102,7 @@ pub fn run<O: Write, E: Write>(args: &RelaxArgs, output: &mut Output<O, E>) -> u
             row_flips: relaxed.stats.folds.row_flips,
             layer_crossings: relaxed.stats.folds.layer_crossings,
             zigzag_degrees: relaxed.stats.folds.zigzag_degrees,
+            collapsed_hinges: relaxed.stats.collapsed_hinges,
         };
         let result = if path == "-" {
             model::json::write_json(&model, Some((&relaxed.positions, &stats)), &mut output.out)
