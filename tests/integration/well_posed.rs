@@ -56,9 +56,10 @@ fn sprinkled(random: &mut Lcg, wales: usize, mark: char, percent: u64, previous:
     chart.into_iter().collect()
 }
 
-/// The families of generated fabrics: single-bed tucks, floats and single-bed jacquard,
-/// rib with tucks, interlock with tucks, cables, eyelets (a transfer to the neighbour and a
-/// loop on the emptied needle), and uneven courses (a birdseye back: three rows per course).
+/// The families of generated fabrics: single-bed tucks, floats and single-bed jacquard (two
+/// colours, the second's floats tied by tucks), rib with tucks, interlock with tucks, cables
+/// (at least one cross), eyelets (at least one transfer to the neighbour, and a loop on the
+/// emptied needle), and uneven courses (a birdseye back: three rows per course).
 pub const FAMILIES: [&str; 8] = [
     "tucks",
     "floats",
@@ -95,10 +96,19 @@ pub fn generated(seed: u64) -> String {
                     1 => previous = sprinkled(&mut random, wales, '-', 25, &previous),
                     _ => {
                         let first = sprinkled(&mut random, wales, '-', 40, "");
+                        // The second colour's long floats tied down by tucks on needles the
+                        // first colour knitted (without them the fabric is at rest).
+                        let ties = sprinkled(&mut random, wales, 'T', 30, &previous);
                         let second: String = first
                             .chars()
-                            .map(|c| if c == 'K' { '-' } else { 'K' })
+                            .zip(ties.chars())
+                            .map(|(c, t)| match (c, t) {
+                                ('-', _) => 'K',
+                                (_, 'T') => 'T',
+                                _ => '-',
+                            })
                             .collect();
+                        previous = ties;
                         text.push_str(&format!(
                             "course {{\n  row a front \"{first}\"\n  row b front \"{second}\"\n}}\n"
                         ));
@@ -170,9 +180,12 @@ pub fn generated(seed: u64) -> String {
                 front.repeat(panels),
                 back.repeat(panels)
             );
+            let mut crossed = false;
             for r in 0..rows {
                 text.push_str(&row);
-                if r >= 2 && r + 3 < rows && random.chance(35) {
+                // At least one cross: the last row that may have one has it if none did.
+                if r >= 2 && r + 3 < rows && (random.chance(35) || (r + 4 == rows && !crossed)) {
+                    crossed = true;
                     let needles = |from: usize, to: usize| -> Vec<usize> {
                         (0..panels)
                             .flat_map(|p| (from..to).map(move |k| p * unit + k))
@@ -198,17 +211,19 @@ pub fn generated(seed: u64) -> String {
         }
         6 => {
             text.push_str(&format!("wales {wales}\nyarn a\n"));
+            let mut transferred = false;
             for r in 0..rows {
                 text.push_str(&format!("row a front \"{plain}\"\n"));
-                if r >= 1 && r + 2 < rows && random.chance(50) {
+                // At least one eyelet: the last row that may have one has it if none did.
+                if r >= 1 && r + 2 < rows && (random.chance(50) || (r + 3 == rows && !transferred))
+                {
+                    transferred = true;
+                    // Needles 2..wales - 1, so that the neighbour either side is on the bed.
                     let needle = 2 + random.below(wales as u64 - 2) as usize;
                     let rack = if random.chance(50) { 1 } else { -1 };
-                    let target = needle as i64 + rack;
-                    if (1..=wales as i64).contains(&target) {
-                        text.push_str(&format!(
-                            "xfer f{needle} -> back\nrack {rack}\nxfer b{needle} -> front\nrack 0\n"
-                        ));
-                    }
+                    text.push_str(&format!(
+                        "xfer f{needle} -> back\nrack {rack}\nxfer b{needle} -> front\nrack 0\n"
+                    ));
                 }
             }
         }
@@ -265,8 +280,9 @@ pub fn three_routes(model: &Model) -> [Relaxed; 3] {
 /// What is wrong with the three routes' results, if anything: every route converged, to the
 /// same equilibrium (rigid motion removed), unfolded. `flat_valley`: the equilibrium is known
 /// to be a flat valley (tucked interlock: docs/model.md), where the routes must end at the same
-/// energy but may stop at different points of it.
-fn one_unfolded_equilibrium(name: &str, model: &Model, flat_valley: bool) -> Vec<String> {
+/// energy but may stop at different points of it. Also returns the default's largest
+/// displacement from the initial state, in wale pitches.
+fn one_unfolded_equilibrium(name: &str, model: &Model, flat_valley: bool) -> (Vec<String>, f64) {
     let p = model.params.wale_pitch;
     let routes = three_routes(model);
     let mut problems = Vec::new();
@@ -298,7 +314,7 @@ fn one_unfolded_equilibrium(name: &str, model: &Model, flat_valley: bool) -> Vec
             problems.push(format!("{name}: {what} {distance:.3e} pitches apart"));
         }
     }
-    problems
+    (problems, auto.stats.displacement.0)
 }
 
 #[test]
@@ -319,25 +335,45 @@ fn every_example_but_the_three_by_three_cable_has_one_unfolded_equilibrium() {
         "interlock.knit",
         "slider_cable.knit",
     ] {
-        let problems = one_unfolded_equilibrium(name, &example(name), false);
+        let (problems, _) = one_unfolded_equilibrium(name, &example(name), false);
         assert!(problems.is_empty(), "{problems:#?}");
     }
 }
 
+/// How far (wale pitches) the default must move some mass of a generated fabric held to
+/// 1e-6 pitches: a thousand times that tolerance, so that agreeing within it says something,
+/// and far from both a fabric at rest (0, or rounding near 1e-15) and the 0.13–1.5 pitches
+/// that the held fabrics move.
+const MOVED_PITCHES: f64 = 1e-3;
+
 #[test]
 fn generated_fabrics_of_every_family_have_one_unfolded_equilibrium() {
     let mut problems = Vec::new();
-    for seed in 0..48 {
+    // The distinct fabrics held to 1e-6 pitches (two seeds may write the same rows).
+    let mut held = std::collections::BTreeSet::new();
+    for seed in 0..56 {
         let text = generated(seed);
-        let name = format!("generated {seed} ({})", FAMILIES[seed as usize % 8]);
-        let flat_valley = FAMILIES[seed as usize % 8] == "interlock with tucks";
-        let found = one_unfolded_equilibrium(&name, &model_of(&name, &text), flat_valley);
+        let family = FAMILIES[seed as usize % FAMILIES.len()];
+        let name = format!("generated {seed} ({family})");
+        if matches!(family, "cables" | "eyelets") && !text.contains("xfer") {
+            problems.push(format!("{name} has no transfer"));
+        }
+        let flat_valley = family == "interlock with tucks";
+        let model = model_of(&name, &text);
+        let (mut found, moved) = one_unfolded_equilibrium(&name, &model, flat_valley);
+        if !flat_valley {
+            if moved < MOVED_PITCHES {
+                found.push(format!("{name}: at rest (moved {moved:.3e} pitches)"));
+            }
+            held.insert(text.lines().skip(1).collect::<Vec<_>>().join("\n"));
+        }
         if !found.is_empty() {
             problems.extend(found);
             problems.push(text);
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+    assert!(held.len() >= 40, "only {} fabrics held to 1e-6", held.len());
 }
 
 /// The 3 × 3 cable has two minima (docs/model.md): both routes converge, and the default says
