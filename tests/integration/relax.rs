@@ -475,3 +475,65 @@ fn every_solver_keeps_its_output_finite_under_hostile_parameters() {
         }
     }
 }
+
+/// FNV-1a over the bits of every coordinate, mass by mass: equal only for the same bits.
+fn positions_checksum(positions: &[[f64; 3]]) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in positions
+        .iter()
+        .flatten()
+        .flat_map(|c| c.to_bits().to_le_bytes())
+    {
+        hash = (hash ^ u64::from(byte)).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    hash
+}
+
+/// Version 1's relaxation is pinned, not only its model: the default (the paper's Verlet)
+/// on single- and double-bed examples ends after the same steps at the same residual, energy
+/// and positions, bit for bit. Recorded on 2026-12-22 from this build; its steps, residual and
+/// positions are bit for bit those of `knitc relax --solver verlet` at bd276e9, the last commit
+/// before version 2, on the same files (as were those of all ten examples of then; the energy
+/// agrees in every digit that build printed). A change here changes version 1's equilibrium
+/// (docs/model.md: it depends on the path): say so in docs/decisions.md.
+#[test]
+fn version_1_relaxes_to_the_bits_it_did_before_version_2() {
+    for (name, steps, residual, energy, checksum) in [
+        (
+            "tiny_tuck.knit",
+            620,
+            0x3eb0_8fb2_8db8_380c,
+            0x3fad_2228_4067_03af,
+            0x9990_7bad_ec0e_ac30,
+        ),
+        (
+            "tuck_mesh.knit",
+            719,
+            0x3eb0_6659_bf83_bc85,
+            0x4022_2500_2853_26ce,
+            0xa544_623e_1793_58e5,
+        ),
+        (
+            "tiny_cable.knit",
+            2213,
+            0x3eb0_c01d_4cbc_ddef,
+            0x3f86_aa43_f313_7f4e,
+            0x4956_ab58_1ff9_69af,
+        ),
+        (
+            "cable3x3.knit",
+            59672,
+            0x3eb0_c6c0_51d8_397b,
+            0x403a_0338_500f_1ceb,
+            0xf0e0_a1d7_de50_f2b7,
+        ),
+    ] {
+        let relaxed = relax::relax(&example(name), &RelaxOptions::default());
+        let stats = &relaxed.stats;
+        assert!(stats.converged, "{name}: {stats:?}");
+        assert_eq!(stats.steps, steps, "{name}");
+        assert_eq!(stats.residual.to_bits(), residual, "{name}: {stats:?}");
+        assert_eq!(stats.energy.to_bits(), energy, "{name}: {stats:?}");
+        assert_eq!(positions_checksum(&relaxed.positions), checksum, "{name}");
+    }
+}
