@@ -89,7 +89,8 @@ impl Ending<'_> {
 }
 
 /// Whether some loop is knitted through three or more needles from its knitter (a 3 × 3
-/// cable's crossed loops): such intermesh springs can settle on either side of each other.
+/// cable's crossed loops): such an intermesh spring, with the rest length of one course, pulls
+/// its two loops almost level, so it can end a hair below its knitter (docs/model.md).
 fn carries_three_needles(model: &Model) -> bool {
     let springs = &model.springs;
     (0..springs.kind.len()).any(|s| {
@@ -104,7 +105,7 @@ fn carries_three_needles(model: &Model) -> bool {
 /// that may end elsewhere.
 pub(crate) fn folded_help(model: &Model, solver: Solver) -> String {
     let cause = if carries_three_needles(model) {
-        "loops carried three or more needles from their knitters (a 3 × 3 cable) can settle on either side of each other"
+        "loops carried three or more needles from their knitters (a 3 × 3 cable) are pulled almost level with them and can end a hair above or below"
     } else {
         "nothing in this model holds its loops on one side of each other"
     };
