@@ -129,6 +129,17 @@ pub fn racked_position(needle: Needle, rack: f64) -> f64 {
     }
 }
 
+/// Whether the yarn of a row knitted at `rack` from needle `u` to needle `v` may relax either
+/// way round: it is not laid the same strict way along the bed as the two needles stand at the
+/// gating's racking `standing` (it runs back across them, or they stand together at one of the
+/// two rackings and apart at the other). Such a piece can end on either side, so the fold
+/// metrics do not count it as a flip and the model builder warns of the rows that have one.
+pub fn racked_yarn_may_turn(u: Needle, v: Needle, rack: f64, standing: f64) -> bool {
+    let laid = racked_position(v, rack) - racked_position(u, rack);
+    let stands = racked_position(v, standing) - racked_position(u, standing);
+    laid * stands <= 0.0 && (laid, stands) != (0.0, 0.0)
+}
+
 /// Whether a machine knits both beds at racking `rack`: a whole racking or the quarter-pitch
 /// all-needle one beside it (k + 0.25).
 pub fn knittable_racking(rack: f64) -> bool {

@@ -4,7 +4,7 @@
 use super::hinges::HingeBuilder;
 use super::*;
 use crate::diagnostics::Span;
-use crate::diagram::{Diagram, Needle, StitchKind, racked_position};
+use crate::diagram::{Diagram, Needle, StitchKind, racked_position, racked_yarn_may_turn};
 
 /// Most springs a model may have (about 12 million masses).
 pub const MAX_SPRINGS: usize = 50_000_000;
@@ -46,34 +46,38 @@ pub fn build_limited(diagram: &Diagram, max_springs: usize) -> Built {
     }
 }
 
-/// A warning for every racked row whose yarn, laid in the carriage's order at its racking,
-/// runs between two loops that stand the other way round at the gating's racking (a cast-on at
-/// rack -2 laying b3 left of f2, which stands right of it at rack 0): relaxed, such a piece of
-/// yarn can lie either way round, and where the loops are free to turn (at the row's ends) the
-/// fabric has an equilibrium for each (docs/model.md, "The hard cases").
+/// A warning for every racked row (once per statement) whose yarn, laid in the carriage's order
+/// at its racking, may relax either way round between two of its loops
+/// (`racked_yarn_may_turn`: a cast-on at rack -2 laying b3 left of f2, which stands right of it
+/// at rack 0): where the loops are free to turn (at the row's ends) the fabric has an
+/// equilibrium for each way (docs/model.md, "The hard cases").
 fn racked_crossings(diagram: &Diagram) -> Vec<Diagnostic> {
     let gating = diagram.gating.row_racking();
     let mut warnings = Vec::new();
+    let mut warned = std::collections::HashSet::new();
     for (r, row) in diagram.rows.iter().enumerate() {
         let Some(rack) = row.rack else { continue };
+        // A row written once inside a repeat is warned of once.
+        if warned.contains(&(row.span.start, row.span.end)) {
+            continue;
+        }
         let order = diagram.yarn_order(r);
         let crossings = order
             .windows(2)
             .filter(|pair| {
                 let [u, v] = [pair[0], pair[1]].map(|i| diagram.loops[i].formed);
-                let laid = racked_position(v, rack) - racked_position(u, rack);
-                let standing = racked_position(v, gating) - racked_position(u, gating);
-                laid * standing < 0.0
+                racked_yarn_may_turn(u, v, rack, gating)
             })
             .count();
         if crossings == 0 {
             continue;
         }
+        warned.insert((row.span.start, row.span.end));
         warnings.push(
             Diagnostic::warning(
                 "knit::racked_crossing",
                 format!(
-                    "at rack {rack} this row joins {crossings} pairs of its loops in the order opposite to where they stand at rack {gating}"
+                    "at rack {rack} this row joins {crossings} pairs of its loops otherwise than they stand at rack {gating}"
                 ),
                 row.span,
             )
@@ -81,7 +85,7 @@ fn racked_crossings(diagram: &Diagram) -> Vec<Diagnostic> {
             .with_help(
                 "each such piece of yarn can relax either way round, so the fabric can have more \
                  than one equilibrium; `knitc relax` returns the one its solver reaches (its \
-                 energy is in the summary; `--solver verlet` may reach another)",
+                 energy is in the summary) and another solver may reach another",
             ),
         );
     }

@@ -288,13 +288,31 @@ fn a_loop_held_on_a_slider_is_placed_as_a_loop_moved_through_an_empty_needle() {
 }
 
 #[test]
-fn a_racked_row_whose_yarn_keeps_its_loops_order_is_not_warned_about() {
-    // At rack 1, b1 stands with f2 and b3 with f4: the yarn meets f2 b1 f4 b3, and no pair of
-    // them stands the other way round at rack 0 (b1 0, f2 1, b3 2, f4 3).
+fn a_racked_row_is_warned_of_once_where_its_yarn_may_turn_and_not_where_it_keeps_its_order() {
+    // At rack 1, f1 stands at 0 and b4 at 4: the yarn runs rightwards from f1 to b4, as the
+    // two stand at rack 0 (0 and 3).
     let text = "wales 4\nyarn a\n\
-                row a at rack 1 front \"-K-K\" back \"K-K-\"\n\
-                row a front \"-K-K\" back \"K-K-\"\n";
+                row a at rack 1 front \"K---\" back \"---K\"\n\
+                row a front \"K---\" back \"---K\"\n";
     model(text);
+    // At rack 1 b1 stands with f2: the yarn meets f2 then b1, one place along the bed, and
+    // can relax with b1 on either side of f2 (it stands left of it at rack 0).
+    let together = built(
+        "wales 4\nyarn a\n\
+         row a at rack 1 front \"-K-K\" back \"K-K-\"\n\
+         row a front \"-K-K\" back \"K-K-\"\n",
+    );
+    let [warning] = &together.diagnostics[..] else {
+        panic!("{:#?}", together.diagnostics)
+    };
+    assert!(warning.message.contains(" 2 pairs "), "{}", warning.message);
+    // A racked row inside a repeat is one statement: warned of once.
+    let repeated = built(
+        "wales 5\nyarn a\nset bed_gap = 0.5\n\
+         repeat 3 {\n  row a at rack -2 front \"-K-K-\" back \"--K-K\"\n}\n\
+         row a front \"-K-K-\" back \"--K-K\"\n",
+    );
+    assert_eq!(repeated.diagnostics.len(), 1, "{:#?}", repeated.diagnostics);
 }
 
 #[test]

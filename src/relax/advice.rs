@@ -16,6 +16,9 @@ pub(crate) struct Ending<'a> {
     pub newton_stalled: bool,
     /// The run used its whole step budget.
     pub out_of_steps: bool,
+    /// The time step the run took: the one asked for, or the automatic one (also where the
+    /// one asked for was above the bound and clamped to it).
+    pub dt: f64,
 }
 
 impl Ending<'_> {
@@ -36,7 +39,12 @@ impl Ending<'_> {
             Solver::Auto => false,
             Solver::Verlet => self.model.version() == 2,
             Solver::Newton => self.model.version() == 1 || self.newton_stalled,
-            Solver::Fire | Solver::Anderson => true,
+            Solver::Fire => true,
+            // Above the direct solver's limit `auto` is the same descent, then Verlet.
+            Solver::Anderson => {
+                self.model.version() == 1
+                    || self.model.masses.len() <= self.options.newton.max_direct_masses
+            }
         }
     }
 
@@ -47,7 +55,11 @@ impl Ending<'_> {
             help.push("Newton found no downhill step and the dynamics that took over diverged: the model may have no equilibrium near its initial state".to_owned());
         }
         if self.ran(Solver::Verlet) || self.ran(Solver::Fire) {
-            let given = self.options.dt.is_some_and(|dt| dt > 0.0);
+            // A dt asked for and clamped is the automatic one that diverged.
+            let given = self
+                .options
+                .dt
+                .is_some_and(|asked| asked > 0.0 && asked == self.dt);
             let mut remedy = if given {
                 "lower dt (0 chooses the stable step)".to_owned()
             } else {
@@ -101,38 +113,39 @@ fn carries_three_needles(model: &Model) -> bool {
     })
 }
 
-/// `knit::folded`'s help on a version 2 model: the cause the model shows, and the other route
-/// that may end elsewhere.
-pub(crate) fn folded_help(model: &Model, solver: Solver) -> String {
+/// `knit::folded`'s help on a version 2 model: the cause the model shows, and a route that
+/// did not run and may end elsewhere (`ran`: the solvers of this run's route).
+pub(crate) fn folded_help(model: &Model, ran: &[Solver]) -> String {
     let cause = if carries_three_needles(model) {
         "loops carried three or more needles from their knitters (a 3 × 3 cable) are pulled almost level with them and can end a hair above or below"
     } else {
         "nothing in this model holds its loops on one side of each other"
     };
-    let other = match solver {
-        Solver::Verlet | Solver::Fire => {
-            "Newton (the default solver) may end in another of the equilibria"
-        }
-        Solver::Auto | Solver::Newton | Solver::Anderson => {
-            "the paper's Verlet may end in another of the equilibria"
-        }
+    let dynamics = ran.contains(&Solver::Verlet) || ran.contains(&Solver::Fire);
+    let other = if dynamics && !ran.contains(&Solver::Newton) {
+        "Newton (`--solver newton`) may end in another of the equilibria"
+    } else {
+        "the paper's Verlet from the start (`--solver verlet`) may end in another of the equilibria"
     };
     format!("{cause}; {other}")
 }
 
-/// Adds to a relaxation's `knit::diverged` or `knit::not_converged` the front end's warning
-/// that explains it, when the front end gave it: rows written as courses of their own that a
-/// machine knits as one (`knit::one_course`) leave the model no fabric to relax to
-/// (docs/model.md, "The hard cases").
+/// The label of a `knit::not_converged` whose run used its whole step budget: more steps may
+/// finish it, so nothing else is blamed.
+pub(crate) const OUT_OF_STEPS: &str = "out of steps";
+
+/// Adds to a relaxation's `knit::diverged`, or to a `knit::not_converged` that stalled (not
+/// one out of steps), the front end's warning that explains it, when the front end gave it:
+/// rows written as courses of their own that a machine knits as one (`knit::one_course`)
+/// leave the model no fabric to relax to (docs/model.md, "The hard cases").
 pub fn point_at_front_end_causes(relaxation: &mut [Diagnostic], front_end: &[Diagnostic]) {
     if !front_end.iter().any(|d| d.code == "knit::one_course") {
         return;
     }
     let cause = "rows written as courses of their own that a machine knits as one (the warning knit::one_course) leave no fabric to relax to: wrap them in `course { … }`";
-    for diagnostic in relaxation
-        .iter_mut()
-        .filter(|d| d.code == "knit::diverged" || d.code == "knit::not_converged")
-    {
+    for diagnostic in relaxation.iter_mut().filter(|d| {
+        d.code == "knit::diverged" || (d.code == "knit::not_converged" && d.label != OUT_OF_STEPS)
+    }) {
         diagnostic.help = Some(match diagnostic.help.take() {
             Some(help) => format!("{cause}; {help}"),
             None => cause.to_owned(),
@@ -223,17 +236,82 @@ mod tests {
     }
 
     #[test]
+    fn a_run_out_of_steps_is_not_blamed_on_the_front_ends_warning() {
+        let model = model(include_str!("../../examples/tuck_mesh.knit"));
+        let mut auto = run(
+            &model,
+            RelaxOptions {
+                tolerance: Some(1e-16),
+                max_steps: Some(300),
+                estimate_error: false,
+                ..RelaxOptions::default()
+            },
+        );
+        let one_course = Diagnostic::warning("knit::one_course", "one course", Span::new(0, 0));
+        point_at_front_end_causes(&mut auto, &[one_course]);
+        let help = find(&auto, "knit::not_converged").help.as_deref();
+        assert_eq!(help, Some("raise max_steps"));
+    }
+
+    /// An `Ending` of a run of `solver` on tuck_mesh that took time step `dt`.
+    fn ending_help(
+        options: &RelaxOptions,
+        ran: &[Solver],
+        dt: f64,
+    ) -> (Option<String>, Option<String>) {
+        let model = model(include_str!("../../examples/tuck_mesh.knit"));
+        let ending = super::Ending {
+            model: &model,
+            options,
+            ran,
+            newton_stalled: false,
+            out_of_steps: true,
+            dt,
+        };
+        (ending.diverged().0, ending.not_converged())
+    }
+
+    #[test]
+    fn a_dt_clamped_to_the_bound_is_not_told_to_go_back_to_the_bound() {
+        let asked = RelaxOptions {
+            solver: Solver::Verlet,
+            dt: Some(100.0),
+            ..RelaxOptions::default()
+        };
+        let (clamped, _) = ending_help(&asked, &[Solver::Verlet], 0.09);
+        let clamped = clamped.unwrap();
+        assert!(clamped.contains("below the automatic one"), "{clamped}");
+        let (taken, _) = ending_help(&asked, &[Solver::Verlet], 100.0);
+        assert!(taken.unwrap().contains("0 chooses the stable step"));
+    }
+
+    #[test]
+    fn the_descent_above_the_direct_limit_is_not_told_to_use_auto() {
+        let mut options = RelaxOptions {
+            solver: Solver::Anderson,
+            ..RelaxOptions::default()
+        };
+        let (_, below) = ending_help(&options, &[Solver::Anderson], 0.1);
+        assert!(below.unwrap().contains("default solver (auto)"));
+        // Above the limit `auto` takes the same descent, then Verlet.
+        options.newton.max_direct_masses = 10;
+        let (_, above) = ending_help(&options, &[Solver::Anderson], 0.1);
+        assert_eq!(above.as_deref(), Some("raise max_steps"));
+    }
+
+    #[test]
     fn the_folded_help_blames_a_cable_only_where_loops_are_carried_three_needles() {
         let cable = model(include_str!("../../examples/cable3x3.knit"));
         let tucks = model(include_str!("../../examples/tuck_mesh.knit"));
-        assert!(super::folded_help(&cable, Solver::Auto).contains("3 × 3 cable"));
-        let help = super::folded_help(&tucks, Solver::Auto);
+        assert!(super::folded_help(&cable, &[Solver::Newton]).contains("3 × 3 cable"));
+        let help = super::folded_help(&tucks, &[Solver::Newton]);
         assert!(!help.contains("cable"), "{help}");
-        assert!(help.contains("the paper's Verlet may end"), "{help}");
-        let help = super::folded_help(&tucks, Solver::Verlet);
-        assert!(
-            help.contains("Newton (the default solver) may end"),
-            "{help}"
-        );
+        assert!(help.contains("Verlet from the start"), "{help}");
+        // The descent that stalled and the Verlet that finished (`anderson`): Newton did not run.
+        let help = super::folded_help(&tucks, &[Solver::Anderson, Solver::Verlet]);
+        assert!(help.contains("`--solver newton`"), "{help}");
+        // Newton that stalled and the Verlet that finished (`auto`): Verlet from the start.
+        let help = super::folded_help(&tucks, &[Solver::Newton, Solver::Verlet]);
+        assert!(help.contains("Verlet from the start"), "{help}");
     }
 }

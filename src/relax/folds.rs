@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::diagram::{Needle, racked_position};
+use crate::diagram::{Needle, racked_yarn_may_turn};
 use crate::model::{Model, SpringKind, turning_angle};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -37,8 +37,8 @@ pub fn fold_metrics(model: &Model, relaxed: &[[f64; 3]]) -> FoldMetrics {
     for i in 0..s.len() {
         let (a, b) = (s.a[i] as usize, s.b[i] as usize);
         let mut before = [0, 1, 2].map(|c| initial[b][c] - initial[a][c]);
-        // A racked row's yarn crossing to a needle that stands on the other side at the
-        // gating was laid one way and is stretched the other way: relaxed, either is no fold.
+        // A racked row's yarn laid otherwise than its needles stand at the gating may relax
+        // either way round: either is no fold.
         if s.kind[i] == SpringKind::Yarn
             && let Some(rack) = model.row_racks.get(s.row[i] as usize).copied().flatten()
         {
@@ -46,8 +46,7 @@ pub fn fold_metrics(model: &Model, relaxed: &[[f64; 3]]) -> FoldMetrics {
                 bed: model.masses.bed[m],
                 index: model.masses.needle[m],
             };
-            let at = |m: usize| racked_position(needle(m), rack);
-            if (at(b) - at(a)) * before[0] <= 0.0 {
+            if racked_yarn_may_turn(needle(a), needle(b), rack, model.gating.row_racking()) {
                 before[0] = 0.0;
             }
         }

@@ -507,6 +507,7 @@ impl<'a, const D: usize> Run<'a, D> {
                 ran: &self.ran,
                 newton_stalled: self.newton_stalled,
                 out_of_steps,
+                dt,
             }
             .diverged();
             let mut diverged = Diagnostic::error(
@@ -543,13 +544,18 @@ impl<'a, const D: usize> Run<'a, D> {
                 ),
                 Span::new(0, 0),
             )
-            .with_label("not converged");
+            .with_label(if out_of_steps {
+                advice::OUT_OF_STEPS
+            } else {
+                "not converged"
+            });
             not_converged.help = advice::Ending {
                 model,
                 options,
                 ran: &self.ran,
                 newton_stalled: self.newton_stalled,
                 out_of_steps,
+                dt,
             }
             .not_converged();
             diagnostics.push(not_converged);
@@ -590,7 +596,7 @@ impl<'a, const D: usize> Run<'a, D> {
                     Span::new(0, 0),
                 )
                 .with_label("one of several equilibria")
-                .with_help(advice::folded_help(model, options.solver)),
+                .with_help(advice::folded_help(model, &self.ran)),
             );
         }
         Relaxed {

@@ -318,7 +318,7 @@ fn one_unfolded_equilibrium(name: &str, model: &Model, flat_valley: bool) -> (Ve
 }
 
 #[test]
-fn every_example_but_the_three_by_three_cable_has_one_unfolded_equilibrium() {
+fn every_example_but_the_two_multistable_ones_has_one_unfolded_equilibrium() {
     for name in [
         "half_milano.knit",
         "full_cardigan.knit",
