@@ -31,6 +31,8 @@ pub struct Scene {
     pub diagram: Diagram,
     pub model: Model,
     pub source: crate::diagnostics::SourceFile,
+    /// The front end's diagnostics (printed already), for the causes the relaxation's name.
+    pub front_end: Vec<crate::diagnostics::Diagnostic>,
     pub model_time: Duration,
 }
 
@@ -45,6 +47,7 @@ pub fn load<O: Write, E: Write>(file: &str, output: &mut Output<O, E>) -> Result
         diagram,
         model,
         source: compiled.source,
+        front_end: compiled.diagnostics,
         model_time,
     })
 }
@@ -84,8 +87,9 @@ pub fn relax<O: Write, E: Write>(
     output: &mut Output<O, E>,
 ) -> Result<Relaxation, u8> {
     let clock = Instant::now();
-    let relaxed = crate::relax::relax(&scene.model, &crate::relax::RelaxOptions::default());
+    let mut relaxed = crate::relax::relax(&scene.model, &crate::relax::RelaxOptions::default());
     let time = clock.elapsed();
+    crate::relax::point_at_front_end_causes(&mut relaxed.diagnostics, &scene.front_end);
     output.diagnostics(&scene.source, &relaxed.diagnostics);
     if has_errors(&relaxed.diagnostics) {
         return Err(EXIT_ERRORS);

@@ -599,6 +599,10 @@ impl App {
                 let failed = finished.model.is_none() || has_errors(&finished.diagnostics);
                 if current {
                     self.pipeline_diagnostics = finished.diagnostics;
+                    crate::relax::point_at_front_end_causes(
+                        &mut self.pipeline_diagnostics,
+                        &self.check.diagnostics,
+                    );
                     self.relax = if failed {
                         RelaxState::Failed
                     } else {

@@ -402,3 +402,22 @@ fn relax_against_verlet_says_how_far_each_solver_ended_from_verlets_equilibrium(
         "{line}"
     );
 }
+
+/// A full cardigan written row by row (docs/model.md, "The hard cases"): the relaxation of
+/// `relax` and of `render` names the front end's `knit::one_course` as the cause.
+#[test]
+fn a_failed_relaxation_names_the_rows_written_as_courses_of_their_own() {
+    let cardigan = b"gating rib\nwales 12\nyarn a\nrepeat 16 {\n  row a front \"K\" * 12 back \"T\" * 12\n  row a front \"T\" * 12 back \"K\" * 12\n}\nrow a front \"K\" * 12 back \"K\" * 12\n";
+    let svg = std::env::temp_dir().join(format!("knitc-cardigan-{}.svg", std::process::id()));
+    let render = ["render", "-", "-o", svg.to_str().unwrap()];
+    for args in [&["relax", "-"][..], &render[..]] {
+        let run = knitc(args, Some(cardigan));
+        let stderr = text(&run.stderr);
+        assert!(stderr.contains("knit::one_course"), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains("rows written as courses of their own"),
+            "{args:?}: {stderr}"
+        );
+    }
+    let _ = std::fs::remove_file(svg);
+}

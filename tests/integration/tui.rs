@@ -736,3 +736,29 @@ fn the_cursor_visits_the_transfer_lines_and_says_what_happens_there() {
     press(&mut app, KeyCode::Down);
     assert_eq!(app.grid.events, Some(before));
 }
+
+/// The editor names the front end's `knit::one_course` as the cause of a relaxation that
+/// fails on a full cardigan written row by row, as `knitc relax` does.
+#[test]
+fn the_editor_names_rows_written_as_courses_of_their_own_as_the_cause() {
+    let path = std::env::temp_dir().join(format!("knitc-tui-cardigan-{}.knit", std::process::id()));
+    std::fs::write(
+        &path,
+        "gating rib\nwales 12\nyarn a\nrepeat 16 {\n  row a front \"K\" * 12 back \"T\" * 12\n  row a front \"T\" * 12 back \"K\" * 12\n}\nrow a front \"K\" * 12 back \"K\" * 12\n",
+    )
+    .unwrap();
+    let app = open(path.to_str().unwrap());
+    let codes: Vec<&str> = app.all_diagnostics().map(|d| d.code).collect();
+    assert!(codes.contains(&"knit::one_course"), "{codes:?}");
+    let failed = app
+        .pipeline_diagnostics
+        .iter()
+        .find(|d| d.code == "knit::diverged" || d.code == "knit::not_converged")
+        .unwrap_or_else(|| panic!("{:#?}", app.pipeline_diagnostics));
+    let help = failed.help.as_deref().unwrap_or_default();
+    assert!(
+        help.starts_with("rows written as courses of their own"),
+        "{help}"
+    );
+    let _ = std::fs::remove_file(path);
+}
