@@ -58,7 +58,7 @@ fn racked_crossings(diagram: &Diagram) -> Vec<Diagnostic> {
     for (r, row) in diagram.rows.iter().enumerate() {
         let Some(rack) = row.rack else { continue };
         // A row written once inside a repeat is warned of once.
-        if warned.contains(&(row.span.start, row.span.end)) {
+        if warned.contains(&row.span) {
             continue;
         }
         let order = diagram.yarn_order(r);
@@ -72,7 +72,7 @@ fn racked_crossings(diagram: &Diagram) -> Vec<Diagnostic> {
         if crossings == 0 {
             continue;
         }
-        warned.insert((row.span.start, row.span.end));
+        warned.insert(row.span);
         warnings.push(
             Diagnostic::warning(
                 "knit::racked_crossing",

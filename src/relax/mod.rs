@@ -468,6 +468,24 @@ impl<'a, const D: usize> Run<'a, D> {
         }
     }
 
+    /// How the run ended, for the help of its diagnostics (`dt`: the time step it took).
+    fn ending<'r>(
+        &'r self,
+        model: &'r Model,
+        options: &'r RelaxOptions,
+        out_of_steps: bool,
+        dt: f64,
+    ) -> advice::Ending<'r> {
+        advice::Ending {
+            model,
+            options,
+            ran: &self.ran,
+            newton_stalled: self.newton_stalled,
+            out_of_steps,
+            dt,
+        }
+    }
+
     fn finish(
         mut self,
         model: &Model,
@@ -501,15 +519,7 @@ impl<'a, const D: usize> Run<'a, D> {
             } else {
                 String::new()
             };
-            let (help, setting) = advice::Ending {
-                model,
-                options,
-                ran: &self.ran,
-                newton_stalled: self.newton_stalled,
-                out_of_steps,
-                dt,
-            }
-            .diverged();
+            let (help, setting) = self.ending(model, options, out_of_steps, dt).diverged();
             let mut diverged = Diagnostic::error(
                 "knit::diverged",
                 format!("relaxation diverged at step {step}{place}: {what}"),
@@ -549,15 +559,9 @@ impl<'a, const D: usize> Run<'a, D> {
             } else {
                 "not converged"
             });
-            not_converged.help = advice::Ending {
-                model,
-                options,
-                ran: &self.ran,
-                newton_stalled: self.newton_stalled,
-                out_of_steps,
-                dt,
-            }
-            .not_converged();
+            not_converged.help = self
+                .ending(model, options, out_of_steps, dt)
+                .not_converged();
             diagnostics.push(not_converged);
         }
         // Back in 3D, each mass of a run on x, y given its layer's z.

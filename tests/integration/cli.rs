@@ -403,11 +403,15 @@ fn relax_against_verlet_says_how_far_each_solver_ended_from_verlets_equilibrium(
     );
 }
 
-/// A full cardigan written row by row (docs/model.md, "The hard cases"): the relaxation of
+/// A full cardigan written row by row, each row a course of its own (docs/model.md, "The hard
+/// cases"): `knitc check` warns `knit::one_course`, and no relaxation of it converges.
+pub(crate) const ROW_BY_ROW_CARDIGAN: &str = "gating rib\nwales 12\nyarn a\nrepeat 16 {\n  row a front \"K\" * 12 back \"T\" * 12\n  row a front \"T\" * 12 back \"K\" * 12\n}\nrow a front \"K\" * 12 back \"K\" * 12\n";
+
+/// The row-by-row cardigan: the relaxation of
 /// `relax` and of `render` names the front end's `knit::one_course` as the cause.
 #[test]
 fn a_failed_relaxation_names_the_rows_written_as_courses_of_their_own() {
-    let cardigan = b"gating rib\nwales 12\nyarn a\nrepeat 16 {\n  row a front \"K\" * 12 back \"T\" * 12\n  row a front \"T\" * 12 back \"K\" * 12\n}\nrow a front \"K\" * 12 back \"K\" * 12\n";
+    let cardigan = ROW_BY_ROW_CARDIGAN.as_bytes();
     let svg = std::env::temp_dir().join(format!("knitc-cardigan-{}.svg", std::process::id()));
     let render = ["render", "-", "-o", svg.to_str().unwrap()];
     for args in [&["relax", "-"][..], &render[..]] {

@@ -742,11 +742,7 @@ fn the_cursor_visits_the_transfer_lines_and_says_what_happens_there() {
 #[test]
 fn the_editor_names_rows_written_as_courses_of_their_own_as_the_cause() {
     let path = std::env::temp_dir().join(format!("knitc-tui-cardigan-{}.knit", std::process::id()));
-    std::fs::write(
-        &path,
-        "gating rib\nwales 12\nyarn a\nrepeat 16 {\n  row a front \"K\" * 12 back \"T\" * 12\n  row a front \"T\" * 12 back \"K\" * 12\n}\nrow a front \"K\" * 12 back \"K\" * 12\n",
-    )
-    .unwrap();
+    std::fs::write(&path, crate::cli::ROW_BY_ROW_CARDIGAN).unwrap();
     let app = open(path.to_str().unwrap());
     let codes: Vec<&str> = app.all_diagnostics().map(|d| d.code).collect();
     assert!(codes.contains(&"knit::one_course"), "{codes:?}");
